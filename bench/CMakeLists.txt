@@ -1,0 +1,10 @@
+# Benchmarks (Google Benchmark and whole-command scripts). Figures go to docs/performance.md;
+# nothing here is a test. Each bench_<name>.cpp is its own program.
+find_package(benchmark REQUIRED)
+file(GLOB bench_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp")
+foreach(source IN LISTS bench_sources)
+  get_filename_component(name "${source}" NAME_WE)
+  add_executable(${name} "${source}")
+  target_link_libraries(${name} PRIVATE geste_core benchmark::benchmark)
+  geste_set_warnings(${name})
+endforeach()

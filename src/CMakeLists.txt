@@ -1,0 +1,8 @@
+add_subdirectory(core)
+if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/acquisition/CMakeLists.txt")
+  add_subdirectory(acquisition)
+endif()
+add_subdirectory(cli)
+if(GESTE_BUILD_APP)
+  add_subdirectory(app)
+endif()

@@ -1,0 +1,1 @@
+# The Qt workbench: see src/app/README in the workbench issue.

@@ -1,0 +1,47 @@
+#include "cli/cli_common.h"
+
+#include <iostream>
+
+#include "core/io/session_reader.h"
+
+namespace geste::cli {
+
+void addSessionInputOptions(CLI::App* command, SessionInput& input) {
+  command->add_option("FILE", input.file, "session file: NI text (.txt), LabVIEW .lvm or CSV")
+      ->required();
+  command->add_option("--rate", input.rate_hz,
+                      "sample rate [Hz], required when the file has no time column")
+      ->check(CLI::PositiveNumber);
+  command->add_option("--columns", input.columns,
+                      "column roles left to right, e.g. time,ax,ay,az,hx,hy,hz,vcc ('-' skips)");
+  command->add_option("--profile", input.profile, "sensor profile")
+      ->check(CLI::IsMember({"medallion", "generic"}))
+      ->capture_default_str();
+}
+
+Result<Session> loadSession(const SessionInput& input) {
+  io::ReadOptions options;
+  options.rate_hz = input.rate_hz;
+  if (!input.columns.empty()) {
+    auto spec = parseColumnSpec(input.columns);
+    if (!spec) return spec.error();
+    options.columns = std::move(*spec);
+  }
+  return io::readSession(input.file, options);
+}
+
+Result<SensorProfile> loadProfile(const SessionInput& input) {
+  return SensorProfile::byName(input.profile);
+}
+
+int reportError(const Error& error) {
+  std::cerr << "geste: " << error.toString() << '\n';
+  switch (error.kind) {
+    case ErrorKind::kUsage: return kExitUsage;
+    default: return kExitFailed;
+  }
+}
+
+void printJson(const nlohmann::json& object) { std::cout << object.dump(2) << '\n'; }
+
+}  // namespace geste::cli

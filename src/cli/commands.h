@@ -1,0 +1,11 @@
+#pragma once
+// Each `geste` subcommand lives in its own cmd_<name>.cpp and registers itself here. A
+// command's callback stores its exit status in `exit_status`.
+
+#include <CLI/CLI.hpp>
+
+namespace geste::cli {
+
+using RegisterCommand = void (*)(CLI::App& app, int& exit_status);
+
+}  // namespace geste::cli

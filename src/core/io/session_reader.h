@@ -1,0 +1,30 @@
+#pragma once
+// The one entry point for reading a session file: detects the format (NI text, LabVIEW .lvm,
+// CSV) and hands it to that reader. Every door (CLI, GUI, tests) reads files through this.
+
+#include <optional>
+#include <string>
+
+#include "core/common/progress.h"
+#include "core/common/result.h"
+#include "core/model/channel_names.h"
+#include "core/model/session.h"
+
+namespace geste::io {
+
+struct ReadOptions {
+  // Sample rate [Hz] for a file without a time column (--rate); required then. With a time
+  // column the file's times are used and a disagreeing --rate is reported as a warning.
+  std::optional<double> rate_hz;
+  // --columns: one role per file column; overrides header recognition entirely.
+  std::optional<ColumnSpec> columns;
+  // "" to detect, or "ni-text" | "lvm" | "csv" to force a reader.
+  std::string format;
+  // Fraction of the file's bytes read; return false to cancel (the read then fails with
+  // ErrorKind::kCancelled and returns no partial session).
+  ProgressCallback progress;
+};
+
+Result<Session> readSession(const std::string& path, const ReadOptions& options = {});
+
+}  // namespace geste::io

@@ -1,0 +1,1 @@
+geste_add_core_module(model DEPENDS geste_common)

@@ -1,0 +1,1 @@
+geste_add_test_suite(geste_common_tests DEPENDS geste_common)

@@ -1,0 +1,1 @@
+geste_add_test_suite(geste_model_tests DEPENDS geste_model)
