@@ -1,0 +1,40 @@
+#!/usr/bin/env bash
+# Sets up a fresh Debian 12 machine for Geste: installs the packages it needs (as root, or
+# through sudo), then configures and builds the Release tree in build/.
+#   ./scripts/setup.sh              install + build
+#   ./scripts/setup.sh --deps-only  install only (CI, or to build by hand)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+packages=(
+  # toolchain
+  cmake ninja-build g++ ccache pkg-config
+  # core: linear algebra, least squares, parsing, JSON, geodesy
+  libeigen3-dev libceres-dev libcli11-dev nlohmann-json3-dev libfast-float-dev
+  libgeographiclib-dev libmatio-dev libusb-1.0-0-dev
+  # workbench: Qt 6 Widgets, Charts, SerialPort, Multimedia, SVG, translations
+  qt6-base-dev qt6-charts-dev qt6-serialport-dev qt6-multimedia-dev qt6-svg-dev
+  qt6-tools-dev qt6-tools-dev-tools qt6-l10n-tools qt6-qpa-plugins libgl-dev libxkbcommon-dev
+  # tests and benchmarks; python3-scipy/numpy/pandas only regenerate golden files and time
+  # the reference scripts (the C++ tests never need Python)
+  libgtest-dev libgmock-dev libbenchmark-dev xvfb xauth hyperfine
+  python3-scipy python3-numpy python3-pandas
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "setup: installing ${#missing[@]} Debian packages: ${missing[*]}"
+  sudo_cmd=()
+  [ "$(id -u)" -eq 0 ] || sudo_cmd=(sudo)
+  export DEBIAN_FRONTEND=noninteractive
+  "${sudo_cmd[@]}" apt-get update -q
+  "${sudo_cmd[@]}" apt-get install -y -q --no-install-recommends "${missing[@]}"
+fi
+[ "${1:-}" = "--deps-only" ] && exit 0
+
+cmake --preset release
+cmake --build --preset release
+echo "setup: built. Open the workbench with ./build/geste-workbench data/archery-draw.txt"
