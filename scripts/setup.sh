@@ -14,7 +14,7 @@ packages=(
   libgeographiclib-dev libmatio-dev libusb-1.0-0-dev
   # workbench: Qt 6 Widgets, Charts, SerialPort, Multimedia, SVG, translations
   qt6-base-dev qt6-charts-dev qt6-serialport-dev qt6-multimedia-dev qt6-svg-dev
-  qt6-tools-dev qt6-tools-dev-tools qt6-l10n-tools qt6-qpa-plugins libgl-dev libxkbcommon-dev
+  qt6-tools-dev qt6-tools-dev-tools qt6-l10n-tools qt6-qpa-plugins libgl-dev libxkbcommon-dev fonts-dejavu-core
   # tests and benchmarks; python3-scipy/numpy/pandas only regenerate golden files and time
   # the reference scripts (the C++ tests never need Python)
   libgtest-dev libgmock-dev libbenchmark-dev xvfb xauth hyperfine
@@ -31,7 +31,7 @@ if [ ${#missing[@]} -gt 0 ]; then
   [ "$(id -u)" -eq 0 ] || sudo_cmd=(sudo)
   export DEBIAN_FRONTEND=noninteractive
   "${sudo_cmd[@]}" apt-get update -q
-  "${sudo_cmd[@]}" apt-get install -y -q --no-install-recommends "${missing[@]}"
+  "${sudo_cmd[@]}" apt-get install -y -q "${missing[@]}"
 fi
 [ "${1:-}" = "--deps-only" ] && exit 0
 
