@@ -1,1 +1,1 @@
-geste_add_core_module(model DEPENDS geste_common)
+geste_add_core_module(model DEPENDS geste_common nlohmann_json::nlohmann_json)
