@@ -1,0 +1,1 @@
+geste_add_test_suite(geste_earth_tests DEPENDS geste_earth)
