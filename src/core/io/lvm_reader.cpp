@@ -1,0 +1,48 @@
+#include "core/io/lvm_reader.h"
+
+#include <cmath>
+
+#include "core/io/line_reader.h"
+#include "core/io/lvm_parser.h"
+
+namespace geste::io {
+
+bool looksLikeLvm(std::string_view first_bytes) {
+  if (first_bytes.substr(0, 3) == "\xEF\xBB\xBF") first_bytes.remove_prefix(3);
+  return first_bytes.substr(0, 19) == "LabVIEW Measurement";
+}
+
+Result<Session> readLvm(const std::string& path, const ReadOptions& options) {
+  if (options.rate_hz && !(*options.rate_hz > 0.0 && std::isfinite(*options.rate_hz))) {
+    return Error::usage("--rate must be a positive number of Hz");
+  }
+  auto opened = LineReader::open(path);
+  if (!opened) return opened.error();
+  LineReader& reader = **opened;
+  const double size = static_cast<double>(reader.fileSize());
+  if (!reportProgress(options.progress, 0.0)) return Error::cancelled();
+
+  lvm::Parser parser(path, options);
+  std::string_view line;
+  // Progress every 64 KiB: often enough for a smooth bar, rare enough to cost nothing.
+  constexpr std::size_t kProgressStepBytes = 64 * 1024;
+  std::size_t next_report = kProgressStepBytes;
+  while (reader.next(line)) {
+    if (Status s = parser.feed(line, reader.lineNumber(), reader.lastLineUnterminated()); !s) {
+      return s.error();
+    }
+    if (reader.bytesConsumed() >= next_report) {
+      next_report = reader.bytesConsumed() + kProgressStepBytes;
+      if (!reportProgress(options.progress, static_cast<double>(reader.bytesConsumed()) / size)) {
+        return Error::cancelled();
+      }
+    }
+  }
+  if (reader.hasError()) return reader.error();
+  auto session = parser.finish(reader.lineNumber());
+  if (!session) return session;
+  if (!reportProgress(options.progress, 1.0)) return Error::cancelled();
+  return session;
+}
+
+}  // namespace geste::io
