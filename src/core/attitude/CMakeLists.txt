@@ -1,0 +1,1 @@
+geste_add_core_module(attitude DEPENDS geste_common geste_model)
