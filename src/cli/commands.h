@@ -8,4 +8,8 @@ namespace geste::cli {
 
 using RegisterCommand = void (*)(CLI::App& app, int& exit_status);
 
+void registerInfoCommand(CLI::App& app, int& exit_status);
+
+void registerSiteCommand(CLI::App& app, int& exit_status);
+
 }  // namespace geste::cli

@@ -11,6 +11,8 @@
 namespace geste::cli {
 // One line per subcommand, in the order `geste --help` lists them.
 const RegisterCommand kCommands[] = {
+    registerInfoCommand,
+    registerSiteCommand,
     nullptr,
 };
 }  // namespace geste::cli
