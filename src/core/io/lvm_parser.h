@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "core/common/result.h"
+#include "core/io/line_reader.h"
 #include "core/io/lvm_text.h"
 #include "core/io/session_reader.h"
 #include "core/model/session.h"
@@ -66,6 +67,12 @@ struct Segment {
   std::size_t first_row = 0;
   std::size_t rows = 0;
 };
+
+// readLvm with the line reader's buffer sizes chosen by the caller. readLvm uses the defaults
+// (1 MiB lines); the fuzzer uses small ones, because under AddressSanitizer zero-filling the
+// default 2 MiB buffer costs ~20 ms per file, a hundred times the parse of a fuzz input.
+Result<Session> readLvmStream(const std::string& path, const ReadOptions& options,
+                              const LineReaderOptions& line_options);
 
 class Parser {
  public:

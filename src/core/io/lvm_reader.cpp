@@ -1,5 +1,6 @@
 #include "core/io/lvm_reader.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/io/line_reader.h"
@@ -13,10 +14,15 @@ bool looksLikeLvm(std::string_view first_bytes) {
 }
 
 Result<Session> readLvm(const std::string& path, const ReadOptions& options) {
+  return lvm::readLvmStream(path, options, LineReaderOptions{});
+}
+
+Result<Session> lvm::readLvmStream(const std::string& path, const ReadOptions& options,
+                                   const LineReaderOptions& line_options) {
   if (options.rate_hz && !(*options.rate_hz > 0.0 && std::isfinite(*options.rate_hz))) {
     return Error::usage("--rate must be a positive number of Hz");
   }
-  auto opened = LineReader::open(path);
+  auto opened = LineReader::open(path, line_options);
   if (!opened) return opened.error();
   LineReader& reader = **opened;
   const double size = static_cast<double>(reader.fileSize());
@@ -33,7 +39,9 @@ Result<Session> readLvm(const std::string& path, const ReadOptions& options) {
     }
     if (reader.bytesConsumed() >= next_report) {
       next_report = reader.bytesConsumed() + kProgressStepBytes;
-      if (!reportProgress(options.progress, static_cast<double>(reader.bytesConsumed()) / size)) {
+      // min: a file still being written may grow past the size it had when opened.
+      const double fraction = std::min(1.0, static_cast<double>(reader.bytesConsumed()) / size);
+      if (!reportProgress(options.progress, fraction)) {
         return Error::cancelled();
       }
     }

@@ -132,7 +132,15 @@ Result<Session> Parser::buildSession(std::size_t lines_read) {
 Status Parser::chooseTime(Session& session, const std::vector<std::size_t>& kept) {
   std::optional<std::size_t> time_column;
   std::optional<double> preferred_step;  // the header's Delta_X, exact where X is rounded
-  const std::size_t reference = kept.front();
+  // The channel whose X0 and Delta_X stand for all: the first kept value column (an X column
+  // renamed into a channel by --columns has no header values of its own).
+  std::size_t reference = kept.front();
+  for (std::size_t c : kept) {
+    if (!columns_[c].is_x) {
+      reference = c;
+      break;
+    }
+  }
   auto headerStep = [&](std::size_t c) -> std::optional<double> {
     const auto* v = segments_.front().delta_x.at(c);
     if (v && *v && **v > 0.0) return **v;

@@ -50,6 +50,13 @@ std::string fileBytes(const std::string& path) {
 
 TEST(LvmBadInput, EmptyFile) { expectRefused("", {1, 1, "found an empty file"}); }
 
+TEST(LvmBadInput, MissingFileIsAnIoError) {
+  auto r = readLvm("/nonexistent/geste/none.lvm", {});
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.error().kind, ErrorKind::kIo);
+  EXPECT_EQ(r.error().file, "/nonexistent/geste/none.lvm");
+}
+
 TEST(LvmBadInput, NotAnLvmFile) {
   expectRefused("time,ax,ay\n0,1,2\n", {1, 1, "found \"time,ax,ay\""});
 }

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "core/io/lvm_parser.h"
 #include "core/io/lvm_reader.h"
 #include "lvm_test_files.h"
 
@@ -386,6 +387,54 @@ TEST(LvmReader, CancelStopsWithCancelled) {
   ASSERT_FALSE(r.ok());
   EXPECT_EQ(r.error().kind, ErrorKind::kCancelled);
   EXPECT_EQ(calls, 3);
+}
+
+// The reader streams: where the line reader's chunks end must not change what is read
+// (a CRLF split between chunks, a number split in two).
+TEST(LvmReader, ChunkEdgesDoNotChangeTheSession) {
+  for (const char* name : {"ladisk_short.lvm", "multi_segment_restart.lvm",
+                           "ladisk_with_empty_fields.lvm", "x_one_decimal_comma.lvm"}) {
+    SCOPED_TRACE(name);
+    const Session whole = readOk(dataPath(name));
+    for (std::size_t chunk : {1u, 2u, 3u, 7u, 64u, 4096u}) {
+      LineReaderOptions line_options;
+      line_options.chunk_bytes = chunk;
+      line_options.max_line_bytes = 4096;
+      auto r = lvm::readLvmStream(dataPath(name), {}, line_options);
+      ASSERT_TRUE(r.ok()) << r.error().toString();
+      ASSERT_EQ(r->channels.size(), whole.channels.size());
+      for (std::size_t c = 0; c < whole.channels.size(); ++c) {
+        EXPECT_EQ(r->channels[c].values, whole.channels[c].values) << "chunk " << chunk;
+      }
+      EXPECT_EQ(r->time.materialize(), whole.time.materialize());
+      EXPECT_EQ(r->warnings, whole.warnings);
+    }
+  }
+}
+
+TEST(LvmReader, RateOptionMustBePositive) {
+  ReadOptions options;
+  for (double rate : {0.0, -5.0, std::nan("")}) {
+    options.rate_hz = rate;
+    auto r = readLvm(dataPath("ladisk_short.lvm"), options);
+    ASSERT_FALSE(r.ok());
+    EXPECT_EQ(r.error().kind, ErrorKind::kUsage);
+  }
+}
+
+TEST(LvmReader, ColumnsOptionOnAMultiFilePicksOneXColumnAsTime) {
+  ReadOptions options;
+  options.columns = *parseColumnSpec("-,u,time,w");
+  TempFiles files;
+  const std::string text =
+      fileHeader("Multi") +
+      "Channels\t2\t\t\t\nSamples\t2\t\t2\t\nX0\t0.0\t\t0.0\t\nDelta_X\t0.5\t\t0.5\t\n"
+      "***End_of_Header***\t\nX_Value\tu\tX_Value\tw\tComment\n"
+      "0.0\t1\t0.0\t10\n0.5\t2\t0.75\t20\n";
+  const Session s = readOk(files.write(text), options);
+  EXPECT_EQ(s.channelNames(), (std::vector<std::string>{"u", "w"}));
+  EXPECT_EQ(s.time.at(1), 0.75);  // the second X column, as asked
+  EXPECT_FALSE(anyWarning(s, {"X values"}));
 }
 
 TEST(LvmReader, LooksLikeLvm) {
