@@ -23,6 +23,10 @@ struct ReadOptions {
   // Fraction of the file's bytes read; return false to cancel (the read then fails with
   // ErrorKind::kCancelled and returns no partial session).
   ProgressCallback progress;
+
+  // False (with the reason in *why) for a rate that is not a positive finite number or an
+  // unknown format name.
+  bool isValid(std::string* why) const;
 };
 
 Result<Session> readSession(const std::string& path, const ReadOptions& options = {});

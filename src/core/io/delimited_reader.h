@@ -1,0 +1,22 @@
+#pragma once
+// The reader of delimited text sessions: NI text as NI MAX, LabVIEW or a spreadsheet saves it,
+// and plain CSV. The layout is sniffed from the first lines (text_sniffer.h), then the file is
+// streamed once: each line is walked with a pointer and its cells parsed with fast_float into
+// per-column vectors reserved from the estimated row count; a uniform time column is checked
+// as it goes and never stored (time_tracker.h).
+
+#include <string>
+
+#include "core/common/result.h"
+#include "core/io/session_reader.h"
+#include "core/model/session.h"
+
+namespace geste::io {
+
+// `format` names the result ("ni-text" or "csv"); empty = decide from the file: "csv" for a
+// .csv file or a comma-delimited one with at most a names row (and '#' comment lines),
+// "ni-text" otherwise.
+Result<Session> readDelimitedText(const std::string& path, const ReadOptions& options,
+                                  const std::string& format = {});
+
+}  // namespace geste::io

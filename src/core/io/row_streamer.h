@@ -1,0 +1,89 @@
+#pragma once
+// Streams the data rows of a delimited text file once, after the sniffer has said how it is
+// written: the hot loop of the text readers.
+//
+// Fast path: one pointer walk per line, each cell parsed in place by fast_float with the
+// file's decimal separator, the row committed to the column vectors in one go. Anything the
+// fast path does not accept (a quoted cell, a blank line, a bad cell) goes to the slow path,
+// which splits the line properly and either accepts it or says exactly what is wrong and where.
+
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "core/common/progress.h"
+#include "core/common/result.h"
+#include "core/io/column_plan.h"
+#include "core/io/datetime_parse.h"
+#include "core/io/text_sniffer.h"
+#include "core/io/time_tracker.h"
+
+namespace geste::io {
+
+class RowStreamer {
+ public:
+  RowStreamer(std::string path, const TextLayout& layout, ColumnPlan& plan);
+
+  // Reads every data row. The plan's channels receive the values; the tracker the times.
+  Status run(const ProgressCallback& progress);
+
+  std::size_t rows() const { return rows_; }
+  TimeTracker& tracker() { return tracker_; }
+  const std::vector<std::string>& warnings() const { return warnings_; }
+  // The first row's date-time, when the time column holds date-times.
+  const std::optional<DateTimeValue>& firstDateTime() const { return first_datetime_; }
+  // Estimated rows the vectors were reserved for.
+  std::size_t reservedRows() const { return reserved_rows_; }
+
+ private:
+  enum class RowOutcome { kRow, kBlank, kTruncated };
+
+  bool parseFast(std::string_view line);
+  Result<RowOutcome> parseSlow(std::string_view line, bool unterminated);
+  bool parseDateTimeCell(const char* p, const char* end, const char*& q);
+  Status commit(std::string_view line);
+  Error cellError(std::string_view line, std::size_t offset, std::string_view expected,
+                  std::string_view found) const;
+  int lastCellFractionDigits(const char* b, const char* e) const;
+  bool looksCutShort(int fraction_digits) const;
+  void noteTruncated(std::string_view line, std::size_t offset, const std::string& expected,
+                     const std::string& found);
+
+  std::string path_;
+  const TextLayout& layout_;
+  ColumnPlan& plan_;
+  std::size_t n_ = 0;
+  char delimiter_ = '\t';
+  char decimal_ = '.';
+  const char* fraction_separators_ = ".,";
+  std::size_t time_column_ = static_cast<std::size_t>(-1);
+  double time_unit_s_ = 1.0;
+
+  std::vector<std::vector<double>*> sinks_;  // per column: its channel's values, or nullptr
+  std::vector<double> row_;          // the row being parsed
+  double row_quantum_ = 1.0;         // printed resolution of its time cell [file unit]
+  PrintResolution time_resolution_;  // of the time column, from the window on
+  std::size_t time_offset_ = 0;      // byte offset of its time cell in the line
+  int row_last_fraction_ = -1;       // fraction digits of its last cell (-1 = exponent form)
+  std::size_t last_cell_offset_ = 0; // byte offset of its last cell
+  int prev_fraction_[2] = {-2, -2};  // the same for the two rows before (-2 = none)
+
+  // Date-time time column.
+  std::int64_t ns0_ = 0;
+  std::int64_t day_offset_ns_ = 0;
+  std::int64_t prev_ns_ = 0;
+  std::optional<DateTimeValue> first_datetime_;
+
+  std::size_t line_number_ = 0;
+  std::size_t blank_line_ = 0;       // first blank line after the data began; 0 = none
+  std::size_t rows_ = 0;
+  std::size_t reserved_rows_ = 0;
+  TimeTracker tracker_;
+  std::optional<Error> truncation_;  // the last line, cut short by the end of the file
+  std::vector<std::string> warnings_;
+};
+
+}  // namespace geste::io
