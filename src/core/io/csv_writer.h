@@ -1,0 +1,47 @@
+#pragma once
+// The output CSV of interfaces.md: comma-separated, point decimal, one header row, UTF-8, LF,
+// no index column, first column `time_s`; optional `# key: value` metadata lines before the
+// header (--with-metadata). Numbers are std::to_chars' shortest round-trip form, so reading
+// the file back (readSession, pandas, MATLAB) gives the same doubles bit for bit. The file
+// appears whole or not at all (atomic_file.h).
+
+#include <span>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/common/progress.h"
+#include "core/common/result.h"
+#include "core/model/session.h"
+
+namespace geste::io {
+
+struct CsvColumn {
+  std::string name;               // header text (UTF-8), e.g. "roll_deg"
+  std::span<const double> values;  // one per time sample
+};
+
+struct CsvWriteOptions {
+  // Written as "# key: value" lines before the header, in order (software version,
+  // calibration, filter, site...). Empty = none, the default (interfaces.md: only when asked).
+  std::vector<std::pair<std::string, std::string>> metadata;
+  // Fraction of the rows written; returning false cancels (nothing is left on disk).
+  ProgressCallback progress;
+};
+
+// time_s (from `time`), then `columns`, each as long as `time`. Refuses (kProcessing, nothing
+// written) a column of another length, and a NaN or infinite value, naming column and row:
+// every reader of these files refuses them, so writing one would make a file nobody can read.
+Status writeCsv(const std::string& path, const TimeBase& time, const std::vector<CsvColumn>& columns,
+                const CsvWriteOptions& options = {});
+
+// A session's channels, headed "name (unit)" (or "name" without a unit): the reader
+// recognises the names and units again.
+Status writeSessionCsv(const std::string& path, const Session& session,
+                       const CsvWriteOptions& options = {});
+
+// A header cell as CSV writes it: quoted (with doubled quotes) when it holds a comma, a quote,
+// a line break or outer spaces.
+std::string csvHeaderCell(const std::string& name);
+
+}  // namespace geste::io

@@ -1,0 +1,200 @@
+// The output CSV: round trips through readSession bit for bit, the interfaces.md layout, and
+// "never a partial output file left behind".
+
+#include "core/io/csv_writer.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <limits>
+#include <random>
+#include <sstream>
+
+#include "core/io/session_reader.h"
+#include "text_test_files.h"
+
+namespace geste::io {
+namespace {
+
+using text_test::sameBits;
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// Doubles of every kind a computation can produce: random bit patterns (all exponents),
+// subnormals, ±0, the extremes, and ordinary magnitudes.
+std::vector<double> awkwardDoubles(std::mt19937_64& prng, std::size_t n) {
+  std::vector<double> out = {0.0,
+                             -0.0,
+                             std::numeric_limits<double>::denorm_min(),
+                             -std::numeric_limits<double>::denorm_min(),
+                             std::numeric_limits<double>::min(),
+                             std::numeric_limits<double>::max(),
+                             -std::numeric_limits<double>::max(),
+                             std::numeric_limits<double>::epsilon(),
+                             0.1,
+                             1.0 / 3.0,
+                             2.4512031,
+                             -1e-300,
+                             1e300,
+                             123456789012345678.0};
+  while (out.size() < n) {
+    double v = 0.0;
+    do {
+      const std::uint64_t bits = prng();
+      std::memcpy(&v, &bits, sizeof v);
+    } while (!std::isfinite(v));
+    out.push_back(v);
+    const double subnormal = std::ldexp(static_cast<double>(prng() >> 12), -1074);
+    out.push_back((prng() & 1) ? subnormal : -subnormal);
+    out.push_back(std::uniform_real_distribution<double>(-10.0, 10.0)(prng));
+  }
+  out.resize(n);
+  return out;
+}
+
+TEST(CsvWriter, RoundTripIsBitIdentical) {
+  std::mt19937_64 prng(42);
+  text_test::TempDir dir;
+  for (int trial = 0; trial < 5; ++trial) {
+    const std::size_t n = 500 + trial * 301;
+    const TimeBase time = TimeBase::uniform(200.0, 0.0, n);
+    std::vector<std::vector<double>> data;
+    std::vector<CsvColumn> columns;
+    const char* names[] = {"ax", "ay", "az", "hx", "hy"};
+    for (int k = 0; k < 5; ++k) data.push_back(awkwardDoubles(prng, n));
+    for (int k = 0; k < 5; ++k) columns.push_back({names[k], data[k]});
+    const std::string path = dir.path("round" + std::to_string(trial) + ".csv");
+    ASSERT_TRUE(writeCsv(path, time, columns).ok());
+    auto s = readSession(path);
+    ASSERT_TRUE(s.ok()) << s.error().toString();
+    EXPECT_EQ(s->format, "csv");
+    ASSERT_EQ(s->rows(), n);
+    ASSERT_TRUE(s->time.rateHz().has_value());
+    EXPECT_EQ(*s->time.rateHz(), 200.0);
+    for (int k = 0; k < 5; ++k) {
+      const std::vector<double>& back = text_test::values(*s, names[k]);
+      ASSERT_EQ(back.size(), n);
+      for (std::size_t i = 0; i < n; ++i) {
+        ASSERT_TRUE(sameBits(back[i], data[k][i]))
+            << names[k] << " row " << i << ": wrote " << data[k][i] << " read " << back[i];
+      }
+    }
+  }
+}
+
+TEST(CsvWriter, ExplicitTimesRoundTripBitIdentical) {
+  std::mt19937_64 prng(42);
+  std::vector<double> t = {0.0};
+  for (int i = 1; i < 400; ++i) t.push_back(t.back() + std::uniform_real_distribution<double>(1e-3, 9e-3)(prng));
+  const std::vector<double> roll = awkwardDoubles(prng, t.size());
+  text_test::TempDir dir;
+  const std::string path = dir.path("attitude.csv");
+  ASSERT_TRUE(writeCsv(path, TimeBase::explicitTimes(t), {{"roll_deg", roll}}).ok());
+  auto s = readSession(path);
+  ASSERT_TRUE(s.ok()) << s.error().toString();
+  ASSERT_FALSE(s->time.isUniform());
+  ASSERT_EQ(s->time.explicitTimesS().size(), t.size());
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    ASSERT_TRUE(sameBits(s->time.explicitTimesS()[i], t[i])) << i;
+    ASSERT_TRUE(sameBits(s->channels[0].values[i], roll[i])) << i;
+  }
+  EXPECT_EQ(s->channels[0].name, "roll_deg");
+}
+
+TEST(CsvWriter, LayoutIsTheInterfacesContract) {
+  text_test::TempDir dir;
+  const std::string path = dir.path("out.csv");
+  const std::vector<double> roll = {0.5, -0.0}, pitch = {1e-7, 2.0};
+  CsvWriteOptions options;
+  options.metadata = {{"software", "geste 0.1.0"}, {"filter", "lowpass 2 Hz\norder 5"}};
+  ASSERT_TRUE(writeCsv(path, TimeBase::uniform(4.0, 0.0, 2), {{"roll_deg", roll}, {"pitch_deg", pitch}},
+                       options)
+                  .ok());
+  EXPECT_EQ(slurp(path), "# software: geste 0.1.0\n# filter: lowpass 2 Hz order 5\n"
+                         "time_s,roll_deg,pitch_deg\n0,0.5,1e-07\n0.25,-0,2\n");
+  auto s = readSession(path);
+  ASSERT_TRUE(s.ok()) << s.error().toString();
+  EXPECT_EQ(s->metadata, (std::vector<std::pair<std::string, std::string>>{
+                             {"software", "geste 0.1.0"}, {"filter", "lowpass 2 Hz order 5"}}));
+}
+
+TEST(CsvWriter, SessionCsvKeepsNamesAndUnits) {
+  Session session;
+  session.time = TimeBase::uniform(100.0, 0.0, 3);
+  for (const char* name : {"ax", "ay", "az", "hx", "hy", "hz", "vcc"}) {
+    session.channels.push_back({name, "V", "", {1.0, 2.0, 3.5}});
+  }
+  session.channels.push_back({"label, with comma", "", "", {4.0, 5.0, 6.0}});
+  text_test::TempDir dir;
+  const std::string path = dir.path("session.csv");
+  ASSERT_TRUE(writeSessionCsv(path, session).ok());
+  const std::string text = slurp(path);
+  EXPECT_EQ(text.substr(0, text.find("0.01,")),
+            "time_s,ax (V),ay (V),az (V),hx (V),hy (V),hz (V),vcc (V),\"label, with comma\"\n"
+            "0,1,1,1,1,1,1,1,4\n");
+  auto s = readSession(path);
+  ASSERT_TRUE(s.ok()) << s.error().toString();
+  EXPECT_EQ(s->channelNames(), (std::vector<std::string>{"ax", "ay", "az", "hx", "hy", "hz",
+                                                         "vcc", "label, with comma"}));
+  EXPECT_EQ(s->channels[0].unit, "V");
+  EXPECT_EQ(*s->time.rateHz(), 100.0);
+}
+
+TEST(CsvWriter, NonFiniteValueIsRefusedAndNothingIsWritten) {
+  text_test::TempDir dir;
+  const std::string path = dir.path("nan.csv");
+  const std::vector<double> v = {1.0, std::nan(""), 3.0};
+  const Status s = writeCsv(path, TimeBase::uniform(1.0, 0.0, 3), {{"yaw_deg", v}});
+  ASSERT_FALSE(s.ok());
+  EXPECT_EQ(s.error().kind, ErrorKind::kProcessing);
+  EXPECT_TRUE(text_test::contains(s.error().message, "\"yaw_deg\", row 2")) << s.error().toString();
+  EXPECT_TRUE(dir.entries().empty());
+}
+
+TEST(CsvWriter, ColumnOfTheWrongLengthIsRefused) {
+  text_test::TempDir dir;
+  const std::vector<double> v = {1.0, 2.0};
+  const Status s = writeCsv(dir.path("short.csv"), TimeBase::uniform(1.0, 0.0, 3), {{"a", v}});
+  ASSERT_FALSE(s.ok());
+  EXPECT_TRUE(dir.entries().empty());
+}
+
+TEST(CsvWriter, CancelLeavesNoFileAndKeepsTheOldOne) {
+  text_test::TempDir dir;
+  const std::string path = dir.write("keep.csv", "old contents\n");
+  std::vector<double> v(300000, 1.25);
+  CsvWriteOptions options;
+  int calls = 0;
+  options.progress = [&](double) { return ++calls < 2; };
+  const Status s = writeCsv(path, TimeBase::uniform(1000.0, 0.0, v.size()), {{"a", v}, {"b", v}},
+                            options);
+  ASSERT_FALSE(s.ok());
+  EXPECT_EQ(s.error().kind, ErrorKind::kCancelled);
+  EXPECT_EQ(slurp(path), "old contents\n");
+  EXPECT_EQ(dir.entries(), std::vector<std::string>{"keep.csv"});  // no temporary left
+}
+
+TEST(CsvWriter, MissingFolderIsAnIoErrorNamingThePath) {
+  const std::vector<double> v = {1.0};
+  const Status s = writeCsv("/nonexistent/geste/out.csv", TimeBase::uniform(1.0, 0.0, 1), {{"a", v}});
+  ASSERT_FALSE(s.ok());
+  EXPECT_EQ(s.error().kind, ErrorKind::kIo);
+  EXPECT_EQ(s.error().file, "/nonexistent/geste/out.csv");
+}
+
+TEST(CsvWriter, HeaderCellQuoting) {
+  EXPECT_EQ(csvHeaderCell("roll_deg"), "roll_deg");
+  EXPECT_EQ(csvHeaderCell("a,b"), "\"a,b\"");
+  EXPECT_EQ(csvHeaderCell("say \"hi\""), "\"say \"\"hi\"\"\"");
+  EXPECT_EQ(csvHeaderCell(" padded"), "\" padded\"");
+}
+
+}  // namespace
+}  // namespace geste::io
