@@ -54,7 +54,9 @@ Result<double> parseDecimalYear(std::string_view text) {
       allDigits(text.substr(5, 2)) && allDigits(text.substr(8, 2))) {
     auto year = decimalYearFromDate(toInt(text.substr(0, 4)), toInt(text.substr(5, 2)),
                                     toInt(text.substr(8, 2)));
-    if (!year) return Error::usage(year.error().message);
+    if (!year) {
+      return Error::usage("expected a calendar date that exists, found " + quoteFound(text));
+    }
     return year;
   }
   // A decimal year: digits, optionally a point and more digits (no sign, no exponent: a date

@@ -23,12 +23,15 @@ TEST(DecimalYear, ParsesDatesAndDecimalYears) {
   EXPECT_EQ(*parseDecimalYear("2026-03-15"), 2026.0 + 73.0 / 365.0);
   EXPECT_EQ(*parseDecimalYear("2027.5"), 2027.5);
   EXPECT_EQ(*parseDecimalYear("2026"), 2026.0);
-  for (const char* bad : {"", "27.5", "2027-7-2", "2027/07/02", "-2027", "2.0275e3", "2027.5x", "2026.",
+  for (const char* bad : {"", "27.5", "2027-7-2", "2027/07/02", "-2027", "2.0275e3", "2027.5x",
+                          "2026.",
                           "2026-02-30", "20260315", "2026-03-15T12:00"}) {
     auto r = parseDecimalYear(bad);
     ASSERT_FALSE(r.ok()) << bad;
     EXPECT_EQ(r.error().kind, ErrorKind::kUsage) << bad;
   }
+  EXPECT_EQ(parseDecimalYear("2026-02-30").error().message,
+            "expected a calendar date that exists, found \"2026-02-30\"");
   EXPECT_EQ(parseDecimalYear("2026-3-15").error().message,
             "expected a date YYYY-MM-DD (e.g. 2026-03-15) or a decimal year (e.g. 2027.5), found "
             "\"2026-3-15\"");

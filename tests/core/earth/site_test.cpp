@@ -80,7 +80,7 @@ TEST(Site, AtAPlaceUsesNormalGravityAndTheModel) {
   EXPECT_EQ(r.declination_deg, field->field.declination_deg);
   EXPECT_EQ(r.total_intensity_nT, field->field.total_nT);
   EXPECT_TRUE(r.from_model);
-  // Paris: g ≈ 9.809 m/s², I ≈ 64-65°, D ≈ 1-3° east, F ≈ 48 µT (sanity, not the oracle).
+  // Paris: g ≈ 9.809 m/s², I ≈ 64-65°, D ≈ 1-3° east (sanity, not the oracle).
   EXPECT_NEAR(r.gravity_mps2, 9.809, 0.001);
   EXPECT_NEAR(r.inclination_deg, 64.5, 1.0);
   EXPECT_GT(r.declination_deg, 0.0);
@@ -143,8 +143,8 @@ TEST(Site, RefusesBadSiteSpecsNamingTheItem) {
       {"48,2,x", "--site: item 3 (height): expected a number of metres, found \"x\""},
       {"48,2,2e6", "--site: item 3 (height): expected metres above the WGS 84 ellipsoid, from "
                    "-1000 to 850000 (the magnetic model's range), found \"2e6\""},
-      {"48,2,0,2026-13-01", "--site: item 4 (date): expected a calendar date, found "
-                            "\"2026-13-01\""},
+      {"48,2,0,2026-13-01", "--site: item 4 (date): expected a calendar date that exists, "
+                            "found \"2026-13-01\""},
       {"48,2,0,tomorrow", "--site: item 4 (date): expected a date YYYY-MM-DD (e.g. 2026-03-15) "
                           "or a decimal year (e.g. 2027.5), found \"tomorrow\""},
       {"nan,2", "--site: item 1 (latitude): expected a number of degrees, found \"nan\""},
