@@ -1,5 +1,7 @@
 #include "core/dsp/session_filter.h"
 
+#include <charconv>
+#include <cmath>
 #include <cstdio>
 #include <span>
 
@@ -23,6 +25,19 @@ Error inFile(const Session& session, Error error) {
   return error;
 }
 
+std::string_view trimmed(std::string_view s) {
+  while (!s.empty() && s.front() == ' ') s.remove_prefix(1);
+  while (!s.empty() && s.back() == ' ') s.remove_suffix(1);
+  return s;
+}
+
+bool parsePositive(std::string_view text, double& value) {
+  text = trimmed(text);
+  const char* end = text.data() + text.size();
+  const auto r = std::from_chars(text.data(), end, value);
+  return r.ec == std::errc() && r.ptr == end && std::isfinite(value) && value > 0.0;
+}
+
 }  // namespace
 
 ButterworthSpec SessionFilterOptions::spec(double sample_rate_hz) const {
@@ -43,6 +58,22 @@ std::string describeFilter(const SessionFilterOptions& options) {
                                : number(options.cutoff_hz) + " Hz";
   text += options.zero_phase ? ", zero-phase" : ", causal";
   return text;
+}
+
+Result<std::pair<double, double>> parseBandHz(std::string_view text) {
+  const std::size_t comma = text.find(',');
+  double low = 0.0;
+  double high = 0.0;
+  if (comma == std::string_view::npos || !parsePositive(text.substr(0, comma), low) ||
+      !parsePositive(text.substr(comma + 1), high)) {
+    return Error::usage("expected a band LO,HI in Hz (two positive numbers, e.g. 1,20), found \"" +
+                        std::string(text) + "\"");
+  }
+  if (!(low < high)) {
+    return Error::usage("expected a band LO,HI with LO below HI, found \"" + std::string(text) +
+                        "\"");
+  }
+  return std::pair<double, double>(low, high);
 }
 
 Result<Session> filterSession(const Session& session, const SessionFilterOptions& options) {

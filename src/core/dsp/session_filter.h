@@ -4,6 +4,8 @@
 // default, as the report's figures; causal on request, to see what a live display would show).
 
 #include <string>
+#include <string_view>
+#include <utility>
 #include <vector>
 
 #include "core/common/progress.h"
@@ -41,5 +43,10 @@ Result<Session> filterSession(const Session& session, const SessionFilterOptions
 
 // "butterworth lowpass order 5, 2 Hz, zero-phase" — for metadata and messages.
 std::string describeFilter(const SessionFilterOptions& options);
+
+// A band "LO,HI" in Hz, as `geste filter --bandpass 1,20` writes it: two finite positive
+// numbers with LO < HI (spaces around them allowed). ErrorKind::kUsage otherwise, saying what
+// was expected and what was found.
+Result<std::pair<double, double>> parseBandHz(std::string_view text);
 
 }  // namespace geste::dsp

@@ -124,5 +124,23 @@ TEST(SessionFilter, CancellationLeavesNoSession) {
   EXPECT_EQ(out.error().kind, ErrorKind::kCancelled);
 }
 
+TEST(SessionFilter, BandsAreParsedFromLoCommaHi) {
+  Result<std::pair<double, double>> band = parseBandHz("1.5,20");
+  ASSERT_TRUE(band.ok());
+  EXPECT_EQ(band->first, 1.5);
+  EXPECT_EQ(band->second, 20.0);
+  EXPECT_TRUE(parseBandHz(" 45 , 55 ").ok());
+  for (const char* bad : {"20", "1;20", "a,20", "1,", ",5", "0,5", "-1,5", "1,20x", "inf,5"}) {
+    Result<std::pair<double, double>> r = parseBandHz(bad);
+    ASSERT_FALSE(r.ok()) << bad;
+    EXPECT_EQ(r.error().kind, ErrorKind::kUsage);
+    EXPECT_NE(r.error().message.find("expected a band LO,HI in Hz"), std::string::npos);
+    EXPECT_NE(r.error().message.find(bad), std::string::npos);
+  }
+  Result<std::pair<double, double>> reversed = parseBandHz("20,1");
+  ASSERT_FALSE(reversed.ok());
+  EXPECT_NE(reversed.error().message.find("LO below HI"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace geste::dsp
