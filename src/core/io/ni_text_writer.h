@@ -1,0 +1,76 @@
+#pragma once
+// Writes a Session as NI-style text, the layout NI MAX (English or French Windows) logs and
+// that readSession reads back (the NI text reader is written for exactly this layout):
+//
+//   Task Name<TAB>Geste simulator            Nom de la tâche<TAB>Simulateur Geste
+//   Date<TAB>2026-12-13                      Date<TAB>13/12/2026
+//   Start Time<TAB>10:31:12.345              Heure de début<TAB>10:31:12,345
+//   Sample Rate (Hz)<TAB>200                 Fréquence d'échantillonnage (Hz)<TAB>200
+//   Channels<TAB>7                           Voies<TAB>7
+//   (empty line)                             (empty line)
+//   Time (s)<TAB>Ax (V)<TAB>...<TAB>Vcc (V)  Temps (s)<TAB>Ax (V)<TAB>...<TAB>Vcc (V)
+//   0.000000<TAB>2.4512031<TAB>...           0,000000<TAB>2,4512031<TAB>...
+//
+// English: UTF-8, decimal point, LF. French: Windows-1252 bytes, decimal comma, CRLF.
+// Numbers never go through the C/C++ locale (std::to_chars), so the bytes are the same on
+// every machine; the date and time come from the options, so a file is reproducible.
+
+#include <functional>
+#include <ostream>
+#include <string>
+#include <string_view>
+
+#include "core/common/progress.h"
+#include "core/common/result.h"
+#include "core/model/session.h"
+
+namespace geste::io {
+
+enum class NiTextVariant {
+  kEnglish,  // UTF-8, '.', LF
+  kFrench,   // Windows-1252, ',', CRLF
+};
+
+struct NiTextWriteOptions {
+  NiTextVariant variant = NiTextVariant::kEnglish;
+  std::string task_name;  // UTF-8; "" = "Geste simulator" / "Simulateur Geste"
+  int year = 2026;        // Date
+  int month = 12;
+  int day = 13;
+  int hour = 10;          // Start Time
+  int minute = 31;
+  int second = 12;
+  int millisecond = 345;
+  // Digits after the decimal separator for the channel values; 7 carries a 16-bit ±10 V code
+  // exactly (LSB ≈ 0.305 mV: re-quantizing the text gives back the code). −1 = the shortest
+  // text that reads back as the same double.
+  int value_decimals = 7;
+  int time_decimals = 6;  // digits of the time column [s]
+  ProgressCallback progress;  // fraction of rows written; false cancels (no file is left)
+
+  bool isValid(std::string* why) const;
+};
+
+// Writes `session` to `path` atomically (temporary file in the same folder, then rename):
+// on any failure `path` is untouched and no temporary is left behind.
+Status writeNiText(const Session& session, const std::string& path,
+                   const NiTextWriteOptions& options = {});
+
+// The same bytes into a stream (tests, pipes).
+Status writeNiText(const Session& session, std::ostream& out,
+                   const NiTextWriteOptions& options = {});
+
+// The column header of a channel: "Ax (V)" for the canonical names with unit V, else the
+// channel's name with its unit in parentheses when it has one.
+std::string niTextColumnHeader(const Channel& channel);
+
+// UTF-8 → Windows-1252; characters it cannot encode (and invalid UTF-8) become '?'.
+std::string utf8ToWindows1252(std::string_view utf8);
+
+// Streams a file's bytes through `body` into a temporary file next to `path`, then renames it
+// over `path`. If `body` fails, the stream fails, or the rename fails, the temporary is
+// removed and `path` is left as it was. (Shared by the NI text writer and the simulator's
+// truth files.)
+Status writeAtomically(const std::string& path, const std::function<Status(std::ostream&)>& body);
+
+}  // namespace geste::io
