@@ -1,0 +1,145 @@
+#include "core/sim/scenario_options.h"
+
+#include <cmath>
+
+namespace geste::sim {
+
+const std::vector<std::string_view>& scenarioNames() {
+  static const std::vector<std::string_view> names = {
+      "calibration", "static", "dynamic-x", "dynamic-y", "dynamic-z",
+      "archery",     "lifting", "disturbed", "shaker"};
+  return names;
+}
+
+std::string_view scenarioName(Scenario scenario) {
+  return scenarioNames()[static_cast<std::size_t>(scenario)];
+}
+
+std::optional<Scenario> scenarioFromName(std::string_view name) {
+  const auto& names = scenarioNames();
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    if (names[i] == name) return static_cast<Scenario>(i);
+  }
+  return std::nullopt;
+}
+
+double ChainOptions::lsbV() const { return 2.0 * adc_range_V / std::ldexp(1.0, adc_bits); }
+
+namespace {
+
+bool fail(std::string* why, std::string text) {
+  if (why) *why = std::move(text);
+  return false;
+}
+bool positive(double x) { return std::isfinite(x) && x > 0.0; }
+bool nonNegative(double x) { return std::isfinite(x) && x >= 0.0; }
+
+bool posesValid(const std::vector<Pose>& poses, const char* what, std::string* why) {
+  if (poses.empty()) return fail(why, std::string(what) + ": at least one pose is needed");
+  for (const Pose& p : poses) {
+    if (!std::isfinite(p.roll_deg) || !std::isfinite(p.pitch_deg) || !std::isfinite(p.yaw_deg)) {
+      return fail(why, std::string(what) + ": pose angles must be finite");
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
+bool ChainOptions::isValid(std::string* why) const {
+  if (!positive(vcc_nominal_V)) return fail(why, "vcc must be positive");
+  if (!positive(bandwidth_hz)) return fail(why, "bandwidth must be positive");
+  if (!positive(internal_min_rate_hz)) return fail(why, "internal rate must be positive");
+  if (!nonNegative(accel_noise_V) || !nonNegative(field_noise_V) || !nonNegative(vcc_noise_V)) {
+    return fail(why, "noise sigmas must be finite and non-negative");
+  }
+  if (!positive(adc_range_V)) return fail(why, "ADC range must be positive");
+  if (adc_bits < 2 || adc_bits > 32) return fail(why, "ADC bits must be in [2, 32]");
+  return true;
+}
+
+bool ScenarioOptions::isValid(std::string* why) const {
+  if (!positive(rate_hz) || rate_hz > 1e6) return fail(why, "rate must be in (0, 1e6] Hz");
+  if (duration_s && !positive(*duration_s)) return fail(why, "duration must be positive");
+  if (duration_s && *duration_s * rate_hz > kMaxOutputSamples) {
+    return fail(why, "duration x rate exceeds 50 million samples");
+  }
+  if (!positive(gravity_mps2)) return fail(why, "gravity must be positive");
+  if (!std::isfinite(inclination_deg) || std::abs(inclination_deg) > 90.0) {
+    return fail(why, "inclination must be in [-90, 90] degrees");
+  }
+  if (!chain.isValid(why) || !device.isValid(why)) return false;
+  if (chain.bandwidth) {
+    const double internal = rate_hz * std::ceil(chain.internal_min_rate_hz / rate_hz);
+    if (chain.bandwidth_hz >= 0.45 * internal) {
+      return fail(why, "bandwidth must be below 0.45 x the internal rate");
+    }
+  }
+  const CalibrationScenario& c = calibration;
+  if (!positive(c.duration_s) || !nonNegative(c.still_s) || c.pauses < 0 ||
+      !nonNegative(c.pause_s) || !(c.spiral_turns >= 0.0 && c.spiral_turns <= 100.0) ||
+      !nonNegative(c.wander_deg) || c.wander_deg > 30.0 || !nonNegative(c.tremor_deg) ||
+      !nonNegative(c.tremor_acc_mps2)) {
+    return fail(why, "calibration scenario: invalid parameter (durations >= 0, wander <= 30 deg)");
+  }
+  if (!posesValid(static_poses.poses, "static scenario", why)) return false;
+  if (!positive(static_poses.hold_s) || !positive(static_poses.transition_s) ||
+      !nonNegative(static_poses.tremor_deg)) {
+    return fail(why, "static scenario: hold and transition must be positive");
+  }
+  const DynamicScenario& d = dynamic;
+  if (!nonNegative(d.still_s) || d.pushes < 0 || !positive(d.push_min_m) ||
+      d.push_max_m < d.push_min_m || !positive(d.max_acc_mps2) || !nonNegative(d.rest_min_s) ||
+      d.rest_max_s < d.rest_min_s || !nonNegative(d.turn_min_deg) ||
+      d.turn_max_deg < d.turn_min_deg || !positive(d.tilt_limit_deg) ||
+      !nonNegative(d.elevation_max_deg) || d.elevation_max_deg > 90.0 ||
+      !nonNegative(d.end_rest_s)) {
+    return fail(why, "dynamic scenario: invalid parameter (ranges must be ordered)");
+  }
+  const ArcheryScenario& a = archery;
+  for (double x : {a.rest_s, a.raise_s, a.set_s, a.draw_length_m, a.draw_s, a.creep_s,
+                   a.anchor_s, a.release_peak_acc_mps2, a.release_shock_s, a.follow_through_s,
+                   a.end_rest_s}) {
+    if (!positive(x)) return fail(why, "archery scenario: durations and lengths must be positive");
+  }
+  if (!nonNegative(a.draw_end_speed_mps) || !nonNegative(a.follow_through_m) ||
+      !nonNegative(a.tremor_acc_mps2) || !nonNegative(a.tremor_deg) ||
+      !std::isfinite(a.target_azimuth_deg)) {
+    return fail(why, "archery scenario: invalid parameter");
+  }
+  const LiftingScenario& l = lifting;
+  if (!positive(l.mass_kg) || l.reps < 1 || !positive(l.lift_m) || !positive(l.up_s) ||
+      !positive(l.down_s) || !nonNegative(l.pause_s) || !nonNegative(l.still_s)) {
+    return fail(why, "lifting scenario: mass, reps, lift and phases must be positive");
+  }
+  if (!posesValid(disturbed.poses, "disturbed scenario", why)) return false;
+  if (!positive(disturbed.hold_s) || !positive(disturbed.move_s) ||
+      !nonNegative(disturbed.ramp_s)) {
+    return fail(why, "disturbed scenario: hold and move must be positive");
+  }
+  if (disturbed.poses.size() < disturbedHoldsNeeded(disturbed.peak_ratios.size())) {
+    return fail(why, "disturbed scenario: " + std::to_string(disturbed.peak_ratios.size()) +
+                         " windows need " +
+                         std::to_string(disturbedHoldsNeeded(disturbed.peak_ratios.size())) +
+                         " poses");
+  }
+  for (double r : disturbed.peak_ratios) {
+    if (!std::isfinite(r) || r < 1.0 || r > 10.0) {
+      return fail(why, "disturbance ratios must be in [1, 10]");
+    }
+  }
+  if (shaker.axis < 0 || shaker.axis > 2 || !positive(shaker.frequency_hz) ||
+      !nonNegative(shaker.amplitude_mps2) || !positive(shaker.duration_s)) {
+    return fail(why, "shaker scenario: axis 0..2, positive frequency and duration");
+  }
+  for (const ExtraDisturbance& e : extra_disturbances) {
+    if (!nonNegative(e.start_s) || !(e.end_s > e.start_s) || !std::isfinite(e.end_s) ||
+        !std::isfinite(e.peak_ratio) || e.peak_ratio < 1.0 || e.peak_ratio > 10.0 ||
+        !nonNegative(e.ramp_s)) {
+      return fail(why, "disturbance window: need 0 <= start < end and a ratio in [1, 10]");
+    }
+  }
+  return true;
+}
+
+}  // namespace geste::sim

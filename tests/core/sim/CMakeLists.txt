@@ -1,0 +1,1 @@
+geste_add_test_suite(geste_sim_tests DEPENDS geste_sim)
