@@ -13,11 +13,14 @@ set(GESTE_FUZZ_COMMON_FLAGS -fno-omit-frame-pointer -fno-sanitize-recover=undefi
 
 # The readers' libraries get libFuzzer's coverage instrumentation too (fuzzer-no-link), or the
 # fuzzer would only see the few branches of the target file and mutate blindly. Set here, on
-# the targets, because the top CMakeLists has no global flags by design.
+# the targets, because the top CMakeLists has no global flags by design. Whatever else links
+# them in this build (the geste CLI) then needs the sanitizer runtimes: INTERFACE link options
+# bring them (the runtimes also define the coverage callbacks), so the whole preset links.
 foreach(lib geste_common geste_model geste_io)
   if(TARGET ${lib})
     target_compile_options(${lib} PRIVATE
       -fsanitize=fuzzer-no-link,${GESTE_FUZZ_SANITIZERS} ${GESTE_FUZZ_COMMON_FLAGS})
+    target_link_options(${lib} INTERFACE -fsanitize=${GESTE_FUZZ_SANITIZERS})
   endif()
 endforeach()
 

@@ -5,12 +5,13 @@
 // a line; progress never goes back and ends at 1.
 // fuzz-seeds: tests/data/lvm
 
+#include <unistd.h>
+
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
-#include <unistd.h>
 
 #include "core/io/lvm_parser.h"
 #include "core/io/lvm_reader.h"

@@ -21,6 +21,11 @@ namespace geste::io::lvm {
 
 enum class XColumns { kNo, kOne, kMulti };
 
+inline constexpr std::string_view kSignature = "LabVIEW Measurement";
+inline constexpr std::string_view kEndOfHeader = "***End_of_Header***";
+inline constexpr std::string_view kStartSpecial = "***Start_Special***";
+inline constexpr std::string_view kEndSpecial = "***End_Special***";
+
 // Channels per segment beyond which a header is refused: it bounds what a corrupt Channels
 // line can make the reader allocate (a real LabVIEW file has a few dozen at most).
 inline constexpr std::size_t kMaxChannels = 65536;
@@ -33,10 +38,10 @@ struct CellPos {
 // One column of the data as the column-name row lists them (X_Value columns included, the
 // Comment column not), with what the rows held.
 struct DataColumn {
-  bool is_x = false;       // an X_Value column
-  std::string header;      // the column-name row's text (UTF-8); empty without that row
-  std::string role;        // the --columns role; empty without --columns
-  bool parse = true;       // false: never read (role "-", or the blank X of X_Columns No)
+  bool is_x = false;            // an X_Value column
+  std::string header;           // the column-name row's text (UTF-8); empty without that row
+  std::string role;             // the --columns role; empty without --columns
+  bool parse = true;            // false: never read (role "-", or the blank X of X_Columns No)
   bool time_candidate = false;  // its values may become the time: kept strictly increasing
   bool has_value = false;
   std::optional<CellPos> first_empty;
@@ -53,7 +58,9 @@ struct HeaderValues {
   std::vector<std::optional<T>> values;
   std::vector<std::size_t> columns;  // character column of each cell
   std::vector<std::string> texts;    // each cell as written (for messages)
-  const std::optional<T>* at(std::size_t c) const { return c < values.size() ? &values[c] : nullptr; }
+  const std::optional<T>* at(std::size_t c) const {
+    return c < values.size() ? &values[c] : nullptr;
+  }
 };
 
 struct Segment {
@@ -117,10 +124,10 @@ class Parser {
   std::string special_type_;
 
   // File header.
-  std::optional<char> separator_;     // Separator key
+  std::optional<char> separator_;       // Separator key
   std::optional<char> seen_separator_;  // what the header lines use, when the key is absent
   std::size_t separator_line_ = 0;
-  std::optional<char> decimal_key_;   // Decimal_Separator key
+  std::optional<char> decimal_key_;  // Decimal_Separator key
   CellPos decimal_pos_;
   char sep_ = '\t';  // the field separator, final once the file header ends
   char decimal_ = '.';

@@ -49,19 +49,19 @@ Result<Session> Parser::finish(std::size_t lines_read) {
                            std::to_string(segments_.back().line),
                        "end of file");
     case State::kSpecial:
-      return Error::at(path_, eof_line, 1,
-                       "***End_Special*** closing the special block of line " +
-                           std::to_string(special_line_),
-                       "end of file");
+      return Error::at(
+          path_, eof_line, 1,
+          "***End_Special*** closing the special block of line " + std::to_string(special_line_),
+          "end of file");
     case State::kNames:
     case State::kData:
       break;
   }
   if (total_rows_ == 0) {
-    return Error::at(path_, eof_line, 1,
-                     "data rows after the segment header of line " +
-                         std::to_string(segments_.back().line),
-                     "end of file");
+    return Error::at(
+        path_, eof_line, 1,
+        "data rows after the segment header of line " + std::to_string(segments_.back().line),
+        "end of file");
   }
   return buildSession(lines_read);
 }
@@ -79,8 +79,11 @@ Result<Session> Parser::buildSession(std::size_t lines_read) {
     const DataColumn& col = columns_[c];
     const bool channel = options_.columns ? (col.role != "-" && col.role != "time") : !col.is_x;
     if (!channel) continue;
-    if (col.has_value) kept.push_back(c);
-    else dropped.push_back(columnName(c));
+    if (col.has_value) {
+      kept.push_back(c);
+    } else {
+      dropped.push_back(columnName(c));
+    }
   }
   if (!dropped.empty()) {
     session.warnings.push_back(std::to_string(dropped.size()) + " empty channel" +
@@ -121,8 +124,7 @@ Result<Session> Parser::buildSession(std::size_t lines_read) {
         session.time.meanStepS() > 0.0 ? 1.0 / session.time.meanStepS() : 0.0);
     if (file_rate > 0.0 && std::abs(*options_.rate_hz - file_rate) > 1e-3 * file_rate) {
       session.warnings.push_back("--rate " + number(*options_.rate_hz) +
-                                 " Hz ignored: the file's time gives " + number(file_rate) +
-                                 " Hz");
+                                 " Hz ignored: the file's time gives " + number(file_rate) + " Hz");
     }
   }
   samplesWarnings(session, kept);
@@ -193,8 +195,8 @@ Status Parser::chooseTime(Session& session, const std::vector<std::size_t>& kept
   std::vector<SegmentSpan> spans;
   for (const Segment& seg : segments_) spans.push_back({seg.first_row, seg.rows, seg.line});
   DataColumn& col = columns_[*time_column];
-  auto time = columnTime(std::move(col.values), col.quantum_s, spans, preferred_step,
-                         session.warnings);
+  auto time =
+      columnTime(std::move(col.values), col.quantum_s, spans, preferred_step, session.warnings);
   if (!time) {
     Error e = time.error();
     e.file = path_;
@@ -225,8 +227,7 @@ Status Parser::impliedTimeFrom(Session& session, std::size_t reference, const st
                          "none");
       }
       const bool present = reference < seg.delta_x.columns.size();
-      return Error::at(path_, seg.delta_x.line,
-                       present ? seg.delta_x.columns[reference] : 1,
+      return Error::at(path_, seg.delta_x.line, present ? seg.delta_x.columns[reference] : 1,
                        "a positive Delta_X for " + name + " (or --rate to give the rate)",
                        present && !seg.delta_x.texts[reference].empty()
                            ? quoteFound(seg.delta_x.texts[reference])
@@ -265,11 +266,11 @@ void Parser::samplesWarnings(Session& session, const std::vector<std::size_t>& k
       if (v && *v && **v != seg.rows) disagreeing[**v].push_back(columnName(c));
     }
     for (const auto& [samples, channels] : disagreeing) {
-      session.warnings.push_back(
-          "segment " + std::to_string(s + 1) + " (line " + std::to_string(seg.samples.line) +
-          "): Samples says " + std::to_string(samples) + " for " + nameList(channels) +
-          " but " + std::to_string(seg.rows) + " rows follow; all " +
-          std::to_string(seg.rows) + " rows kept");
+      session.warnings.push_back("segment " + std::to_string(s + 1) + " (line " +
+                                 std::to_string(seg.samples.line) + "): Samples says " +
+                                 std::to_string(samples) + " for " + nameList(channels) + " but " +
+                                 std::to_string(seg.rows) + " rows follow; all " +
+                                 std::to_string(seg.rows) + " rows kept");
     }
   }
 }

@@ -1,6 +1,8 @@
 #include "core/io/lvm_text.h"
 
 #include <array>
+#include <cctype>
+#include <charconv>
 #include <cstdint>
 #include <cstring>
 
@@ -40,10 +42,15 @@ std::size_t utf8Length(std::string_view s, std::size_t i) {
   const auto c = static_cast<unsigned char>(s[i]);
   if (c < 0x80) return 1;
   std::size_t n = 0;
-  if (c >= 0xC2 && c <= 0xDF) n = 2;
-  else if (c >= 0xE0 && c <= 0xEF) n = 3;
-  else if (c >= 0xF0 && c <= 0xF4) n = 4;
-  else return 0;
+  if (c >= 0xC2 && c <= 0xDF) {
+    n = 2;
+  } else if (c >= 0xE0 && c <= 0xEF) {
+    n = 3;
+  } else if (c >= 0xF0 && c <= 0xF4) {
+    n = 4;
+  } else {
+    return 0;
+  }
   if (i + n > s.size()) return 0;
   for (std::size_t k = 1; k < n; ++k) {
     if ((static_cast<unsigned char>(s[i + k]) & 0xC0) != 0x80) return 0;
@@ -113,15 +120,52 @@ std::optional<std::size_t> findBinaryByte(std::string_view line) {
   return std::nullopt;
 }
 
+bool equalsIgnoreCase(std::string_view a, std::string_view b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    const auto x = static_cast<unsigned char>(a[i]);
+    const auto y = static_cast<unsigned char>(b[i]);
+    if (std::tolower(x) != std::tolower(y)) return false;
+  }
+  return true;
+}
+
+bool looksNumeric(std::string_view text) {
+  if (text.empty()) return false;
+  const char c = text.front();
+  return (c >= '0' && c <= '9') || c == '-' || c == '+' || c == '.' || c == ',';
+}
+
+std::optional<std::uint64_t> parseCount(std::string_view text) {
+  std::uint64_t v = 0;
+  const auto r = std::from_chars(text.data(), text.data() + text.size(), v);
+  if (r.ec != std::errc() || r.ptr != text.data() + text.size()) return std::nullopt;
+  return v;
+}
+
+std::string_view firstField(std::string_view line, std::optional<char> separator) {
+  const std::size_t end = separator ? line.find(*separator) : line.find_first_of("\t,");
+  return trimBlanks(line.substr(0, end));
+}
+
+std::string describeChar(char c) {
+  if (c == '\t') return "a tab";
+  return std::string("'") + c + "'";
+}
+
 std::string toUtf8(std::string_view text) {
   if (isValidUtf8(text)) return std::string(text);
   std::string out;
   out.reserve(text.size() * 2);
   for (char ch : text) {
     const auto c = static_cast<unsigned char>(ch);
-    if (c < 0x80) out += ch;
-    else if (c < 0xA0) appendUtf8(out, kCp1252High[c - 0x80]);
-    else appendUtf8(out, c);
+    if (c < 0x80) {
+      out += ch;
+    } else if (c < 0xA0) {
+      appendUtf8(out, kCp1252High[c - 0x80]);
+    } else {
+      appendUtf8(out, c);
+    }
   }
   return out;
 }

@@ -4,6 +4,7 @@
 // from the format logic so they can be tested on their own.
 
 #include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -36,6 +37,23 @@ std::size_t charColumn(std::string_view line, std::size_t byte_offset);
 std::optional<std::size_t> findBinaryByte(std::string_view line);
 
 bool isValidUtf8(std::string_view text);
+
+// ASCII case-insensitive equality ("tab" == "Tab").
+bool equalsIgnoreCase(std::string_view a, std::string_view b);
+
+// True when `text` starts like a number (a digit, a sign or a decimal separator): the first
+// cell of a data row, never a header tag.
+bool looksNumeric(std::string_view text);
+
+// A whole number written with digits only ("8192"), or nullopt.
+std::optional<std::uint64_t> parseCount(std::string_view text);
+
+// The first field of a line, trimmed; split at `separator`, or at the first tab or comma
+// when the file header has not said which separator it uses yet.
+std::string_view firstField(std::string_view line, std::optional<char> separator);
+
+// A separator for messages: "a tab", "','".
+std::string describeChar(char c);
 
 // UTF-8 text as it is; anything else is decoded as Windows-1252 (the encoding LabVIEW on a
 // western-European Windows writes), so a name like "Accélération" arrives intact either way.

@@ -25,8 +25,7 @@ std::string seconds(double t_s) {
 std::string restartWarning(std::size_t segment, const SegmentSpan& span, double start_s,
                            double shift_s) {
   return "segment " + std::to_string(segment + 1) + " (line " + std::to_string(span.line) +
-         ") starts its time again at " + seconds(start_s) + "; shifted by +" +
-         seconds(shift_s) +
+         ") starts its time again at " + seconds(start_s) + "; shifted by +" + seconds(shift_s) +
          " to follow the previous segment without a pause (the file does not say how long "
          "the pause was)";
 }
@@ -126,8 +125,8 @@ TimeBase impliedTime(const std::vector<SegmentSpan>& spans, const std::vector<Se
 }
 
 Result<TimeBase> columnTime(std::vector<double> times_s, double tolerance_s,
-                            const std::vector<SegmentSpan>& spans,
-                            std::optional<double> delta_x_s, std::vector<std::string>& warnings) {
+                            const std::vector<SegmentSpan>& spans, std::optional<double> delta_x_s,
+                            std::vector<std::string>& warnings) {
   std::optional<double> last_step;  // the latest step seen, to continue a restarting segment
   bool seen_rows = false;
   for (std::size_t s = 0; s < spans.size(); ++s) {
@@ -156,8 +155,7 @@ Result<TimeBase> columnTime(std::vector<double> times_s, double tolerance_s,
   }
   double largest = 0.0;
   for (double t : times_s) largest = std::max(largest, std::abs(t));
-  const double tolerance =
-      tolerance_s + 8.0 * std::numeric_limits<double>::epsilon() * largest;
+  const double tolerance = tolerance_s + 8.0 * std::numeric_limits<double>::epsilon() * largest;
   const auto step = uniformStep(times_s, tolerance, delta_x_s);
   if (step && std::isfinite(1.0 / *step)) {
     const double start = times_s.empty() ? 0.0 : times_s.front();

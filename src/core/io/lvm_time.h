@@ -47,7 +47,7 @@ TimeBase impliedTime(const std::vector<SegmentSpan>& spans, const std::vector<Se
 // shifted where a segment restarts; uniform when they pass uniformStep. Fails only when a
 // segment restarts and no step is known to continue with (single-row segments).
 Result<TimeBase> columnTime(std::vector<double> times_s, double tolerance_s,
-                            const std::vector<SegmentSpan>& spans,
-                            std::optional<double> delta_x_s, std::vector<std::string>& warnings);
+                            const std::vector<SegmentSpan>& spans, std::optional<double> delta_x_s,
+                            std::vector<std::string>& warnings);
 
 }  // namespace geste::io::lvm

@@ -118,7 +118,8 @@ TEST(LvmBadInput, Overflow) {
 TEST(LvmBadInput, WrongDecimalSeparatorSaysWhichOneTheFileDeclares) {
   std::string text = fileHeader("No", ",") + segmentHeader({"a", "b"}, "3", "0", "0,5") +
                      "\t1,5\t2\n\t3.5\t4\n\t5\t6\n";
-  expectRefused(text, {kFirstDataLine + 1, 2, "',' as decimal separator (Decimal_Separator, line 5)"});
+  expectRefused(text,
+                {kFirstDataLine + 1, 2, "',' as decimal separator (Decimal_Separator, line 5)"});
 }
 
 TEST(LvmBadInput, TruncatedLastLine) {
@@ -182,8 +183,8 @@ TEST(LvmBadInput, SegmentHeaderNumbers) {
 }
 
 TEST(LvmBadInput, TimeGoingBackInAnXColumn) {
-  std::string text = fileHeader("One") + segmentHeader({"a", "b"}) +
-                     "0.00\t1\t2\n0.02\t3\t4\n0.01\t5\t6\n";
+  std::string text =
+      fileHeader("One") + segmentHeader({"a", "b"}) + "0.00\t1\t2\n0.02\t3\t4\n0.01\t5\t6\n";
   expectRefused(text, {kFirstDataLine + 2, 1, "a time after the previous row's 0.02"});
 }
 
@@ -209,12 +210,13 @@ TEST(LvmBadInput, UnclosedSpecialBlock) {
 // a fixed sample in every test run.
 TEST(LvmBadInput, RandomlyDamagedFilesAreReadOrRefusedWithAPosition) {
   std::mt19937 prng(42);
-  const std::vector<std::string> sources = {
-      fileBytes(dataPath("ladisk_short.lvm")), fileBytes(dataPath("ladisk_multi_time_column.lvm")),
-      fileBytes(dataPath("ladisk_with_empty_fields.lvm")),
-      fileBytes(dataPath("multi_segment_restart.lvm"))};
-  static const char kAlphabet[] = "\t\n\r,.-+eE0123456789 X_*\x00\xE9"
-                                  "ChannelsSamplesDelta_X***End_of_Header***";
+  const std::vector<std::string> sources = {fileBytes(dataPath("ladisk_short.lvm")),
+                                            fileBytes(dataPath("ladisk_multi_time_column.lvm")),
+                                            fileBytes(dataPath("ladisk_with_empty_fields.lvm")),
+                                            fileBytes(dataPath("multi_segment_restart.lvm"))};
+  static const char kAlphabet[] =
+      "\t\n\r,.-+eE0123456789 X_*\x00\xE9"
+      "ChannelsSamplesDelta_X***End_of_Header***";
   const std::string alphabet(kAlphabet, sizeof kAlphabet - 1);
   TempFiles files;
   int accepted = 0;
@@ -224,10 +226,18 @@ TEST(LvmBadInput, RandomlyDamagedFilesAreReadOrRefusedWithAPosition) {
     for (int e = 0; e < edits && !bytes.empty(); ++e) {
       const std::size_t at = prng() % bytes.size();
       switch (prng() % 4) {
-        case 0: bytes[at] = alphabet[prng() % alphabet.size()]; break;
-        case 1: bytes.erase(at, 1 + prng() % 8); break;
-        case 2: bytes.insert(at, 1, alphabet[prng() % alphabet.size()]); break;
-        default: bytes.resize(at); break;
+        case 0:
+          bytes[at] = alphabet[prng() % alphabet.size()];
+          break;
+        case 1:
+          bytes.erase(at, 1 + prng() % 8);
+          break;
+        case 2:
+          bytes.insert(at, 1, alphabet[prng() % alphabet.size()]);
+          break;
+        default:
+          bytes.resize(at);
+          break;
       }
     }
     const std::string path = files.write(bytes);

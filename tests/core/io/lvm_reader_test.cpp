@@ -3,6 +3,8 @@
 // format: X_Columns No/One/Multi, segments, empty channels, Samples counts, names, --columns,
 // --rate, progress and cancel.
 
+#include "core/io/lvm_reader.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -12,7 +14,6 @@
 #include <vector>
 
 #include "core/io/lvm_parser.h"
-#include "core/io/lvm_reader.h"
 #include "lvm_test_files.h"
 
 namespace geste::io {
@@ -133,8 +134,8 @@ TEST(LvmReference, EmptyFieldsDropFourChannelsAndKeepTheNotes) {
   EXPECT_EQ(s.channels[2].source_name, "Dev0/Ai0 1");
   EXPECT_EQ(s.channels[2].values[0], -0.011923);
   EXPECT_EQ(s.channels[0].name, "Dev0/Ai0");
-  EXPECT_TRUE(anyWarning(s, {"4 empty channels", "'Untitled'", "'Untitled 1'", "'Untitled 2'",
-                             "'Untitled 3'"}));
+  EXPECT_TRUE(anyWarning(
+      s, {"4 empty channels", "'Untitled'", "'Untitled 1'", "'Untitled 2'", "'Untitled 3'"}));
   EXPECT_EQ(metadata(s, "Notes"), "X values guaranteed valid only for Dev0/Ai0");
   EXPECT_EQ(*s.time.rateHz(), 1000.0);
   EXPECT_TRUE(anyWarning(s, {"Samples says 100", "7 rows"}));
@@ -163,8 +164,7 @@ TEST(LvmReader, IrregularXColumnGivesExplicitTimes) {
 TEST(LvmReader, MultiSegmentRestartIsShiftedToKeepTimeIncreasing) {
   const Session s = readOk(dataPath("multi_segment_restart.lvm"));  // CRLF line endings
   ASSERT_EQ(s.rows(), 8u);
-  EXPECT_EQ(s.channels[0].values,
-            (std::vector<double>{1.0, 1.1, 1.2, 1.3, 2.0, 2.1, 2.2, 2.3}));
+  EXPECT_EQ(s.channels[0].values, (std::vector<double>{1.0, 1.1, 1.2, 1.3, 2.0, 2.1, 2.2, 2.3}));
   ASSERT_TRUE(s.time.isUniform());
   EXPECT_DOUBLE_EQ(*s.time.rateHz(), 100.0);
   EXPECT_NEAR(s.time.at(4), 0.04, 1e-12);
@@ -287,15 +287,16 @@ TEST(LvmReader, CommaSeparatedFile) {
 
 TEST(LvmReader, Windows1252NamesArriveAsUtf8) {
   TempFiles files;
-  std::string text = fileHeader() + segmentHeader({"Acc\xE9l\xE9ration", "b"}) +
-                     "\t1\t2\n\t3\t4\n\t5\t6\n";
+  std::string text =
+      fileHeader() + segmentHeader({"Acc\xE9l\xE9ration", "b"}) + "\t1\t2\n\t3\t4\n\t5\t6\n";
   const Session s = readOk(files.write(text));
   EXPECT_EQ(s.channels[0].name, "Acc\xC3\xA9l\xC3\xA9ration");
 }
 
 TEST(LvmReader, SpecialBlocksAreSkippedWithAWarning) {
   TempFiles files;
-  std::string text = fileHeader() + "***Start_Special***\nPacket_Notes\nsome\tnotes\n"
+  std::string text = fileHeader() +
+                     "***Start_Special***\nPacket_Notes\nsome\tnotes\n"
                      "***End_Special***\n" +
                      segmentHeader({"a", "b"}) + "\t1\t2\n\t3\t4\n\t5\t6\n";
   const Session s = readOk(files.write(text));
@@ -305,7 +306,8 @@ TEST(LvmReader, SpecialBlocksAreSkippedWithAWarning) {
 
 TEST(LvmReader, XValuesInAnXColumnsNoFileAreIgnoredWithAWarning) {
   TempFiles files;
-  const Session s = readOk(files.write(lvm_test::twoChannelFile({"7\t1\t2", "8\t3\t4", "9\t5\t6"})));
+  const Session s =
+      readOk(files.write(lvm_test::twoChannelFile({"7\t1\t2", "8\t3\t4", "9\t5\t6"})));
   EXPECT_EQ(s.time.at(1), 0.01);
   EXPECT_TRUE(anyWarning(s, {"line 20", "X_Columns is No", "ignored"}));
 }
@@ -341,8 +343,8 @@ TEST(LvmReader, ColumnsOptionWithTheWrongCountIsAnError) {
 
 TEST(LvmReader, RateOptionGivesTheTimeWhenDeltaXIsMissing) {
   TempFiles files;
-  std::string text = fileHeader() + segmentHeader({"a", "b"}, "3", "0", "") +
-                     "\t1\t2\n\t3\t4\n\t5\t6\n";
+  std::string text =
+      fileHeader() + segmentHeader({"a", "b"}, "3", "0", "") + "\t1\t2\n\t3\t4\n\t5\t6\n";
   const std::string path = files.write(text);
   auto refused = readLvm(path, {});
   ASSERT_FALSE(refused.ok());

@@ -3,11 +3,11 @@
 // LVM text builder whose line numbers are fixed, so the tests can state exact positions.
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
 #include <string>
-#include <unistd.h>
 #include <vector>
 
 #include "core/io/lvm_reader.h"
@@ -25,9 +25,9 @@ class TempFiles {
     for (const auto& p : paths_) std::filesystem::remove(p);
   }
   std::string write(const std::string& bytes) {
-    const auto path = std::filesystem::temp_directory_path() /
-                      ("geste_lvm_" + std::to_string(::getpid()) + "_" +
-                       std::to_string(paths_.size()) + ".lvm");
+    const auto path =
+        std::filesystem::temp_directory_path() /
+        ("geste_lvm_" + std::to_string(::getpid()) + "_" + std::to_string(paths_.size()) + ".lvm");
     std::ofstream(path, std::ios::binary) << bytes;
     paths_.push_back(path);
     return path.string();
@@ -39,14 +39,18 @@ class TempFiles {
 
 // Lines 1-12: the file header (line 5 is Decimal_Separator, or "Project" when `decimal` is
 // empty; line 7 is X_Columns), then a blank line.
-inline std::string fileHeader(const std::string& x_columns = "No", const std::string& decimal = ".") {
+inline std::string fileHeader(const std::string& x_columns = "No",
+                              const std::string& decimal = ".") {
   return "LabVIEW Measurement\t\n"
          "Writer_Version\t2\n"
          "Reader_Version\t2\n"
          "Separator\tTab\n" +
-         (decimal.empty() ? std::string("Project\tgeste\n") : "Decimal_Separator\t" + decimal + "\n") +
+         (decimal.empty() ? std::string("Project\tgeste\n")
+                          : "Decimal_Separator\t" + decimal + "\n") +
          "Multi_Headings\tNo\n"
-         "X_Columns\t" + x_columns + "\n"
+         "X_Columns\t" +
+         x_columns +
+         "\n"
          "Time_Pref\tRelative\n"
          "Date\t2024/05/02\n"
          "Time\t10:00:00\n"

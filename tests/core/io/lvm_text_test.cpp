@@ -48,10 +48,10 @@ TEST(LvmText, BinaryBytes) {
 TEST(LvmText, DecodesWindows1252AndKeepsUtf8) {
   EXPECT_EQ(toUtf8("Acc\xC3\xA9l\xC3\xA9ration"), "Acc\xC3\xA9l\xC3\xA9ration");
   EXPECT_EQ(toUtf8("Acc\xE9l\xE9ration"), "Acc\xC3\xA9l\xC3\xA9ration");
-  EXPECT_EQ(toUtf8("\x80"), "\xE2\x82\xAC");   // the euro sign
-  EXPECT_EQ(toUtf8("\xB5m"), "\xC2\xB5m");     // micro
-  EXPECT_FALSE(isValidUtf8("\xED\xA0\x80"));   // a UTF-16 surrogate
-  EXPECT_FALSE(isValidUtf8("\xC0\xAF"));       // overlong
+  EXPECT_EQ(toUtf8("\x80"), "\xE2\x82\xAC");  // the euro sign
+  EXPECT_EQ(toUtf8("\xB5m"), "\xC2\xB5m");    // micro
+  EXPECT_FALSE(isValidUtf8("\xED\xA0\x80"));  // a UTF-16 surrogate
+  EXPECT_FALSE(isValidUtf8("\xC0\xAF"));      // overlong
 }
 
 }  // namespace
