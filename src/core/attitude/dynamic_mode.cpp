@@ -114,6 +114,7 @@ Result<DynamicSummary> computeDynamicInto(std::span<const Vec3> acc, std::span<c
   const Vec3& h0 = setup.static_field_sensor_unit;
   const Vec3& gt = references.gravity_earth_mps2;
   const double min_projection = setup.min_field_projection * h0.norm();
+  const double min_projection_sq = min_projection * min_projection;
 
   DynamicSummary summary;
   summary.samples = n;
@@ -140,7 +141,7 @@ Result<DynamicSummary> computeDynamicInto(std::span<const Vec3> acc, std::span<c
         summary.max_abs_axial_deviation =
             std::max(summary.max_abs_axial_deviation, std::abs(deviation));
         ++finite_count;
-        if (!(std::hypot(h[ax.i], h[ax.j]) >= min_projection)) {
+        if (!(h[ax.i] * h[ax.i] + h[ax.j] * h[ax.j] >= min_projection_sq)) {
           status = DynamicStatus::kFieldAlongAxis;
         } else {
           // Unwrap against the previous angle itself, not the previous raw angle: the raw

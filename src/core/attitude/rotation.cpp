@@ -28,6 +28,15 @@ double wrapDeg180(double angle_deg) {
   return r <= -180.0 ? r + 360.0 : r;
 }
 
+namespace {
+// Degrees of an atan2 result: atan2 is in [−π, π] (−π only for a −0 argument) and π·kDegPerRad
+// rounds to exactly 180, so only −180 needs folding; cheaper than the general wrapDeg180.
+double atan2Deg(double y, double x) {
+  const double d = std::atan2(y, x) * kDegPerRad;
+  return d <= -180.0 ? d + 360.0 : d;
+}
+}  // namespace
+
 Mat3 rotationX(double a) {
   const double c = std::cos(a), s = std::sin(a);
   Mat3 m;
@@ -65,26 +74,26 @@ Mat3 matrixFromEuler(const EulerZyxDeg& e) {
 EulerZyxDeg eulerFromMatrix(const Mat3& c) {
   EulerZyxDeg e;
   // cos(pitch) from the last row rather than asin(−C20): asin loses half the digits near ±90°.
-  const double cos_pitch = std::hypot(c(2, 1), c(2, 2));
+  // sqrt rather than hypot: the entries of a rotation are ≤ 1, nothing can overflow, and hypot's
+  // care costs more than the rest of the function.
+  const double cos_pitch = std::sqrt(c(2, 1) * c(2, 1) + c(2, 2) * c(2, 2));
   if (cos_pitch <= kGimbalLockCosine) {
     // Only yaw ∓ roll is defined; with roll = 0 both signs of pitch give
     // C01 = −sin(yaw), C11 = cos(yaw).
     e.roll_deg = 0.0;
     e.pitch_deg = c(2, 0) < 0.0 ? 90.0 : -90.0;
-    e.yaw_deg = wrapDeg180(std::atan2(-c(0, 1), c(1, 1)) * kDegPerRad);
+    e.yaw_deg = atan2Deg(-c(0, 1), c(1, 1));
     return e;
   }
-  const double roll = std::atan2(c(2, 1), c(2, 2));
-  const double pitch = std::atan2(-c(2, 0), cos_pitch);
+  e.roll_deg = atan2Deg(c(2, 1), c(2, 2));
+  e.pitch_deg = atan2Deg(-c(2, 0), cos_pitch);
   // Yaw from the entries that stay O(1) near the gimbal lock, *given* the roll just found
   // (Day, "Extracting Euler angles from a rotation matrix"): the triple then reproduces the
   // matrix even where roll itself is ill-conditioned. atan2(C10, C00) was rejected: both
-  // entries vanish with cos(pitch).
-  const double sr = std::sin(roll), cr = std::cos(roll);
-  const double yaw = std::atan2(sr * c(0, 2) - cr * c(0, 1), cr * c(1, 1) - sr * c(1, 2));
-  e.roll_deg = wrapDeg180(roll * kDegPerRad);
-  e.pitch_deg = pitch * kDegPerRad;
-  e.yaw_deg = wrapDeg180(yaw * kDegPerRad);
+  // entries vanish with cos(pitch). sin and cos of the roll are the normalised last-row
+  // entries, which is what atan2 took them for.
+  const double sr = c(2, 1) / cos_pitch, cr = c(2, 2) / cos_pitch;
+  e.yaw_deg = atan2Deg(sr * c(0, 2) - cr * c(0, 1), cr * c(1, 1) - sr * c(1, 2));
   return e;
 }
 

@@ -67,8 +67,10 @@ Result<StaticSolver> StaticSolver::create(const AttitudeReferences& references,
   const Vec3& gt = references.gravity_earth_mps2;
   const Vec3& ht = references.field_earth_unit;
   const Vec3 gt_unit = gt.normalized();
-  s.field_ref_unit_ = ht.normalized();
   s.earth_triad_ = triadFrame(gt_unit, gt.cross(ht).normalized());
+  const Vec3 ht_unit = ht.normalized();
+  s.field_ref_r1_ = ht_unit.dot(s.earth_triad_.col(0));
+  s.field_ref_r3_ = ht_unit.dot(s.earth_triad_.col(2));
   s.raw_mt_.col(0) = gt;
   s.raw_mt_.col(1) = ht;
   s.raw_mt_.col(2) = gt.cross(ht);
@@ -114,32 +116,40 @@ PairStatus StaticSolver::solve(const Vec3& g, const Vec3& h, Mat3* sensor_to_ear
   // soft iron and a wrong site inclination. Field-first would let any of these tilt roll and
   // pitch, which are what an inclinometer is read for; gravity-first confines them to yaw.
   const Mat3 sensor_triad = triadFrame(g.normalized(), g_cross_h.normalized());
-  const Mat3 triad = earth_triad_ * sensor_triad.transpose();
   if (method_ == StaticMethod::kTriad) {
-    *sensor_to_earth = triad;
+    *sensor_to_earth = earth_triad_ * sensor_triad.transpose();
     return PairStatus::kOk;
   }
 
   // Wahba, two vectors, closed form. The optimum maps the measured normal n̂_b = Ĝ×Ĥ/|..| onto
   // the reference normal n̂_r (B = Σ wᵢ r̂ᵢ b̂ᵢᵀ has n̂_b and n̂_r as its zero singular pair and its
   // in-plane part has positive determinant, so the det-corrected SVD solution does), hence it is
-  // the TRIAD solution followed by the in-plane rotation about n̂_r that maximises
+  // the TRIAD solution followed by the in-plane rotation R(φ) about n̂_r that maximises
   //   w_G r̂_G·R(φ)r̂_G + w_H r̂_H·R(φ)b̂_H'  =  A cos φ + B sin φ,   b̂_H' = C_triad Ĥ,
   // i.e. cos φ = A/√(A²+B²), sin φ = B/√(A²+B²): no iteration, no SVD, no trigonometry. This
   // was preferred to Davenport's q-method / ESOQ / FOAM, which solve the general N-vector
-  // problem by an eigenvalue or characteristic-polynomial iteration; for N = 2 they converge to
-  // this same optimum (the tests check it against wahbaSvd and an independent q-method).
-  const Vec3 n_r = earth_triad_.col(1);
-  const Vec3 h_mapped = triad * h.normalized();
-  const double a = weight_gravity_ + weight_field_ * field_ref_unit_.dot(h_mapped);
-  const double b = weight_field_ * field_ref_unit_.dot(n_r.cross(h_mapped));
-  const double len = std::hypot(a, b);  // > 0: both planes have the same orientation
+  // problem by an eigenvalue or characteristic-polynomial iteration; for N = 2 they reach this
+  // same optimum (the tests check it against a long-double SVD and an independent q-method).
+  //
+  // Everything is done in the in-plane bases (r̂1 = r̂_G, r̂3 = r̂_G × n̂_r) and (b̂1, b̂3):
+  // b̂_H' = β1 r̂1 + β3 r̂3 with βk = b̂k·Ĥ, r̂_H = ρ1 r̂1 + ρ3 r̂3, and n̂×r̂1 = −r̂3, n̂×r̂3 = r̂1, so
+  //   A = w_G + w_H (ρ1 β1 + ρ3 β3),   B = w_H (ρ1 β3 − ρ3 β1),
+  // and R(φ) turns the earth triad into [c r̂1 − s r̂3, n̂_r, s r̂1 + c r̂3].
+  const double inv_h = 1.0 / h.norm();
+  const double beta1 = sensor_triad.col(0).dot(h) * inv_h;
+  const double beta3 = sensor_triad.col(2).dot(h) * inv_h;
+  const double a = weight_gravity_ + weight_field_ * (field_ref_r1_ * beta1 + field_ref_r3_ * beta3);
+  const double b = weight_field_ * (field_ref_r1_ * beta3 - field_ref_r3_ * beta1);
+  // |a|, |b| ≤ 1 (normalised weights): sqrt cannot overflow. len > 0 because both planes have
+  // the same orientation (b̂_H' is never opposite r̂_H).
+  const double len = std::sqrt(a * a + b * b);
   const double c = a / len;
   const double s = b / len;
-  Mat3 n_cross;
-  n_cross << 0.0, -n_r.z(), n_r.y(), n_r.z(), 0.0, -n_r.x(), -n_r.y(), n_r.x(), 0.0;
-  const Mat3 in_plane = c * Mat3::Identity() + s * n_cross + (1.0 - c) * (n_r * n_r.transpose());
-  *sensor_to_earth = in_plane * triad;
+  Mat3 turned;
+  turned.col(0) = c * earth_triad_.col(0) - s * earth_triad_.col(2);
+  turned.col(1) = earth_triad_.col(1);
+  turned.col(2) = s * earth_triad_.col(0) + c * earth_triad_.col(2);
+  *sensor_to_earth = turned * sensor_triad.transpose();
   return PairStatus::kOk;
 }
 

@@ -75,7 +75,8 @@ class StaticSolver {
   StaticMethod method_ = StaticMethod::kTriad;
   Mat3 earth_triad_ = Mat3::Identity();  // columns r̂_G, n̂ = r̂_G×r̂_H/|..|, r̂_G×n̂
   Mat3 raw_mt_ = Mat3::Identity();       // the report's Mt = [Gt Ht Gt×Ht]
-  Vec3 field_ref_unit_ = Vec3::UnitX();  // r̂_H
+  double field_ref_r1_ = 1.0;            // r̂_H in the earth triad's plane: r̂_H·r̂1, r̂_H·r̂3
+  double field_ref_r3_ = 0.0;
   double weight_gravity_ = 0.5;          // Wahba weights, normalised to sum 1
   double weight_field_ = 0.5;
   double min_gravity_norm_ = 0.0;        // below: "zero" [m/s²]
