@@ -30,7 +30,8 @@ Samples makeSamples(std::size_t n) {
   s.acc.reserve(n);
   s.field.reserve(n);
   for (std::size_t i = 0; i < n; ++i) {
-    const Mat3 c = Quat(unit(prng), unit(prng), unit(prng), unit(prng)).normalized().toRotationMatrix();
+    const Mat3 c =
+        Quat(unit(prng), unit(prng), unit(prng), unit(prng)).normalized().toRotationMatrix();
     s.acc.push_back(c.transpose() * refs.gravity_earth_mps2 +
                     0.0196 * Vec3(unit(prng), unit(prng), unit(prng)));
     s.field.push_back(c.transpose() * refs.field_earth_unit +
@@ -113,8 +114,12 @@ void staticBatchBenchmark(benchmark::State& state, StaticMethod method) {
   }
   state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(n));
 }
-void BM_StaticBatchTriad(benchmark::State& state) { staticBatchBenchmark(state, StaticMethod::kTriad); }
-void BM_StaticBatchWahba(benchmark::State& state) { staticBatchBenchmark(state, StaticMethod::kWahba); }
+void BM_StaticBatchTriad(benchmark::State& state) {
+  staticBatchBenchmark(state, StaticMethod::kTriad);
+}
+void BM_StaticBatchWahba(benchmark::State& state) {
+  staticBatchBenchmark(state, StaticMethod::kWahba);
+}
 
 void BM_DynamicBatch(benchmark::State& state) {
   const std::size_t n = 1 << 20;

@@ -138,7 +138,8 @@ PairStatus StaticSolver::solve(const Vec3& g, const Vec3& h, Mat3* sensor_to_ear
   const double inv_h = 1.0 / h.norm();
   const double beta1 = sensor_triad.col(0).dot(h) * inv_h;
   const double beta3 = sensor_triad.col(2).dot(h) * inv_h;
-  const double a = weight_gravity_ + weight_field_ * (field_ref_r1_ * beta1 + field_ref_r3_ * beta3);
+  const double a =
+      weight_gravity_ + weight_field_ * (field_ref_r1_ * beta1 + field_ref_r3_ * beta3);
   const double b = weight_field_ * (field_ref_r1_ * beta3 - field_ref_r3_ * beta1);
   // |a|, |b| ≤ 1 (normalised weights): sqrt cannot overflow. len > 0 because both planes have
   // the same orientation (b̂_H' is never opposite r̂_H).

@@ -1,1 +1,1 @@
-geste_add_test_suite(geste_attitude_tests DEPENDS geste_attitude)
+geste_add_test_suite(geste_attitude_tests DEPENDS geste_attitude geste_sim)

@@ -81,7 +81,8 @@ TEST(Confidence, AnAccelerationAlongGravityIsMovingASidewaysOneHardlyShows) {
   EXPECT_TRUE(lifted.moving);
   EXPECT_NEAR(lifted.gravity_norm_error_mps2, 0.5, 1e-12);
   EXPECT_FALSE(lifted.disturbed);  // the field is fine; the dip moved by < 3°
-  const SampleQuality pushed = assessSample(s.acc_mps2 + 1.0 * north_sensor, s.field_unit, kMedallion);
+  const SampleQuality pushed =
+      assessSample(s.acc_mps2 + 1.0 * north_sensor, s.field_unit, kMedallion);
   EXPECT_NEAR(pushed.gravity_norm_error_mps2, std::hypot(9.81, 1.0) - 9.81, 1e-12);  // 0.05
   EXPECT_FALSE(pushed.moving);  // the documented blind spot
   // Free fall is moving too.
@@ -143,7 +144,9 @@ TEST(Confidence, OptionsValidation) {
   for (int field = 0; field < 3; ++field) {
     for (double bad : {0.0, -1.0, std::numeric_limits<double>::infinity(), std::nan("")}) {
       ConfidenceOptions o;
-      (field == 0 ? o.moving_threshold_mps2 : field == 1 ? o.field_norm_threshold : o.dip_threshold_deg) = bad;
+      (field == 0   ? o.moving_threshold_mps2
+       : field == 1 ? o.field_norm_threshold
+                    : o.dip_threshold_deg) = bad;
       EXPECT_FALSE(o.isValid(&why));
       EXPECT_NE(why.find("threshold"), std::string::npos);
     }

@@ -64,7 +64,8 @@ TEST(DynamicMode, AngleAboutTheAxisIsRecoveredFromTheField) {
       const Mat3 m = usablePose(prng, axis);
       const Vec3 h0 = m.transpose() * kRefs.field_earth_unit;
       const double theta = angle(prng);
-      EXPECT_NEAR(rotationAngleAboutAxis(axis, h0, rotationAboutAxis(axis, theta) * h0), theta, 1e-12);
+      EXPECT_NEAR(rotationAngleAboutAxis(axis, h0, rotationAboutAxis(axis, theta) * h0), theta,
+                  1e-12);
     }
   }
 }
@@ -72,12 +73,15 @@ TEST(DynamicMode, AngleAboutTheAxisIsRecoveredFromTheField) {
 TEST(DynamicMode, TheAngleIsTheReportsSineAndCosineRatios) {
   // For z: sin θ ∝ x0·y1 − x1·y0, cos θ ∝ x0·x1 + y0·y1; x and y by cyclic permutation.
   const Vec3 h0(0.3, -0.7, 0.5), h1(-0.2, 0.4, 0.9);
-  EXPECT_DOUBLE_EQ(rotationAngleAboutAxis(FreeAxis::kZ, h0, h1),
-                   std::atan2(h0.x() * h1.y() - h1.x() * h0.y(), h0.x() * h1.x() + h0.y() * h1.y()));
-  EXPECT_DOUBLE_EQ(rotationAngleAboutAxis(FreeAxis::kX, h0, h1),
-                   std::atan2(h0.y() * h1.z() - h1.y() * h0.z(), h0.y() * h1.y() + h0.z() * h1.z()));
-  EXPECT_DOUBLE_EQ(rotationAngleAboutAxis(FreeAxis::kY, h0, h1),
-                   std::atan2(h0.z() * h1.x() - h1.z() * h0.x(), h0.z() * h1.z() + h0.x() * h1.x()));
+  EXPECT_DOUBLE_EQ(
+      rotationAngleAboutAxis(FreeAxis::kZ, h0, h1),
+      std::atan2(h0.x() * h1.y() - h1.x() * h0.y(), h0.x() * h1.x() + h0.y() * h1.y()));
+  EXPECT_DOUBLE_EQ(
+      rotationAngleAboutAxis(FreeAxis::kX, h0, h1),
+      std::atan2(h0.y() * h1.z() - h1.y() * h0.z(), h0.y() * h1.y() + h0.z() * h1.z()));
+  EXPECT_DOUBLE_EQ(
+      rotationAngleAboutAxis(FreeAxis::kY, h0, h1),
+      std::atan2(h0.z() * h1.x() - h1.z() * h0.x(), h0.z() * h1.z() + h0.x() * h1.x()));
   // The axial component does not enter.
   EXPECT_EQ(rotationAngleAboutAxis(FreeAxis::kZ, h0, Vec3(h1.x(), h1.y(), -5.0)),
             rotationAngleAboutAxis(FreeAxis::kZ, h0, h1));
@@ -92,7 +96,8 @@ TEST(DynamicMode, SensorToEarthIsMTimesRTransposed) {
     EXPECT_LT(maxAbs(c - m * rotationAboutAxis(axis, theta).transpose()), 1e-16);
     // The field the sensor then sees is R(θ)·H0 (the report's Eq. 1).
     const Vec3 h0 = m.transpose() * kRefs.field_earth_unit;
-    EXPECT_LT((c.transpose() * kRefs.field_earth_unit - rotationAboutAxis(axis, theta) * h0).norm(), 1e-15);
+    EXPECT_LT((c.transpose() * kRefs.field_earth_unit - rotationAboutAxis(axis, theta) * h0).norm(),
+              1e-15);
   }
 }
 
@@ -103,7 +108,8 @@ TEST(DynamicMode, APureRotationAboutTheFreeAxisLeavesGravityAtGt) {
     const Mat3 m = usablePose(prng, axis);
     std::vector<double> theta(4000);
     double a = 0.0;
-    for (std::size_t t = 0; t < theta.size(); ++t) theta[t] = (a += 0.01 + step(prng));  // ≈ 6 turns
+    for (std::size_t t = 0; t < theta.size(); ++t)
+      theta[t] = (a += 0.01 + step(prng));  // ≈ 6 turns
     const Motion motion = synthesise(m, axis, theta, std::vector<Vec3>(theta.size(), Vec3::Zero()));
     auto out = computeDynamic(motion.acc, motion.field, setupFor(m, axis), kRefs);
     ASSERT_TRUE(out.ok()) << out.error().message;
@@ -216,7 +222,8 @@ TEST(DynamicMode, AViolatedConstraintShowsInTheAxialFieldDeviation) {
   ASSERT_TRUE(out.ok());
   EXPECT_DOUBLE_EQ(out->summary.max_abs_axial_deviation, worst);
   EXPECT_GT(worst, 0.03);
-  EXPECT_DOUBLE_EQ(out->axial_field_deviation.back(), field.back().z() - setup.static_field_sensor_unit.z());
+  EXPECT_DOUBLE_EQ(out->axial_field_deviation.back(),
+                   field.back().z() - setup.static_field_sensor_unit.z());
   EXPECT_DOUBLE_EQ(out->summary.static_axial_field, setup.static_field_sensor_unit.z());
   EXPECT_GT(out->summary.rms_axial_deviation, 0.0);
   // And the earth-frame acceleration is no longer clean: the constraint matters.
@@ -264,19 +271,25 @@ TEST(DynamicMode, QuaternionOutputBuffersAndCancellation) {
   const Mat3 m = usablePose(prng, FreeAxis::kY);
   std::vector<double> theta(300);
   for (std::size_t t = 0; t < theta.size(); ++t) theta[t] = 0.02 * t;
-  const Motion motion = synthesise(m, FreeAxis::kY, theta, std::vector<Vec3>(theta.size(), Vec3::Zero()));
+  const Motion motion =
+      synthesise(m, FreeAxis::kY, theta, std::vector<Vec3>(theta.size(), Vec3::Zero()));
   std::vector<Quat> q(theta.size());
   DynamicOutputs out;
   out.sensor_to_earth = q;
-  ASSERT_TRUE(computeDynamicInto(motion.acc, motion.field, setupFor(m, FreeAxis::kY), kRefs, out).ok());
+  ASSERT_TRUE(
+      computeDynamicInto(motion.acc, motion.field, setupFor(m, FreeAxis::kY), kRefs, out).ok());
   for (std::size_t t = 0; t < theta.size(); ++t) {
-    EXPECT_LT(maxAbs(matrixFromQuaternion(q[t]) - dynamicSensorToEarth(m, FreeAxis::kY, theta[t])), 1e-12);
+    EXPECT_LT(maxAbs(matrixFromQuaternion(q[t]) - dynamicSensorToEarth(m, FreeAxis::kY, theta[t])),
+              1e-12);
   }
   std::vector<double> short_buffer(3);
   DynamicOutputs wrong;
   wrong.angle_deg = short_buffer;
-  EXPECT_FALSE(computeDynamicInto(motion.acc, motion.field, setupFor(m, FreeAxis::kY), kRefs, wrong).ok());
-  EXPECT_FALSE(computeDynamic(motion.acc, std::span(motion.field).first(10), setupFor(m, FreeAxis::kY), kRefs).ok());
+  EXPECT_FALSE(
+      computeDynamicInto(motion.acc, motion.field, setupFor(m, FreeAxis::kY), kRefs, wrong).ok());
+  EXPECT_FALSE(computeDynamic(motion.acc, std::span(motion.field).first(10),
+                              setupFor(m, FreeAxis::kY), kRefs)
+                   .ok());
   auto cancelled = computeDynamic(motion.acc, motion.field, setupFor(m, FreeAxis::kY), kRefs,
                                   [](double) { return false; });
   ASSERT_FALSE(cancelled.ok());

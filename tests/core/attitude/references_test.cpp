@@ -25,14 +25,16 @@ TEST(References, SeedValuesAreTheReportsOnes) {
 TEST(References, PolarityFollowsTheSensorProfile) {
   for (double inclination : {64.0, -30.0, 5.0}) {
     for (const SensorProfile& p : {SensorProfile::medallion(), SensorProfile::generic()}) {
-      const AttitudeReferences r = AttitudeReferences::fromSite(9.80, inclination, p.field_polarity);
+      const AttitudeReferences r =
+          AttitudeReferences::fromSite(9.80, inclination, p.field_polarity);
       EXPECT_LT((r.field_earth_unit - p.referenceFieldNWU(inclination)).norm(), 1e-15);
       EXPECT_NEAR(r.field_earth_unit.norm(), 1.0, 1e-15);
       EXPECT_EQ(r.gravity_earth_mps2.z(), 9.80);
     }
   }
   // +B in Paris points north and down.
-  const Vec3 plus_b = AttitudeReferences::fromSite(9.81, 64.0, FieldPolarity::kPlusB).field_earth_unit;
+  const Vec3 plus_b =
+      AttitudeReferences::fromSite(9.81, 64.0, FieldPolarity::kPlusB).field_earth_unit;
   EXPECT_GT(plus_b.x(), 0.0);
   EXPECT_LT(plus_b.z(), 0.0);
 }
@@ -49,7 +51,8 @@ TEST(References, DipAngleIsDerivedFromTheVectors) {
 }
 
 TEST(References, DeclinationTurnsTheHorizontalFieldEastOfNorth) {
-  const Vec3 h = AttitudeReferences::fromSite(9.81, 60.0, FieldPolarity::kPlusB, 10.0).field_earth_unit;
+  const Vec3 h =
+      AttitudeReferences::fromSite(9.81, 60.0, FieldPolarity::kPlusB, 10.0).field_earth_unit;
   const double horizontal = std::cos(60.0 * kRadPerDeg);
   EXPECT_NEAR(h.x(), horizontal * std::cos(10.0 * kRadPerDeg), 1e-15);
   EXPECT_NEAR(h.y(), -horizontal * std::sin(10.0 * kRadPerDeg), 1e-15);  // east is −y in NWU

@@ -150,13 +150,19 @@ Mat3 wahbaSvdLongDouble(const Vec3& g, const Vec3& h, const AttitudeReferences& 
                         const ObservationNoise& noise) {
   using Vec3L = Eigen::Matrix<long double, 3, 1>;
   using Mat3L = Eigen::Matrix<long double, 3, 3>;
-  auto unit = [](const Vec3& v) { const Vec3L l = v.cast<long double>(); return Vec3L(l / l.norm()); };
-  const long double wg = 1.0L / (static_cast<long double>(noise.gravity_sigma_rad) * noise.gravity_sigma_rad);
-  const long double wh = 1.0L / (static_cast<long double>(noise.field_sigma_rad) * noise.field_sigma_rad);
+  auto unit = [](const Vec3& v) {
+    const Vec3L l = v.cast<long double>();
+    return Vec3L(l / l.norm());
+  };
+  const long double wg =
+      1.0L / (static_cast<long double>(noise.gravity_sigma_rad) * noise.gravity_sigma_rad);
+  const long double wh =
+      1.0L / (static_cast<long double>(noise.field_sigma_rad) * noise.field_sigma_rad);
   const Mat3L b = wg * unit(r.gravity_earth_mps2) * unit(g).transpose() +
                   wh * unit(r.field_earth_unit) * unit(h).transpose();
   const Eigen::JacobiSVD<Mat3L> svd(b, Eigen::ComputeFullU | Eigen::ComputeFullV);
-  const long double d = svd.matrixU().determinant() * svd.matrixV().determinant() < 0 ? -1.0L : 1.0L;
+  const long double d =
+      svd.matrixU().determinant() * svd.matrixV().determinant() < 0 ? -1.0L : 1.0L;
   const Mat3L c = svd.matrixU() * Vec3L(1.0L, 1.0L, d).asDiagonal() * svd.matrixV().transpose();
   return c.cast<double>();
 }
@@ -168,13 +174,17 @@ TEST(StaticAttitude, WahbaClosedFormEqualsTheSvdOptimum) {
     for (int trial = 0; trial < 1000; ++trial) {
       const Mat3 c = randomRotation(prng);
       const auto s = sensedWithNoise(c, refs, prng, 0.3, 0.05);  // far worse than the seed
-      const ObservationNoise noise{std::pow(10.0, log_sigma(prng)), std::pow(10.0, log_sigma(prng))};
+      const ObservationNoise noise{std::pow(10.0, log_sigma(prng)),
+                                   std::pow(10.0, log_sigma(prng))};
       const Mat3 closed = *wahbaAttitude(s.acc_mps2, s.field_unit, refs, noise);
       const std::array<WahbaObservation, 2> obs = {
-          WahbaObservation{s.acc_mps2, refs.gravity_earth_mps2, 1.0 / std::pow(noise.gravity_sigma_rad, 2)},
-          WahbaObservation{s.field_unit, refs.field_earth_unit, 1.0 / std::pow(noise.field_sigma_rad, 2)}};
+          WahbaObservation{s.acc_mps2, refs.gravity_earth_mps2,
+                           1.0 / std::pow(noise.gravity_sigma_rad, 2)},
+          WahbaObservation{s.field_unit, refs.field_earth_unit,
+                           1.0 / std::pow(noise.field_sigma_rad, 2)}};
       Mat3 b = Mat3::Zero();
-      for (const auto& o : obs) b += o.weight * o.earth.normalized() * o.sensor.normalized().transpose();
+      for (const auto& o : obs)
+        b += o.weight * o.earth.normalized() * o.sensor.normalized().transpose();
       const Vec3 sv = Eigen::JacobiSVD<Mat3>(b).singularValues();
       const double kappa = sv(0) / sv(1);  // how far the small singular pair is from the zero one
       const double eps = std::numeric_limits<double>::epsilon();
@@ -195,7 +205,8 @@ TEST(StaticAttitude, WahbaClosedFormEqualsDavenportsQMethod) {
     const auto s = sensedWithNoise(c, kMedallion, prng, 0.2, 0.03);
     const ObservationNoise noise;  // the seed's weights
     const Mat3 closed = *wahbaAttitude(s.acc_mps2, s.field_unit, kMedallion, noise);
-    EXPECT_LT(maxAbs(closed - davenportQMethod(s.acc_mps2, s.field_unit, kMedallion, noise)), 1e-11);
+    EXPECT_LT(maxAbs(closed - davenportQMethod(s.acc_mps2, s.field_unit, kMedallion, noise)),
+              1e-11);
   }
 }
 
@@ -220,9 +231,15 @@ TEST(StaticAttitude, TriadAndWahbaIgnoreTheVectorsLengthsButTheRawMatrixDoesNot)
   const Mat3 c = randomRotation(prng);
   const auto s = sensedWithNoise(c, kMedallion, prng, kSeedSigmaAcc_mps2, kSeedSigmaField);
   const Vec3 g2 = 1.07 * s.acc_mps2, h2 = 0.6 * s.field_unit;
-  EXPECT_LT(maxAbs(*triadAttitude(g2, h2, kMedallion) - *triadAttitude(s.acc_mps2, s.field_unit, kMedallion)), 1e-15);
-  EXPECT_LT(maxAbs(*wahbaAttitude(g2, h2, kMedallion) - *wahbaAttitude(s.acc_mps2, s.field_unit, kMedallion)), 1e-15);
-  EXPECT_GT(maxAbs(*reportRawMatrix(g2, h2, kMedallion) - *reportRawMatrix(s.acc_mps2, s.field_unit, kMedallion)), 0.05);
+  EXPECT_LT(maxAbs(*triadAttitude(g2, h2, kMedallion) -
+                   *triadAttitude(s.acc_mps2, s.field_unit, kMedallion)),
+            1e-15);
+  EXPECT_LT(maxAbs(*wahbaAttitude(g2, h2, kMedallion) -
+                   *wahbaAttitude(s.acc_mps2, s.field_unit, kMedallion)),
+            1e-15);
+  EXPECT_GT(maxAbs(*reportRawMatrix(g2, h2, kMedallion) -
+                   *reportRawMatrix(s.acc_mps2, s.field_unit, kMedallion)),
+            0.05);
 }
 
 TEST(StaticAttitude, WahbaTendsToTriadFromTheMorePreciseVector) {
@@ -242,9 +259,10 @@ TEST(StaticAttitude, DegenerateSamplesAreErrorsWithAReason) {
   const double inf = std::numeric_limits<double>::infinity();
   const Vec3 g(0.1, 0.2, 9.8), h(-0.4, 0.1, 0.9);
   struct Case { Vec3 g, h; const char* word; };
-  for (const Case& k : {Case{Vec3::Zero(), h, "acceleration"}, Case{g, Vec3::Zero(), "field"},
-                        Case{Vec3(nan, 0, 9.8), h, "acceleration"}, Case{g, Vec3(0, inf, 1), "field"},
-                        Case{g, 0.1 * g, "parallel"}, Case{g, -0.1 * g, "parallel"}}) {
+  for (const Case& k :
+       {Case{Vec3::Zero(), h, "acceleration"}, Case{g, Vec3::Zero(), "field"},
+        Case{Vec3(nan, 0, 9.8), h, "acceleration"}, Case{g, Vec3(0, inf, 1), "field"},
+        Case{g, 0.1 * g, "parallel"}, Case{g, -0.1 * g, "parallel"}}) {
     for (StaticMethod m : {StaticMethod::kRawReport, StaticMethod::kTriad, StaticMethod::kWahba}) {
       auto r = staticAttitude(k.g, k.h, kMedallion, m);
       ASSERT_FALSE(r.ok()) << k.word;

@@ -27,7 +27,8 @@ Recording noisyRecording(std::size_t n, unsigned seed) {
   std::mt19937 prng(seed);
   Recording r;
   for (std::size_t i = 0; i < n; ++i) {
-    const auto s = sensedWithNoise(randomRotation(prng), kRefs, prng, kSeedSigmaAcc_mps2, kSeedSigmaField);
+    const auto s =
+        sensedWithNoise(randomRotation(prng), kRefs, prng, kSeedSigmaAcc_mps2, kSeedSigmaField);
     r.acc.push_back(s.acc_mps2);
     r.field.push_back(s.field_unit);
   }
@@ -92,7 +93,8 @@ TEST(StaticBatch, OnlyTheRequestedOutputsAreComputed) {
   EXPECT_EQ(summary->moving, 0u);  // quality not asked for: not counted
   auto full = computeStaticAttitude(rec.acc, rec.field, kRefs);
   ASSERT_TRUE(full.ok());
-  for (std::size_t i = 0; i < euler.size(); ++i) EXPECT_EQ(euler[i].yaw_deg, full->euler[i].yaw_deg);
+  for (std::size_t i = 0; i < euler.size(); ++i)
+    EXPECT_EQ(euler[i].yaw_deg, full->euler[i].yaw_deg);
   // Quality only: no rotation is solved, the flags still come.
   std::vector<SampleQuality> quality(rec.acc.size());
   StaticBatchOutputs q_only;

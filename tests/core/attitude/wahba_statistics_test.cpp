@@ -66,7 +66,8 @@ Trials runTrials(const AttitudeReferences& refs, const ObservationNoise& noise, 
   for (int k = 0; k < kTrials; ++k) {
     const Mat3 c = randomRotation(prng);
     const auto s = sensedWithNoise(c, refs, prng, kSeedSigmaAcc_mps2, kSeedSigmaField);
-    t.triad.push_back(rotationVector(*triadAttitude(s.acc_mps2, s.field_unit, refs) * c.transpose()));
+    t.triad.push_back(
+        rotationVector(*triadAttitude(s.acc_mps2, s.field_unit, refs) * c.transpose()));
     t.wahba.push_back(
         rotationVector(*wahbaAttitude(s.acc_mps2, s.field_unit, refs, noise) * c.transpose()));
   }
@@ -111,8 +112,9 @@ TEST(AttitudeStatistics, TriadCovarianceMatchesFirstOrderTheory) {
     const Mat3 j1 = -skew(r1) - (c / (s * s)) * r1 * (r2.transpose() * skew(r1));
     const Mat3 j2 = -(1.0 / s) * r1 * n.transpose();
     const double s1 = kSeedNoise.gravity_sigma_rad, s2 = kSeedNoise.field_sigma_rad;
-    const Mat3 predicted = j1 * (s1 * s1 * (Mat3::Identity() - r1 * r1.transpose())) * j1.transpose() +
-                           j2 * (s2 * s2 * (Mat3::Identity() - r2 * r2.transpose())) * j2.transpose();
+    const Mat3 predicted =
+        j1 * (s1 * s1 * (Mat3::Identity() - r1 * r1.transpose())) * j1.transpose() +
+        j2 * (s2 * s2 * (Mat3::Identity() - r2 * r2.transpose())) * j2.transpose();
     const Trials t = runTrials(refs, kSeedNoise, 42);
     expectCovarianceMatches(covariance(t.triad), predicted, 0.10);
   }
