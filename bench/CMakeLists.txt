@@ -8,3 +8,8 @@ foreach(source IN LISTS bench_sources)
   target_link_libraries(${name} PRIVATE geste_core benchmark::benchmark)
   geste_set_warnings(${name})
 endforeach()
+
+# The workbench's benchmark needs Qt: only with GESTE_BUILD_APP (bench/workbench/).
+if(TARGET geste_app)
+  add_subdirectory(workbench)
+endif()

@@ -1,0 +1,32 @@
+#pragma once
+// The dialogs of opening a session. All are window-modal and opened with open(), not exec():
+// no nested event loop, so a load finishing behind a dialog cannot re-enter a slot.
+
+#include <QString>
+
+#include "core/common/error.h"
+
+class QMessageBox;
+class QWidget;
+
+namespace geste::app {
+
+class SessionController;
+
+// File > Open: a file dialog whose choice goes to sessions->open().
+void showOpenSessionDialog(QWidget* parent, SessionController* sessions);
+
+// The failure of a load: what happened and where (Error::toString(): FILE:LINE:COLUMN:
+// expected …, found …) and what to do about it. Returns the box (deleted on close).
+QMessageBox* showSessionError(QWidget* parent, const Error& error);
+
+// What the user can do about an error of this kind, in one or two sentences.
+QString adviceFor(const Error& error);
+
+// Help > About: the version of Geste and of Qt.
+QMessageBox* showAbout(QWidget* parent);
+
+// The name filters of the open dialog.
+QString sessionFileFilter();
+
+}  // namespace geste::app

@@ -1,0 +1,66 @@
+#pragma once
+// The workbench window. It assembles: menus, toolbar, status bar, the start page and the
+// time plots, and connects them to the controllers. It owns no data and does no work; every
+// slot here is one call.
+
+#include <QMainWindow>
+#include <memory>
+
+#include "app/models/loaded_session.h"
+#include "core/common/error.h"
+
+class QAction;
+class QLabel;
+class QMimeData;
+class QStackedWidget;
+
+namespace geste::app {
+
+class LoadProgressWidget;
+class SessionController;
+class StartPage;
+class TimePlotsView;
+class TimeWindow;
+
+class MainWindow : public QMainWindow {
+  Q_OBJECT
+
+ public:
+  explicit MainWindow(SessionController* sessions, QWidget* parent = nullptr);
+
+  TimeWindow* timeWindow() const { return time_window_; }
+  TimePlotsView* plots() const { return plots_; }
+  StartPage* startPage() const { return start_page_; }
+  QLabel* summaryLabel() const { return summary_; }
+  LoadProgressWidget* progressWidget() const { return progress_; }
+  QAction* openAction() const { return open_action_; }
+  QAction* resetZoomAction() const { return reset_zoom_action_; }
+
+ protected:
+  void dragEnterEvent(QDragEnterEvent* event) override;
+  void dropEvent(QDropEvent* event) override;
+
+ private:
+  void createActions();
+  void createMenus();
+  void connectSessions();
+
+  SessionController* sessions_;
+  TimeWindow* time_window_;
+  QStackedWidget* pages_;
+  StartPage* start_page_;
+  TimePlotsView* plots_;
+  QLabel* summary_;
+  LoadProgressWidget* progress_;
+  QAction* open_action_ = nullptr;
+  QAction* quit_action_ = nullptr;
+  QAction* zoom_in_action_ = nullptr;
+  QAction* zoom_out_action_ = nullptr;
+  QAction* reset_zoom_action_ = nullptr;
+  QAction* about_action_ = nullptr;
+};
+
+// The local file a drag carries, if it carries exactly one ("" otherwise).
+QString droppedSessionPath(const QMimeData* mime);
+
+}  // namespace geste::app
