@@ -12,4 +12,6 @@ void registerInfoCommand(CLI::App& app, int& exit_status);
 
 void registerSiteCommand(CLI::App& app, int& exit_status);
 
+void registerFilterCommand(CLI::App& app, int& exit_status);
+
 }  // namespace geste::cli

@@ -13,6 +13,7 @@ namespace geste::cli {
 const RegisterCommand kCommands[] = {
     registerInfoCommand,
     registerSiteCommand,
+    registerFilterCommand,
     nullptr,
 };
 }  // namespace geste::cli
