@@ -14,4 +14,6 @@ void registerSiteCommand(CLI::App& app, int& exit_status);
 
 void registerFilterCommand(CLI::App& app, int& exit_status);
 
+void registerSimulateCommand(CLI::App& app, int& exit_status);
+
 }  // namespace geste::cli

@@ -14,6 +14,7 @@ const RegisterCommand kCommands[] = {
     registerInfoCommand,
     registerSiteCommand,
     registerFilterCommand,
+    registerSimulateCommand,
     nullptr,
 };
 }  // namespace geste::cli

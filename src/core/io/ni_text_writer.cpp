@@ -2,14 +2,11 @@
 
 #include <algorithm>
 #include <array>
-#include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
-#include <cstring>
-#include <filesystem>
-#include <fstream>
-#include <random>
+
+#include "core/io/atomic_file.h"
 
 namespace geste::io {
 
@@ -135,7 +132,8 @@ std::string niTextColumnHeader(const Channel& channel) {
   return cleanCell(name);
 }
 
-Status writeNiText(const Session& session, std::ostream& out, const NiTextWriteOptions& options) {
+Status writeNiTextChunks(const Session& session, const NiTextWriteOptions& options,
+                         const std::function<Status(std::string_view)>& sink) {
   std::string why;
   if (!options.isValid(&why)) return Error::usage(why);
   const std::size_t rows = session.rows();
@@ -178,7 +176,7 @@ Status writeNiText(const Session& session, std::ostream& out, const NiTextWriteO
   head += text(fr ? "Temps (s)" : "Time (s)");
   for (const Channel& ch : session.channels) head += '\t' + text(niTextColumnHeader(ch));
   head += style.eol;
-  out.write(head.data(), static_cast<std::streamsize>(head.size()));
+  if (Status st = sink(head); !st) return st;
 
   std::string buf;
   const std::size_t progress_every = std::max<std::size_t>(1, rows / 100);
@@ -199,55 +197,38 @@ Status writeNiText(const Session& session, std::ostream& out, const NiTextWriteO
     }
     buf += style.eol;
     if (buf.size() > (1u << 16)) {
-      out.write(buf.data(), static_cast<std::streamsize>(buf.size()));
+      if (Status st = sink(buf); !st) return st;
       buf.clear();
     }
   }
-  out.write(buf.data(), static_cast<std::streamsize>(buf.size()));
+  if (Status st = sink(buf); !st) return st;
   if (!reportProgress(options.progress, 1.0)) return Error::cancelled();
-  if (!out) return Error::io("", "the output stream failed");
   return {};
+}
+
+Status writeNiText(const Session& session, std::ostream& out, const NiTextWriteOptions& options) {
+  Status st = writeNiTextChunks(session, options, [&out](std::string_view bytes) -> Status {
+    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+    if (!out) return Error::io("", "the output stream failed");
+    return {};
+  });
+  return st;
 }
 
 Status writeNiText(const Session& session, const std::string& path,
                    const NiTextWriteOptions& options) {
-  return writeAtomically(path, [&](std::ostream& out) { return writeNiText(session, out, options); });
-}
-
-Status writeAtomically(const std::string& path,
-                       const std::function<Status(std::ostream&)>& body) {
-  namespace fs = std::filesystem;
-  const fs::path target(path);
-  if (target.filename().empty()) return Error::io(path, "not a file name");
-  std::random_device entropy;
-  char suffix[32];
-  std::snprintf(suffix, sizeof suffix, ".tmp-%08x", static_cast<unsigned>(entropy()));
-  const fs::path temp = target.parent_path() / (target.filename().string() + suffix);
-  std::ofstream out(temp, std::ios::binary | std::ios::trunc);
-  if (!out) {
-    return Error::io(path, std::string("cannot create the file: ") + std::strerror(errno));
+  // Validate first: a usage error must not even create the temporary.
+  std::string why;
+  if (!options.isValid(&why)) return Error::usage(why);
+  auto file = AtomicFile::create(path);
+  if (!file) return file.error();
+  AtomicFile& f = **file;
+  if (Status st = writeNiTextChunks(session, options,
+                                    [&f](std::string_view bytes) { return f.write(bytes); });
+      !st) {
+    return st;  // the AtomicFile's destructor removes the temporary
   }
-  Status status = body(out);
-  out.flush();
-  const bool written = static_cast<bool>(out);
-  out.close();
-  std::error_code ec;
-  if (!status || !written || !out) {
-    fs::remove(temp, ec);
-    if (!status) {
-      Error e = status.error();
-      if (e.file.empty() && e.kind == ErrorKind::kIo) e.file = path;
-      return e;
-    }
-    return Error::io(path, "cannot write the file (disk full?)");
-  }
-  fs::rename(temp, target, ec);
-  if (ec) {
-    std::error_code ignored;
-    fs::remove(temp, ignored);
-    return Error::io(path, "cannot replace the file: " + ec.message());
-  }
-  return {};
+  return f.commit();
 }
 
 }  // namespace geste::io

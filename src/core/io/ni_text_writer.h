@@ -51,8 +51,8 @@ struct NiTextWriteOptions {
   bool isValid(std::string* why) const;
 };
 
-// Writes `session` to `path` atomically (temporary file in the same folder, then rename):
-// on any failure `path` is untouched and no temporary is left behind.
+// Writes `session` to `path` atomically (atomic_file.h: a temporary in the same folder, then
+// rename): on any failure `path` is untouched and no temporary is left behind.
 Status writeNiText(const Session& session, const std::string& path,
                    const NiTextWriteOptions& options = {});
 
@@ -67,10 +67,9 @@ std::string niTextColumnHeader(const Channel& channel);
 // UTF-8 → Windows-1252; characters it cannot encode (and invalid UTF-8) become '?'.
 std::string utf8ToWindows1252(std::string_view utf8);
 
-// Streams a file's bytes through `body` into a temporary file next to `path`, then renames it
-// over `path`. If `body` fails, the stream fails, or the rename fails, the temporary is
-// removed and `path` is left as it was. (Shared by the NI text writer and the simulator's
-// truth files.)
-Status writeAtomically(const std::string& path, const std::function<Status(std::ostream&)>& body);
+// The bytes in chunks of about 64 KiB, in order, to `sink` (the two writers above use it);
+// stops at the first chunk the sink refuses and returns its error.
+Status writeNiTextChunks(const Session& session, const NiTextWriteOptions& options,
+                         const std::function<Status(std::string_view)>& sink);
 
 }  // namespace geste::io

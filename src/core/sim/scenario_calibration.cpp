@@ -3,19 +3,21 @@
 //
 // The attitude is C = Rz(ψ) · Ry(−θ) · Rz(−φ) · tremor: without tremor the specific force in
 // the sensor frame is g · (sin θ cos φ, sin θ sin φ, cos θ) — θ the angle of the sensor z axis
-// from the vertical, φ its azimuth — and the field is the same construction applied to Ht,
-// i.e. the gravity direction offset by the angle between Gt and Ht (26° in Paris) towards the
-// local direction π − ψ + (azimuth of Ht).
+// from the vertical, φ its azimuth — and the field is the same construction applied to Ht:
+// the gravity direction offset by the angle between Gt and Ht (26° in Paris) towards the
+// local direction α = (azimuth of Ht) − ψ (α = 0 along +θ, α = π back towards θ = 0).
 //
-// Full sphere: two passes, θ 0 → 180° then back to 0, each at a constant rate of the active
-// clock while φ turns (arms equally spaced in θ), and ψ chosen so that the field's offset
-// points along +θ on the way down and along −θ on the way back: together the two passes also
-// bring the field over both poles. The turnaround falls on a move boundary, where the hand is
-// at rest, so the angular velocity stays continuous. Rejected: a single cosine law for θ
-// (rushes through the equator, where the sphere has most of its area: 18 % left unvisited),
-// and a steadily turning ψ (the field's coverage then depends on a resonance between the ψ
-// and φ rates: 80-95 % from one seed to the next).
-// Hemisphere: one pass, θ 0 → θmax < 90°, the box never upside down.
+// The spiral is the equal-area one (cos θ falls linearly with the spiral parameter x while φ
+// turns at a constant rate), so its arms are evenly spread over the sphere's area, 2/turns
+// apart in cos θ; near both poles the linear law is blended into a parabola over a fraction
+// kPoleBlend of x, so θ' stays finite. ψ makes half a turn over the tumble, from α = π (the
+// field's offset points over the north pole while the box starts flat) to α = 0 (over the
+// south pole at the end, upside down), so the field's direction covers both caps as well.
+// Rejected: θ linear in x (arms equally spaced in θ, but the box spins about its own z near
+// the poles at the full φ rate: 240°/s peaks), a cosine law for θ (rushes through the
+// equator, 18 % of the sphere unvisited), a steadily turning ψ (the field's coverage then
+// hangs on a resonance between the ψ and φ rates: 80-95 % from one seed to the next).
+// Hemisphere: the same spiral down to θmax < 90°, with as many turns as keep the spacing.
 // The angles follow an "active clock" w(t) that stops during the pauses, so the hand really
 // stops (the tremor goes on).
 
@@ -66,6 +68,52 @@ std::vector<double> jitteredShares(Rng& rng, std::size_t count, double total) {
   return out;
 }
 
+// Fraction of the spiral parameter over which each pole's linear law is blended.
+constexpr double kPoleBlend = 0.03;
+
+struct PolarState {
+  double theta_rad;
+  double dtheta_dx;
+};
+
+// θ(x) of the equal-area spiral: 1 − cos θ = depth · g(x), with g linear in the middle and
+// parabolic over kPoleBlend at each end (C¹). 1 − g and g are formed without cancellation,
+// so θ and θ' stay exact next to the poles.
+PolarState spiralPolar(double x, double depth) {
+  constexpr double e = kPoleBlend;
+  const double scale = 1.0 / (1.0 - e);
+  x = std::clamp(x, 0.0, 1.0);
+  double g, one_minus_g, dg;
+  if (x < e) {
+    g = scale * x * x / (2.0 * e);
+    one_minus_g = 1.0 - g;
+    dg = scale * x / e;
+  } else if (x > 1.0 - e) {
+    const double r = 1.0 - x;
+    one_minus_g = scale * r * r / (2.0 * e);
+    g = 1.0 - one_minus_g;
+    dg = scale * r / e;
+  } else {
+    g = scale * (x - 0.5 * e);
+    one_minus_g = 1.0 - g;
+    dg = scale;
+  }
+  const double one_minus_cos = depth * g;                      // 1 − cos θ
+  const double one_plus_cos = 2.0 - depth + depth * one_minus_g;  // 1 + cos θ
+  PolarState p;
+  // tan(θ/2) = √((1 − cos θ) / (1 + cos θ)): exact at both poles, where asin or acos of a
+  // number near 1 would lose half the digits.
+  p.theta_rad = 2.0 * std::atan2(std::sqrt(one_minus_cos), std::sqrt(one_plus_cos));
+  const double sin_theta = std::sqrt(one_minus_cos * one_plus_cos);
+  // θ' = depth · g' / sin θ; at the very poles (x = 0, or x = 1 on the sphere) its limit.
+  if (sin_theta > 0.0) {
+    p.dtheta_dx = depth * dg / sin_theta;
+  } else {
+    p.dtheta_dx = std::sqrt(depth * scale / e);  // the same limit at both poles
+  }
+  return p;
+}
+
 }  // namespace
 
 Trajectory buildCalibrationTumble(const ScenarioOptions& options, Rng& rng) {
@@ -79,21 +127,8 @@ Trajectory buildCalibrationTumble(const ScenarioOptions& options, Rng& rng) {
   // Pauses give way when the session is short: the tumble itself keeps ≥ 40 % of the time.
   while (pauses > 0 && activeFor(pauses) < 0.4 * total) --pauses;
   const double active = activeFor(pauses);
-  const bool two_passes = !c.hemisphere;
-
-  // Moves between the pauses; with two passes the turnaround is the boundary after the first
-  // half of the moves (a zero-length stop if there is no pause there), at w = active / 2.
-  const std::size_t move_count =
-      std::max<std::size_t>(static_cast<std::size_t>(pauses) + 1, two_passes ? 2 : 1);
-  std::vector<double> moves;
-  if (two_passes) {
-    const std::size_t first = move_count / 2;
-    moves = jitteredShares(rng, first, 0.5 * active);
-    const std::vector<double> second = jitteredShares(rng, move_count - first, 0.5 * active);
-    moves.insert(moves.end(), second.begin(), second.end());
-  } else {
-    moves = jitteredShares(rng, move_count, active);
-  }
+  const std::vector<double> moves =
+      jitteredShares(rng, static_cast<std::size_t>(pauses) + 1, active);
 
   ScalarProfile clock(0.0);  // w(t) [s of active time]
   addPhase(t, "still", 0.0, still);
@@ -103,11 +138,10 @@ Trajectory buildCalibrationTumble(const ScenarioOptions& options, Rng& rng) {
     clock.addStep(cursor, moves[i], moves[i]);
     addPhase(t, "tumble", cursor, cursor + moves[i]);
     cursor += moves[i];
-    const double pause = static_cast<int>(i) < pauses ? c.pause_s : 0.0;
-    if (i + 1 < moves.size() && pause > 0.0) {
-      t.holds.push_back({cursor, cursor + pause, Quat::Identity()});
-      addPhase(t, "pause", cursor, cursor + pause);
-      cursor += pause;
+    if (i + 1 < moves.size()) {
+      t.holds.push_back({cursor, cursor + c.pause_s, Quat::Identity()});
+      addPhase(t, "pause", cursor, cursor + c.pause_s);
+      cursor += c.pause_s;
     }
   }
   addPhase(t, "still", cursor, std::max(total, cursor));
@@ -120,37 +154,29 @@ Trajectory buildCalibrationTumble(const ScenarioOptions& options, Rng& rng) {
   const double theta_max =
       c.hemisphere ? std::max(0.0, kPi / 2 - wander_rad - 2.0 * tremor_rad - 2.0 * kRadPerDeg)
                    : kPi;
-  const double pass_w = two_passes ? 0.5 * active : active;
-  // φ makes spiral_turns · θmax/π turns per pass: arm spacing 180° / spiral_turns per pass.
-  const double phi_rate = 2.0 * kPi * c.spiral_turns * (theta_max / kPi) / pass_w;
-  const double theta_rate = theta_max / pass_w;
-  // ψ puts the field's offset along +θ, then (second pass) along −θ; a random ±15° on top.
+  // 1 − cos θ runs from 0 to depth: 2 for the sphere, 1 − cos θmax for the hemisphere.
+  const double depth = 1.0 - std::cos(theta_max);
+  const double turns = c.spiral_turns * depth / 2.0;
+  const double phi_rate = 2.0 * kPi * turns / active;  // d φ / d w
   const double field_azimuth = std::atan2(field_ref.y(), field_ref.x());
-  const double psi0 = field_azimuth + rng.uniform(-15.0, 15.0) * kRadPerDeg;
-  ScalarProfile psi_flip(0.0);
-  if (two_passes) {
-    // Over the first move of the second pass, with the clock: d/dw of a step in w.
-    psi_flip.addStep(pass_w, moves[move_count / 2], kPi);
-  }
+  const double psi0 = field_azimuth - kPi + rng.uniform(-15.0, 15.0) * kRadPerDeg;
+  const double psi_rate = (c.hemisphere ? 0.0 : kPi) / active;
   const Wander wander_theta = makeWander(rng, wander_rad);
   const Wander wander_phi = makeWander(rng, wander_rad);
   const Wander wander_psi = makeWander(rng, wander_rad);
 
   auto base = [=](double time) {
     const ScalarState w = clock.at(time);
-    const double first = std::min(w.value, pass_w);
-    const double back = std::max(0.0, w.value - pass_w);
-    const double dtheta_dw = w.value < pass_w ? theta_rate : -theta_rate;
+    const PolarState polar = spiralPolar(w.value / active, depth);
     const auto [wt, dwt] = wander_theta.at(w.value);
     const auto [wp, dwp] = wander_phi.at(w.value);
     const auto [wy, dwy] = wander_psi.at(w.value);
-    const ScalarState flip = psi_flip.at(w.value);  // evaluated in clock time
-    const double theta = theta_rate * (first - back) + wt;
-    const double dtheta = (dtheta_dw + dwt) * w.rate;
+    const double theta = polar.theta_rad + wt;
+    const double dtheta = (polar.dtheta_dx / active + dwt) * w.rate;
     const double phi = phi_rate * w.value + wp;
     const double dphi = (phi_rate + dwp) * w.rate;
-    const double psi = psi0 + flip.value + wy;
-    const double dpsi = (flip.rate + dwy) * w.rate;
+    const double psi = psi0 + psi_rate * w.value + wy;
+    const double dpsi = (psi_rate + dwy) * w.rate;
     return evaluateAxisChain(std::vector<AxisAngleRate>{
         {Vec3::UnitZ(), psi, dpsi}, {Vec3::UnitY(), -theta, -dtheta}, {Vec3::UnitZ(), -phi, -dphi}});
   };

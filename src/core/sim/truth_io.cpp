@@ -3,10 +3,9 @@
 #include <charconv>
 #include <cmath>
 #include <nlohmann/json.hpp>
-#include <ostream>
 
 #include "core/common/version.h"
-#include "core/io/ni_text_writer.h"
+#include "core/io/atomic_file.h"
 #include "core/model/calibration_json.h"
 
 namespace geste::sim {
@@ -15,7 +14,8 @@ using Json = nlohmann::ordered_json;  // keys in the documented order, not sorte
 
 namespace {
 
-Json vec(const Vec3& v) { return Json::array({v.x(), v.y(), v.z()}); }
+// + 0.0 turns −0 (e.g. the reference field's y) into 0 in the text.
+Json vec(const Vec3& v) { return Json::array({v.x() + 0.0, v.y() + 0.0, v.z() + 0.0}); }
 Json quat(const Quat& q) { return Json::array({q.w(), q.x(), q.y(), q.z()}); }
 
 Json attitudeJson(const Quat& q) {
@@ -182,10 +182,10 @@ Json truthJson(const SimulatedSession& s) {
 }
 
 Status writeText(const std::string& path, const std::string& text) {
-  return io::writeAtomically(path, [&](std::ostream& out) -> Status {
-    out.write(text.data(), static_cast<std::streamsize>(text.size()));
-    return {};
-  });
+  auto file = io::AtomicFile::create(path);
+  if (!file) return file.error();
+  if (Status st = (*file)->write(text); !st) return st;
+  return (*file)->commit();
 }
 
 // Shortest text that reads back as the same double (std::to_chars, locale-free).
@@ -231,41 +231,42 @@ Status writeTruthCsv(const std::string& path, const SimulatedSession& simulated)
   if (t.series.size() != t.samples) {
     return Error::processing("the per-sample truth was not recorded (record_truth_samples)");
   }
-  return io::writeAtomically(path, [&](std::ostream& out) -> Status {
-    std::string buf = truthCsvHeader() + "\n";
-    for (const TruthSample& s : t.series) {
-      appendDouble(buf, s.time_s);
-      auto add3 = [&](const Vec3& v) {
-        for (int k = 0; k < 3; ++k) {
-          buf += ',';
-          appendDouble(buf, v[k]);
-        }
-      };
-      add3(s.euler_deg);
-      for (double x : {s.q_sensor_to_earth.w(), s.q_sensor_to_earth.x(), s.q_sensor_to_earth.y(),
-                       s.q_sensor_to_earth.z()}) {
+  auto file = io::AtomicFile::create(path);
+  if (!file) return file.error();
+  io::AtomicFile& out = **file;
+  std::string buf = truthCsvHeader() + "\n";
+  for (const TruthSample& s : t.series) {
+    appendDouble(buf, s.time_s);
+    auto add3 = [&](const Vec3& v) {
+      for (int k = 0; k < 3; ++k) {
         buf += ',';
-        appendDouble(buf, x);
+        appendDouble(buf, v[k]);
       }
-      add3(s.omega_sensor_radps);
-      add3(s.acc_earth_mps2);
-      add3(s.vel_earth_mps);
-      add3(s.pos_earth_m);
-      add3(s.specific_force_sensor_mps2);
-      add3(s.field_sensor);
-      buf += s.disturbed ? ",1" : ",0";
-      add3(s.disturbance_earth);
-      buf += ',' + std::to_string(s.phase_id) + ',';
-      if (s.phase_id >= 0) appendCsvText(buf, t.phases[static_cast<std::size_t>(s.phase_id)].label);
-      buf += '\n';
-      if (buf.size() > (1u << 16)) {
-        out.write(buf.data(), static_cast<std::streamsize>(buf.size()));
-        buf.clear();
-      }
+    };
+    add3(s.euler_deg);
+    for (double x : {s.q_sensor_to_earth.w(), s.q_sensor_to_earth.x(), s.q_sensor_to_earth.y(),
+                     s.q_sensor_to_earth.z()}) {
+      buf += ',';
+      appendDouble(buf, x);
     }
-    out.write(buf.data(), static_cast<std::streamsize>(buf.size()));
-    return {};
-  });
+    add3(s.omega_sensor_radps);
+    add3(s.acc_earth_mps2);
+    add3(s.vel_earth_mps);
+    add3(s.pos_earth_m);
+    add3(s.specific_force_sensor_mps2);
+    add3(s.field_sensor);
+    buf += s.disturbed ? ",1" : ",0";
+    add3(s.disturbance_earth);
+    buf += ',' + std::to_string(s.phase_id) + ',';
+    if (s.phase_id >= 0) appendCsvText(buf, t.phases[static_cast<std::size_t>(s.phase_id)].label);
+    buf += '\n';
+    if (buf.size() > (1u << 16)) {
+      if (Status st = out.write(buf); !st) return st;
+      buf.clear();
+    }
+  }
+  if (Status st = out.write(buf); !st) return st;
+  return out.commit();
 }
 
 std::string trueCalibrationJsonText(const Truth& truth) {

@@ -64,8 +64,9 @@ TEST(CalibrationTumble, GravityAndFieldVisitTheWholeSphere) {
     auto all = [](const Vec3&) { return true; };
     EXPECT_GE(gravity.coverage(all), 0.97) << seed;
     EXPECT_GE(field.coverage(all), 0.97) << seed;
-    // Each axis of both sensors comes within 12° of the reference direction and its opposite
-    // (arms 22.5° apart, plus wander): what the extremum method needs, up to 1 − cos 12° ≈ 2 %.
+    // Each axis comes within 8° (accelerometer) and 13° (magnetometer, whose directions are
+    // the spiral offset by 26°) of the reference direction and its opposite: what the
+    // extremum method needs, up to 1 − cos 8° ≈ 1 % and 1 − cos 13° ≈ 2.6 % on S.
     for (int k = 0; k < 3; ++k) {
       double hi_g = -1, lo_g = 1, hi_h = -1, lo_h = 1;
       for (const TruthSample& ts : s.truth.series) {
@@ -76,8 +77,8 @@ TEST(CalibrationTumble, GravityAndFieldVisitTheWholeSphere) {
         hi_h = std::max(hi_h, h);
         lo_h = std::min(lo_h, h);
       }
-      const double c12 = std::cos(12.0 * kRadPerDeg);
-      EXPECT_GT(std::min({hi_g, -lo_g, hi_h, -lo_h}), c12) << "seed " << seed << " axis " << k;
+      EXPECT_GT(std::min(hi_g, -lo_g), std::cos(8.0 * kRadPerDeg)) << "seed " << seed << " axis " << k;
+      EXPECT_GT(std::min(hi_h, -lo_h), std::cos(13.0 * kRadPerDeg)) << "seed " << seed << " axis " << k;
     }
   }
 }
@@ -93,7 +94,7 @@ TEST(CalibrationTumble, HemisphereOptionCoversOnlyHalfTheSphere) {
     lowest = std::min(lowest, ts.specific_force_sensor_mps2.normalized().z());
   }
   EXPECT_GE(lowest, 0.0);  // never upside down
-  // θ stays below 90° minus the wander and a margin (≈ 75°): cells above z = 0.3 (θ < 72°).
+  // θ stays below 90° minus the wander and a margin (≈ 81°): cells above z = 0.3 (θ < 72°).
   EXPECT_GE(gravity.coverage([](const Vec3& c) { return c.z() > 0.3; }), 0.9);
   EXPECT_EQ(gravity.coverage([](const Vec3& c) { return c.z() < -0.15; }), 0.0);
 }
