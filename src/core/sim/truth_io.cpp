@@ -16,11 +16,14 @@ namespace {
 
 // + 0.0 turns −0 (e.g. the reference field's y) into 0 in the text.
 Json vec(const Vec3& v) { return Json::array({v.x() + 0.0, v.y() + 0.0, v.z() + 0.0}); }
-Json quat(const Quat& q) { return Json::array({q.w(), q.x(), q.y(), q.z()}); }
+Json quat(const Quat& q) {
+  return Json::array({q.w() + 0.0, q.x() + 0.0, q.y() + 0.0, q.z() + 0.0});
+}
 
 Json attitudeJson(const Quat& q) {
   const Vec3 e = eulerDegFromQuat(q);
-  return Json{{"roll_deg", e.x()}, {"pitch_deg", e.y()}, {"yaw_deg", e.z()}, {"q_wxyz", quat(q)}};
+  return Json{{"roll_deg", e.x() + 0.0}, {"pitch_deg", e.y() + 0.0}, {"yaw_deg", e.z() + 0.0},
+              {"q_wxyz", quat(q)}};
 }
 
 // The true calibration in the geste-calibration layout, written by the model's own writer
@@ -188,10 +191,10 @@ Status writeText(const std::string& path, const std::string& text) {
   return (*file)->commit();
 }
 
-// Shortest text that reads back as the same double (std::to_chars, locale-free).
+// Shortest text that reads back as the same double (std::to_chars, locale-free); −0 as 0.
 void appendDouble(std::string& out, double v) {
   char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  const auto r = std::to_chars(buf, buf + sizeof buf, v + 0.0);
   out.append(buf, r.ptr);
 }
 

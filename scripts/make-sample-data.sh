@@ -1,0 +1,26 @@
+#!/usr/bin/env bash
+# Regenerates the simulated sample sessions in data/ (data/README.md describes them).
+# Deterministic: the same geste version writes the same bytes. All sessions share one
+# simulated device (--device-seed 2007), so data/calibration-tumble.truth-calibration.json is
+# the true calibration of every one of them.
+# Usage: scripts/make-sample-data.sh [path/to/geste]   (default: build/geste)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+GESTE="${1:-build/geste}"
+[ -x "$GESTE" ] || { echo "no geste binary at $GESTE (build first, or pass its path)" >&2; exit 2; }
+DEVICE=(--device-seed 2007)
+
+"$GESTE" simulate calibration --seed 11 "${DEVICE[@]}" -o data/calibration-tumble.txt \
+  --truth data/calibration-tumble.truth.json \
+  --truth-calibration data/calibration-tumble.truth-calibration.json
+"$GESTE" simulate static --seed 12 "${DEVICE[@]}" -o data/static-poses.txt \
+  --truth data/static-poses.truth.json
+"$GESTE" simulate dynamic-z --seed 13 "${DEVICE[@]}" -o data/dynamic-z.txt \
+  --truth data/dynamic-z.truth.json
+"$GESTE" simulate archery --seed 14 "${DEVICE[@]}" --variant fr --start 2007-04-24T10:12:30.000 \
+  -o data/archery-draw.txt --truth data/archery-draw.truth.json
+"$GESTE" simulate lifting --seed 15 "${DEVICE[@]}" -o data/guided-lift.txt \
+  --truth data/guided-lift.truth.json
+"$GESTE" simulate disturbed --seed 16 "${DEVICE[@]}" -o data/magnetic-disturbance.txt \
+  --truth data/magnetic-disturbance.truth.json
+ls -l data/*.txt data/*.json
