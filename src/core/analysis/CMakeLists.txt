@@ -1,0 +1,1 @@
+geste_add_core_module(analysis DEPENDS geste_model geste_dsp geste_attitude)
