@@ -59,7 +59,10 @@ void printSummary(const Session& session, const InfoCommandOptions& options) {
       std::cout << "  " << key << (value.empty() ? "" : ": " + value) << '\n';
     }
   }
-  std::cout << "Warnings     " << (session.warnings.empty() ? std::string("none") : std::to_string(session.warnings.size())) << '\n';
+  std::cout << "Warnings     "
+            << (session.warnings.empty() ? std::string("none")
+                                         : std::to_string(session.warnings.size()))
+            << '\n';
   for (const std::string& w : session.warnings) std::cout << "  - " << w << '\n';
 }
 

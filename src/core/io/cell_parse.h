@@ -4,8 +4,11 @@
 // resolution of a time cell, and, on the slow path only, why a cell is not a number.
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
+#include <cstring>
 #include <string>
 #include <string_view>
 #include <system_error>
@@ -14,10 +17,86 @@
 
 namespace geste::io {
 
+inline double pow10i(int k);
+
+// The value of 8 ASCII digits read as one little-endian word (the SWAR method of fast_float
+// and simdjson: three multiplications instead of eight dependent multiply-adds).
+inline std::uint32_t eightDigitsValue(std::uint64_t chars) {
+  constexpr std::uint64_t kMask = 0x000000FF000000FF;
+  constexpr std::uint64_t kMul1 = 0x000F424000000064;  // 100 + (1000000 << 32)
+  constexpr std::uint64_t kMul2 = 0x0000271000000001;  // 1 + (10000 << 32)
+  chars -= 0x3030303030303030;
+  chars = (chars * 10) + (chars >> 8);
+  chars = (((chars & kMask) * kMul1) + (((chars >> 16) & kMask) * kMul2)) >> 32;
+  return static_cast<std::uint32_t>(chars);
+}
+
+// Appends the decimal digits at s to m (at most 20 are counted in `count`; more means the
+// caller gives up, so m never has to hold them). Up to 8 at a time while 8 bytes of the line
+// remain: the first non-digit byte of the word is found exactly, because the borrows and
+// carries of the byte tests only run towards the later bytes.
+inline const char* appendDigits(const char* s, const char* end, std::uint64_t& m, int& count) {
+  static constexpr std::uint64_t kPow10u[] = {1,      10,      100,      1000,     10000,
+                                              100000, 1000000, 10000000, 100000000};
+  if constexpr (std::endian::native == std::endian::little) {
+    while (end - s >= 8 && count <= 19) {
+      std::uint64_t chunk = 0;
+      std::memcpy(&chunk, s, 8);
+      const std::uint64_t x = chunk - 0x3030303030303030;
+      const std::uint64_t non_digit = (x | (x + 0x7676767676767676)) & 0x8080808080808080;
+      const int n = non_digit == 0 ? 8 : std::countr_zero(non_digit) / 8;
+      if (n == 0) return s;
+      // The n digits to the top bytes, '0' characters below them: "123" -> "00000123".
+      const std::uint64_t digits =
+          n == 8 ? chunk : (chunk << (8 * (8 - n))) | (0x3030303030303030 >> (8 * n));
+      m = m * kPow10u[n] + eightDigitsValue(digits);
+      count += n;
+      s += n;
+      if (n < 8) return s;
+    }
+  }
+  while (s < end && static_cast<unsigned char>(*s - '0') < 10 && count <= 19) {
+    m = m * 10 + static_cast<unsigned>(*s - '0');
+    ++count;
+    ++s;
+  }
+  while (s < end && static_cast<unsigned char>(*s - '0') < 10) {  // past 19 digits: count only
+    ++count;
+    ++s;
+  }
+  return s;
+}
+
+// Clinger's fast path for the plain decimals that make up sensor logs ("2.4512031"): with at
+// most 19 digits, a mantissa m below 2^53 and at most 22 decimals, m and 10^k are exact
+// doubles and m / 10^k is the correctly rounded value — the same bits fast_float gives, about
+// three times sooner. Anything else (an exponent, more digits) returns nullptr for fast_float.
+inline const char* parsePlainDecimal(const char* p, const char* end, char decimal,
+                                     double& value) {
+  const char* s = p;
+  const bool negative = s < end && *s == '-';
+  if (negative) ++s;
+  std::uint64_t m = 0;
+  int count = 0;  // digits read, leading zeros included (more than 19: not this path)
+  s = appendDigits(s, end, m, count);
+  int fraction = 0;
+  if (s < end && *s == decimal) {
+    const int before = count;
+    s = appendDigits(s + 1, end, m, count);
+    fraction = count - before;
+  }
+  if (count == 0 || count > 19 || fraction > 22 || m > (std::uint64_t{1} << 53)) return nullptr;
+  if (s < end && (*s == 'e' || *s == 'E')) return nullptr;
+  const double v = static_cast<double>(m) / pow10i(fraction);
+  value = negative ? -v : v;
+  return s;
+}
+
 // Parses a number at the start of [p, end) (no leading spaces). Returns the end of the number,
 // or nullptr when none starts there or it is not finite (NaN, Inf, 1e999). A leading '+' is
 // accepted (spreadsheets write it); "nan"/"inf" never are (they start with a letter).
 inline const char* parseNumberPrefix(const char* p, const char* end, char decimal, double& value) {
+  if (const char* q = parsePlainDecimal(p, end, decimal, value)) return q;
   const char* s = p;
   if (s < end && *s == '+') {
     ++s;

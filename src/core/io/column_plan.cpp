@@ -93,6 +93,12 @@ Result<ColumnPlan> planColumns(const TextLayout& layout, const ReadOptions& opti
     naming_headers.push_back(layout.pairs ? pairChannelHeader(header, headerAt(layout, k - 1))
                                           : header);
   }
+  if (channel_columns.empty()) {
+    return Error::at(path, layout.first_data_line, 1,
+                     "at least one data column besides the time column",
+                     "only " + std::to_string(n) + (n == 1 ? " column" : " columns") +
+                         " of times");
+  }
   const ChannelNaming naming = nameChannels(naming_headers);
   for (std::size_t i = 0; i < channel_columns.size(); ++i) {
     Channel c;

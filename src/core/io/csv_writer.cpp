@@ -4,6 +4,8 @@
 #include <cmath>
 
 #include "core/io/atomic_file.h"
+#include "core/io/cell_parse.h"
+#include "core/io/datetime_parse.h"
 
 namespace geste::io {
 namespace {
@@ -27,7 +29,15 @@ std::string oneLine(const std::string& s) {
 }  // namespace
 
 std::string csvHeaderCell(const std::string& name) {
-  const bool quote = name.find_first_of(",\"\r\n") != std::string::npos ||
+  const char* b = name.data();
+  const char* e = b + name.size();
+  double number = 0.0;
+  DateTimeValue datetime;
+  // A name that reads as a number or a date-time is quoted, or the header would look like a
+  // (damaged) data row to a reader.
+  const bool looks_like_data = !name.empty() && (parseNumberPrefix(b, e, '.', number) == e ||
+                                                 parseDateTime(b, e, ".", datetime) == e);
+  const bool quote = looks_like_data || name.find_first_of(",\"\r\n") != std::string::npos ||
                      (!name.empty() && (name.front() == ' ' || name.back() == ' '));
   if (!quote) return name;
   std::string out = "\"";
@@ -62,12 +72,18 @@ Status writeCsv(const std::string& path, const TimeBase& time, const std::vector
     }
   }
   const bool explicit_times = !time.isUniform();
-  for (std::size_t i = 0; explicit_times && i < rows; ++i) {
-    if (!std::isfinite(time.explicitTimesS()[i])) {
-      Error e = Error::processing("time sample " + std::to_string(i + 1) + " is not finite");
+  double previous = 0.0;
+  for (std::size_t i = 0; i < rows; ++i) {
+    const double t = explicit_times ? time.explicitTimesS()[i] : time.at(i);
+    // A start so large that start + i / rate rounds to the previous time would write a
+    // time_s column no reader can take for time.
+    if (!std::isfinite(t) || (i > 0 && !(t > previous))) {
+      Error e = Error::processing("time sample " + std::to_string(i + 1) + " (" +
+                                  std::to_string(t) + " s) is not finite or not after the previous one");
       e.file = path;
       return e;
     }
+    previous = t;
   }
 
   auto created = AtomicFile::create(path);

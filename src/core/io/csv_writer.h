@@ -41,7 +41,7 @@ Status writeSessionCsv(const std::string& path, const Session& session,
                        const CsvWriteOptions& options = {});
 
 // A header cell as CSV writes it: quoted (with doubled quotes) when it holds a comma, a quote,
-// a line break or outer spaces.
+// a line break or outer spaces, or reads as a number or a date-time.
 std::string csvHeaderCell(const std::string& name);
 
 }  // namespace geste::io

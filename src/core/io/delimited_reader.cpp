@@ -113,14 +113,14 @@ Result<TimeBase> timeWithoutColumn(std::size_t rows, const TextLayout& layout,
 }  // namespace
 
 Result<Session> readDelimitedText(const std::string& path, const ReadOptions& options,
-                                  const std::string& format) {
-  auto layout = sniffTextLayout(path);
+                                  const std::string& format, const DelimitedReadTuning& tuning) {
+  auto layout = sniffTextLayout(path, tuning.sniff, tuning.lines);
   if (!layout) return layout.error();
   auto plan = planColumns(*layout, options, path);
   if (!plan) return plan.error();
 
   RowStreamer streamer(path, *layout, *plan);
-  if (Status s = streamer.run(options.progress); !s) return s.error();
+  if (Status s = streamer.run(options.progress, tuning.lines); !s) return s.error();
 
   Session session;
   session.source_path = path;

@@ -8,15 +8,25 @@
 #include <string>
 
 #include "core/common/result.h"
+#include "core/io/line_reader.h"
 #include "core/io/session_reader.h"
+#include "core/io/text_sniffer.h"
 #include "core/model/session.h"
 
 namespace geste::io {
+
+// Buffers and window of the reader; the defaults are readSession's. Tests and the fuzzer use
+// small ones (a 2 MiB line buffer costs milliseconds per file under AddressSanitizer).
+struct DelimitedReadTuning {
+  LineReaderOptions lines;  // read chunk and longest accepted line [bytes]
+  SniffOptions sniff;       // how many lines decide the layout
+};
 
 // `format` names the result ("ni-text" or "csv"); empty = decide from the file: "csv" for a
 // .csv file or a comma-delimited one with at most a names row (and '#' comment lines),
 // "ni-text" otherwise.
 Result<Session> readDelimitedText(const std::string& path, const ReadOptions& options,
-                                  const std::string& format = {});
+                                  const std::string& format = {},
+                                  const DelimitedReadTuning& tuning = {});
 
 }  // namespace geste::io

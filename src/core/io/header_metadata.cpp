@@ -133,7 +133,8 @@ std::optional<HeaderRate> headerSampleRate(
       if (!seconds) continue;
       rate = 1.0 / (*number * *seconds);
     }
-    if (std::isfinite(rate) && rate > 0.0) return HeaderRate{rate, whole_key};
+    // Outside this range a "rate" is not one a logger was set to (and 1/rate may overflow).
+    if (rate >= kMinRateHz && rate <= kMaxRateHz) return HeaderRate{rate, whole_key};
   }
   return std::nullopt;
 }

@@ -19,6 +19,10 @@ namespace geste::io {
 std::pair<std::string, std::string> parseMetadataLine(std::string_view line, char delimiter,
                                                       TextEncoding encoding);
 
+// Sample rates the readers accept, from a header or --rate [Hz].
+inline constexpr double kMinRateHz = 1e-6;
+inline constexpr double kMaxRateHz = 1e9;
+
 struct HeaderRate {
   double rate_hz = 0.0;
   std::string key;  // as written

@@ -3,6 +3,10 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdint>
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
 
 #include "core/io/cell_parse.h"
 #include "core/io/header_metadata.h"
@@ -36,6 +40,22 @@ std::string delimiterName(char d) {
   }
 }
 
+// Filling 200 MB of fresh column memory costs one page fault per 4 KiB page — a third of the
+// read time on a virtual machine. Transparent huge pages (2 MiB) make that 512 times fewer;
+// with THP in its usual "madvise" mode they must be asked for. Only whole 2 MiB pages inside
+// the buffer are advised, so the untouched tail of a reservation stays free.
+void adviseHugePages(void* data, std::size_t bytes) {
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+  constexpr std::uintptr_t kHuge = std::uintptr_t{2} << 20;
+  const auto begin = (reinterpret_cast<std::uintptr_t>(data) + kHuge - 1) & ~(kHuge - 1);
+  const auto end = (reinterpret_cast<std::uintptr_t>(data) + bytes) & ~(kHuge - 1);
+  if (end > begin) ::madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
+#else
+  (void)data;
+  (void)bytes;
+#endif
+}
+
 std::string shortNumber(double v) {
   char buf[32];
   const auto r = std::to_chars(buf, buf + sizeof buf, v);
@@ -67,8 +87,8 @@ RowStreamer::RowStreamer(std::string path, const TextLayout& layout, ColumnPlan&
   }
 }
 
-Status RowStreamer::run(const ProgressCallback& progress) {
-  auto opened = LineReader::open(path_);
+Status RowStreamer::run(const ProgressCallback& progress, const LineReaderOptions& line_options) {
+  auto opened = LineReader::open(path_, line_options);
   if (!opened) return opened.error();
   LineReader& reader = **opened;
   const std::size_t size = reader.fileSize();
@@ -81,7 +101,10 @@ Status RowStreamer::run(const ProgressCallback& progress) {
   reserved_rows_ = static_cast<std::size_t>(data_bytes / bytes_per_row * 1.25) + 1024;
   reserved_rows_ = std::min(reserved_rows_, size / 2 + 16);
   for (std::vector<double>* sink : sinks_) {
-    if (sink != nullptr) sink->reserve(reserved_rows_);
+    if (sink != nullptr) {
+      sink->reserve(reserved_rows_);
+      adviseHugePages(sink->data(), sink->capacity() * sizeof(double));
+    }
   }
   tracker_ = TimeTracker(reserved_rows_);
 

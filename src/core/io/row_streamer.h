@@ -18,6 +18,7 @@
 #include "core/common/result.h"
 #include "core/io/column_plan.h"
 #include "core/io/datetime_parse.h"
+#include "core/io/line_reader.h"
 #include "core/io/text_sniffer.h"
 #include "core/io/time_tracker.h"
 
@@ -28,7 +29,7 @@ class RowStreamer {
   RowStreamer(std::string path, const TextLayout& layout, ColumnPlan& plan);
 
   // Reads every data row. The plan's channels receive the values; the tracker the times.
-  Status run(const ProgressCallback& progress);
+  Status run(const ProgressCallback& progress, const LineReaderOptions& line_options = {});
 
   std::size_t rows() const { return rows_; }
   TimeTracker& tracker() { return tracker_; }

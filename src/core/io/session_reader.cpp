@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include "core/io/delimited_reader.h"
+#include "core/io/header_metadata.h"
 #include "core/io/lvm_reader.h"
 #include "core/io/text_encoding.h"
 
@@ -38,8 +39,8 @@ std::string firstBytes(const std::string& path, std::size_t count) {
 }  // namespace
 
 bool ReadOptions::isValid(std::string* why) const {
-  if (rate_hz && !(std::isfinite(*rate_hz) && *rate_hz > 0.0)) {
-    if (why) *why = "--rate must be a positive number of hertz";
+  if (rate_hz && !(*rate_hz >= kMinRateHz && *rate_hz <= kMaxRateHz)) {
+    if (why) *why = "--rate must be between 1e-6 and 1e9 Hz";
     return false;
   }
   if (!(format.empty() || format == "ni-text" || format == "csv" || format == "lvm")) {

@@ -38,6 +38,10 @@ struct LineClass {
   bool first_datetime = false;
   bool first_number = false;     // the first cell alone is a number or a date-time
   std::size_t numeric_cells = 0;
+  // The same, counting unquoted cells only: a writer quotes a name that reads as a number
+  // (csv_writer.h), so a quoted cell above the data is a name, not a damaged value.
+  bool first_number_unquoted = false;
+  std::size_t unquoted_numeric_cells = 0;
 };
 
 const char* fractionSeparators(char delimiter) { return delimiter == ',' ? "." : ".,"; }
@@ -74,7 +78,9 @@ LineClass classify(std::string_view line, const Candidate& c) {
       out.first_datetime = true;
     }
     if (i == 0) out.first_number = ok;
+    if (i == 0) out.first_number_unquoted = ok && !cells[i].quoted;
     if (ok) ++out.numeric_cells;
+    if (ok && !cells[i].quoted) ++out.unquoted_numeric_cells;
   }
   out.numeric = out.numeric_cells == out.cells;
   return out;
@@ -115,7 +121,8 @@ bool isNamesRow(std::string_view line, const Candidate& c, std::size_t columns) 
   const std::vector<TextCell> cells = namesCells(line, c.delimiter, columns);
   if (cells.size() != columns) return false;
   return std::none_of(cells.begin(), cells.end(), [&](const TextCell& cell) {
-    return isNumberText(cell.text, c.decimal) || isDateTimeText(cell.text, c.delimiter);
+    return !cell.quoted &&
+           (isNumberText(cell.text, c.decimal) || isDateTimeText(cell.text, c.delimiter));
   });
 }
 
@@ -161,10 +168,10 @@ bool better(const Evaluation& a, const Evaluation& b) {
 bool looksLikeBrokenRow(std::string_view line, const Candidate& c, std::size_t columns) {
   const LineClass k = classify(line, c);
   if (k.blank || k.numeric) return !k.blank;
-  if (k.first_number) return k.cells >= 2 || columns == 1;
+  if (k.first_number_unquoted) return k.cells >= 2 || columns == 1;
   // "x\t2.0\t3.0\t...": a row whose first cell is damaged (a metadata line rarely holds
   // several numbers and as many cells as the data).
-  return columns >= 3 && k.cells == columns && 2 * k.numeric_cells >= columns - 1;
+  return columns >= 3 && k.cells == columns && 2 * k.unquoted_numeric_cells >= columns - 1;
 }
 
 Error noNumbersError(const std::string& path, const std::vector<WindowLine>& window,
@@ -258,8 +265,9 @@ std::string headerText(const TextCell& cell, TextEncoding encoding) {
   return toUtf8(text, encoding);
 }
 
-Result<TextLayout> sniffTextLayout(const std::string& path, const SniffOptions& options) {
-  auto opened = LineReader::open(path);
+Result<TextLayout> sniffTextLayout(const std::string& path, const SniffOptions& options,
+                                   const LineReaderOptions& line_options) {
+  auto opened = LineReader::open(path, line_options);
   if (!opened) return opened.error();
   LineReader& reader = **opened;
   if (reader.fileSize() == 0) {

@@ -23,6 +23,7 @@
 
 #include "core/common/result.h"
 #include "core/io/cell_parse.h"
+#include "core/io/line_reader.h"
 #include "core/io/text_encoding.h"
 
 namespace geste::io {
@@ -66,7 +67,8 @@ struct SniffOptions {
   std::size_t max_bytes = 4u << 20;      // window size [bytes]
 };
 
-Result<TextLayout> sniffTextLayout(const std::string& path, const SniffOptions& options = {});
+Result<TextLayout> sniffTextLayout(const std::string& path, const SniffOptions& options = {},
+                                   const LineReaderOptions& line_options = {});
 
 // One cell of a line split by a layout's delimiter: the text (trimmed, outer quotes removed)
 // and its byte offset in the line.

@@ -32,8 +32,9 @@ TimeTracker::Verdict TimeTracker::add(double t_s, double quantum_s) {
     // larger quantum. Plus the jitter and the rounding of the doubles themselves.
     const double tol = std::max(quantum_s, q0_) + kJitter * std::abs(d / j) +
                        4 * kEps * std::max(std::abs(t_s), std::abs(t0_));
-    const double lo = std::max(lo_, (d - tol) / j);
-    const double hi = std::min(hi_, (d + tol) / j);
+    // Divide only when the bound moves (rarely, once the interval has narrowed).
+    const double lo = (d - tol) > lo_ * j ? (d - tol) / j : lo_;
+    const double hi = (d + tol) < hi_ * j ? (d + tol) / j : hi_;
     if (lo <= hi && hi > 0.0) {
       lo_ = lo;
       hi_ = hi;
@@ -86,6 +87,14 @@ std::optional<TimeBase> TimeTracker::finish(const std::vector<double>& preferred
   if (count_ == 1) return TimeBase::explicitTimes({t0_});
   const double mean = (last_ - t0_) / static_cast<double>(count_ - 1);
   if (!(mean > 0.0)) return std::nullopt;
+  if (!std::isfinite(1.0 / std::clamp(mean, lo_, hi_))) {
+    // Steps so small that no rate is a double (subnormal seconds): the exact times if all
+    // were kept, else nothing usable.
+    const bool increasing = std::adjacent_find(times_.begin(), times_.end(),
+                                               std::greater_equal<double>()) == times_.end();
+    if (times_.size() == count_ && increasing) return TimeBase::explicitTimes(std::move(times_));
+    return std::nullopt;
+  }
   // A round rate (200 Hz) or a round step (0.0003 s) when one fits: it is what the logger was
   // set to, and what the user will recognise.
   const double rate = 1.0 / mean;

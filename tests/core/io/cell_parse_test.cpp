@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 #include <cstdio>
 #include <cstring>
 #include <string>
@@ -40,6 +41,42 @@ TEST(CellParse, NumberPrefixAcceptsWhatSpreadsheetsWrite) {
   double negative_zero = 1.0;
   ASSERT_NE(parsedEnd("-0", '.', negative_zero), nullptr);
   EXPECT_TRUE(std::signbit(negative_zero));
+}
+
+TEST(CellParse, FastPathGivesFastFloatsBitsOnEveryShapeOfDecimal) {
+  // The oracle is fast_float itself (correctly rounded), called directly.
+  std::mt19937_64 prng(42);
+  const char tails[] = {'\0', '\t', ';', ' ', 'x', 'e', '.', ','};
+  int checked = 0;
+  for (int trial = 0; trial < 200000; ++trial) {
+    const char decimal = (prng() & 1) ? '.' : ',';
+    std::string text;
+    if (prng() % 4 == 0) text += '-';
+    const int int_digits = static_cast<int>(prng() % 12);
+    const int frac_digits = static_cast<int>(prng() % 24);
+    for (int i = 0; i < int_digits; ++i) {
+      text += static_cast<char>('0' + (i == 0 && prng() % 3 ? 0 : prng() % 10));
+    }
+    if (frac_digits > 0 || prng() % 8 == 0) text += decimal;
+    for (int i = 0; i < frac_digits; ++i) text += static_cast<char>('0' + prng() % 10);
+    const char tail = tails[prng() % std::size(tails)];
+    std::string cell = text;
+    if (tail != '\0') cell += tail;
+    if (tail != '\0' && prng() % 2) cell += "123456789";  // more bytes after the cell
+    double mine = 0.0, oracle = 0.0;
+    const char* end = parseNumberPrefix(cell.data(), cell.data() + cell.size(), decimal, mine);
+    const fast_float::parse_options options(fast_float::chars_format::general, decimal);
+    const auto r = fast_float::from_chars_advanced(cell.data(), cell.data() + cell.size(), oracle,
+                                                   options);
+    if (r.ec != std::errc() || !std::isfinite(oracle)) {
+      EXPECT_EQ(end, nullptr) << cell;
+      continue;
+    }
+    ASSERT_EQ(end, r.ptr) << cell;
+    ASSERT_TRUE(text_test::sameBits(mine, oracle)) << cell << ": " << mine << " vs " << oracle;
+    ++checked;
+  }
+  EXPECT_GT(checked, 150000);
 }
 
 TEST(CellParse, NumberPrefixRefusesNonNumbersAndNonFinite) {

@@ -194,6 +194,24 @@ TEST(CsvWriter, HeaderCellQuoting) {
   EXPECT_EQ(csvHeaderCell("a,b"), "\"a,b\"");
   EXPECT_EQ(csvHeaderCell("say \"hi\""), "\"say \"\"hi\"\"\"");
   EXPECT_EQ(csvHeaderCell(" padded"), "\" padded\"");
+  EXPECT_EQ(csvHeaderCell("2.7447"), "\"2.7447\"");  // a name that reads as a number
+  EXPECT_EQ(csvHeaderCell("2026-12-13 10:31:12"), "\"2026-12-13 10:31:12\"");
+  EXPECT_EQ(csvHeaderCell("3d_acc"), "3d_acc");
+}
+
+TEST(CsvWriter, NamesThatLookLikeNumbersSurviveTheRoundTrip) {
+  // From a decimal-comma file, "2.5" is a name; in the CSV (decimal point) it must stay one.
+  Session session;
+  session.time = TimeBase::uniform(10.0, 0.0, 3);
+  session.channels.push_back({"2.5", "", "", {7.0, 8.0, 9.0}});
+  session.channels.push_back({"ax", "", "", {1.0, 2.0, 3.0}});
+  text_test::TempDir dir;
+  const std::string path = dir.path("numbers.csv");
+  ASSERT_TRUE(writeSessionCsv(path, session).ok());
+  auto s = readSession(path);
+  ASSERT_TRUE(s.ok()) << s.error().toString();
+  EXPECT_EQ(s->channelNames(), (std::vector<std::string>{"2.5", "ax"}));
+  EXPECT_EQ(s->channels[0].values, (std::vector<double>{7.0, 8.0, 9.0}));
 }
 
 }  // namespace

@@ -232,6 +232,15 @@ TEST(TextReaderBadInput, DateTimeColumnWithANumberInIt) {
   EXPECT_EQ(e.toString(), path + ":4:1: expected a date-time like the rows above, found \"12.02\"");
 }
 
+TEST(TextReaderBadInput, OnlyATimeColumnHasNoChannel) {
+  // Found by the fuzzer: a session with a time base and no channel reached the callers.
+  text_test::TempDir dir;
+  const std::string path = dir.write("t.txt", "Time (s)\n0.0\n0.1\n0.2\n");
+  EXPECT_EQ(readError(path).toString(),
+            path + ":2:1: expected at least one data column besides the time column, found only "
+                   "1 column of times");
+}
+
 TEST(TextReaderBadInput, MissingFileIsAnIoError) {
   const Error e = readError("/nonexistent/geste/session.txt");
   EXPECT_EQ(e.kind, ErrorKind::kIo);
