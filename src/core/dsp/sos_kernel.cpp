@@ -8,15 +8,22 @@
 namespace geste::dsp::detail {
 namespace {
 
-// Eight doubles: one zmm register with AVX-512, two ymm with AVX2, four xmm with SSE2. GCC and
-// clang lower the same source to each, so one kernel serves every variant.
-typedef double Vec8 __attribute__((vector_size(64)));  // NOLINT: a GNU vector type
+// Native vectors of doubles: 2 lanes (SSE2, the generic variant), 4 (AVX2), 8 (AVX-512). The
+// kernel always runs kLanes = 8 channel lanes, as 8 / width native vectors side by side: a
+// 64-byte GNU vector on AVX2 or SSE2 is lowered through the stack (measured 6× slower).
+typedef double Vec2 __attribute__((vector_size(16)));  // NOLINT: GNU vector types
+typedef double Vec4 __attribute__((vector_size(32)));  // NOLINT
+typedef double Vec8 __attribute__((vector_size(64)));  // NOLINT
+
+template <typename V>
+constexpr std::size_t kWidth = sizeof(V) / sizeof(double);
 
 // Samples per block: the intermediate block of a cascade longer than one group
-// (kBlock × 64 bytes = 16 KB) stays in L1.
+// (kBlock × 8 lanes × 8 bytes = 16 KB) stays in L1.
 constexpr std::size_t kBlock = 256;
-// Sections run together from registers: 4 sections need 8 state + 20 coefficient vectors,
-// which fits AVX-512's 32 registers; longer cascades run as successive groups on the block.
+// Sections run together from registers; longer cascades run as successive groups on the
+// block. AVX-512 (32 registers) holds 4 sections' 8 state and 20 coefficient vectors; with
+// narrower vectors the coefficients are read from L1 as memory operands, which is free.
 constexpr std::size_t kMaxGroup = 4;
 
 // Where the lanes of the channels not in use read (zeros, so they compute zeros: never stale
@@ -30,85 +37,125 @@ struct Lanes {
   double* dst[kLanes];
 };
 
-// GCC 12 reports the register arrays of cascadeGroup<2> in the AVX-512 variant as "maybe
-// uninitialized" although every element is set first (a false positive of its SRA pass).
+// GCC 12 reports the register arrays of cascadeGroup as "maybe uninitialized" although every
+// element is set first (a false positive of its SRA pass).
 #if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #endif
 
-// By reference: returning a 64-byte vector by value would change the ABI between variants.
-[[gnu::always_inline]] inline void broadcast(Vec8& out, double v) {
-  out = Vec8{v, v, v, v, v, v, v, v};
+// By reference: returning a vector by value would change the ABI between variants.
+template <typename V>
+[[gnu::always_inline]] inline void broadcast(V& out, double v) {
+  if constexpr (kWidth<V> == 8) {
+    out = V{v, v, v, v, v, v, v, v};
+  } else if constexpr (kWidth<V> == 4) {
+    out = V{v, v, v, v};
+  } else {
+    out = V{v, v};
+  }
 }
 
-// G sections on n samples. kGather: the input comes straight from the channels (8 scalar
-// loads assembled into one vector), else from `block`; kScatter: the output goes straight to
-// the channels, else to `block`. Reading and writing the channels inside the filter loop lets
-// those loads and stores run in the shadow of the multiply-add latency chain; a separate
-// transpose pass before and after (the first version) cost ~40 % more.
-template <std::size_t G, bool kGather, bool kScatter>
+// Lanes first .. first + width − 1 at offset k, assembled from scalar loads. Built as a tree
+// of halves: written as one 8-element initializer, GCC emits a serial chain of masked
+// broadcasts for it (measured 35 % slower on the whole filter).
+template <typename V>
+[[gnu::always_inline]] inline void gather(V& out, const double* const* s, std::ptrdiff_t k) {
+  if constexpr (kWidth<V> == 8) {
+    const Vec2 a{s[0][k], s[1][k]};
+    const Vec2 b{s[2][k], s[3][k]};
+    const Vec2 c{s[4][k], s[5][k]};
+    const Vec2 d{s[6][k], s[7][k]};
+    const Vec4 ab = __builtin_shufflevector(a, b, 0, 1, 2, 3);
+    const Vec4 cd = __builtin_shufflevector(c, d, 0, 1, 2, 3);
+    out = __builtin_shufflevector(ab, cd, 0, 1, 2, 3, 4, 5, 6, 7);
+  } else if constexpr (kWidth<V> == 4) {
+    const Vec2 a{s[0][k], s[1][k]};
+    const Vec2 b{s[2][k], s[3][k]};
+    out = __builtin_shufflevector(a, b, 0, 1, 2, 3);
+  } else {
+    out = V{s[0][k], s[1][k]};
+  }
+}
+
+template <typename V>
+[[gnu::always_inline]] inline void scatter(const V& x, double* const* d, std::ptrdiff_t k) {
+  for (std::size_t j = 0; j < kWidth<V>; ++j) d[j][k] = x[j];
+}
+
+// G sections on n samples, for the 8 lanes held in R = 8 / width vectors of type V.
+// kGather: the input comes straight from the channels, else from `block`; kScatter: the output
+// goes straight to the channels, else to `block`. Reading and writing the channels inside the
+// filter loop lets those loads and stores run in the shadow of the multiply-add latency chain;
+// a separate transpose pass before and after (the first version) cost ~40 % more.
+template <typename V, std::size_t G, bool kGather, bool kScatter>
 [[gnu::always_inline]] inline void cascadeGroup(const SosSection* sections, double* state,
                                                 const Lanes& lanes, std::ptrdiff_t stride,
-                                                Vec8* block, std::size_t n) {
-  Vec8 b0[G]{}, b1[G]{}, b2[G]{}, a1[G]{}, a2[G]{}, z0[G]{}, z1[G]{};
+                                                double* block, std::size_t n) {
+  constexpr std::size_t W = kWidth<V>;
+  constexpr std::size_t R = kLanes / W;
+  V b0[G]{}, b1[G]{}, b2[G]{}, a1[G]{}, a2[G]{}, z0[G][R]{}, z1[G][R]{};
   for (std::size_t g = 0; g < G; ++g) {
     broadcast(b0[g], sections[g].b0);
     broadcast(b1[g], sections[g].b1);
     broadcast(b2[g], sections[g].b2);
     broadcast(a1[g], sections[g].a1);
     broadcast(a2[g], sections[g].a2);
-    __builtin_memcpy(&z0[g], state + (g * 2 + 0) * kLanes, sizeof(Vec8));
-    __builtin_memcpy(&z1[g], state + (g * 2 + 1) * kLanes, sizeof(Vec8));
+    for (std::size_t r = 0; r < R; ++r) {
+      __builtin_memcpy(&z0[g][r], state + (g * 2 + 0) * kLanes + r * W, sizeof(V));
+      __builtin_memcpy(&z1[g][r], state + (g * 2 + 1) * kLanes + r * W, sizeof(V));
+    }
   }
-  const double* s0 = lanes.src[0]; const double* s1 = lanes.src[1];
-  const double* s2 = lanes.src[2]; const double* s3 = lanes.src[3];
-  const double* s4 = lanes.src[4]; const double* s5 = lanes.src[5];
-  const double* s6 = lanes.src[6]; const double* s7 = lanes.src[7];
-  double* d0 = lanes.dst[0]; double* d1 = lanes.dst[1];
-  double* d2 = lanes.dst[2]; double* d3 = lanes.dst[3];
-  double* d4 = lanes.dst[4]; double* d5 = lanes.dst[5];
-  double* d6 = lanes.dst[6]; double* d7 = lanes.dst[7];
   for (std::size_t i = 0; i < n; ++i) {
     const std::ptrdiff_t k = static_cast<std::ptrdiff_t>(i) * stride;
-    Vec8 x;
-    if constexpr (kGather) {
-      x = Vec8{s0[k], s1[k], s2[k], s3[k], s4[k], s5[k], s6[k], s7[k]};
-    } else {
-      x = block[i];
+    V x[R];
+#pragma GCC unroll 4
+    for (std::size_t r = 0; r < R; ++r) {
+      if constexpr (kGather) {
+        gather(x[r], lanes.src + r * W, k);
+      } else {
+        __builtin_memcpy(&x[r], block + i * kLanes + r * W, sizeof(V));
+      }
     }
 #pragma GCC unroll 4
     for (std::size_t g = 0; g < G; ++g) {
-      // Same operations as biquadStep (sos_kernel.h), lane by lane.
-      const Vec8 y = b0[g] * x + z0[g];
-      z0[g] = (b1[g] * x + z1[g]) - a1[g] * y;
-      z1[g] = b2[g] * x - a2[g] * y;
-      x = y;
+#pragma GCC unroll 4
+      for (std::size_t r = 0; r < R; ++r) {
+        // Same operations as biquadStep (sos_kernel.h), lane by lane.
+        const V y = b0[g] * x[r] + z0[g][r];
+        z0[g][r] = (b1[g] * x[r] + z1[g][r]) - a1[g] * y;
+        z1[g][r] = b2[g] * x[r] - a2[g] * y;
+        x[r] = y;
+      }
     }
-    if constexpr (kScatter) {
-      d0[k] = x[0]; d1[k] = x[1]; d2[k] = x[2]; d3[k] = x[3];
-      d4[k] = x[4]; d5[k] = x[5]; d6[k] = x[6]; d7[k] = x[7];
-    } else {
-      block[i] = x;
+#pragma GCC unroll 4
+    for (std::size_t r = 0; r < R; ++r) {
+      if constexpr (kScatter) {
+        scatter(x[r], lanes.dst + r * W, k);
+      } else {
+        __builtin_memcpy(block + i * kLanes + r * W, &x[r], sizeof(V));
+      }
     }
   }
   for (std::size_t g = 0; g < G; ++g) {
-    __builtin_memcpy(state + (g * 2 + 0) * kLanes, &z0[g], sizeof(Vec8));
-    __builtin_memcpy(state + (g * 2 + 1) * kLanes, &z1[g], sizeof(Vec8));
+    for (std::size_t r = 0; r < R; ++r) {
+      __builtin_memcpy(state + (g * 2 + 0) * kLanes + r * W, &z0[g][r], sizeof(V));
+      __builtin_memcpy(state + (g * 2 + 1) * kLanes + r * W, &z1[g][r], sizeof(V));
+    }
   }
 }
 
-template <bool kGather, bool kScatter>
+template <typename V, bool kGather, bool kScatter>
 [[gnu::always_inline]] inline void cascadeGroupOfSize(std::size_t size,
                                                       const SosSection* sections,
                                                       double* state, const Lanes& lanes,
-                                                      std::ptrdiff_t stride, Vec8* block,
+                                                      std::ptrdiff_t stride, double* block,
                                                       std::size_t n) {
   switch (size) {
-    case 1: cascadeGroup<1, kGather, kScatter>(sections, state, lanes, stride, block, n); break;
-    case 2: cascadeGroup<2, kGather, kScatter>(sections, state, lanes, stride, block, n); break;
-    case 3: cascadeGroup<3, kGather, kScatter>(sections, state, lanes, stride, block, n); break;
-    default: cascadeGroup<4, kGather, kScatter>(sections, state, lanes, stride, block, n); break;
+    case 1: cascadeGroup<V, 1, kGather, kScatter>(sections, state, lanes, stride, block, n); break;
+    case 2: cascadeGroup<V, 2, kGather, kScatter>(sections, state, lanes, stride, block, n); break;
+    case 3: cascadeGroup<V, 3, kGather, kScatter>(sections, state, lanes, stride, block, n); break;
+    default: cascadeGroup<V, 4, kGather, kScatter>(sections, state, lanes, stride, block, n); break;
   }
 }
 
@@ -116,13 +163,14 @@ template <bool kGather, bool kScatter>
 #pragma GCC diagnostic pop
 #endif
 
+template <typename V>
 [[gnu::always_inline]] inline void cascadeGeneric(const Sos& sos, LaneState& state, int channels,
                                                   const double* const* src, double* const* dst,
                                                   std::ptrdiff_t stride, std::size_t count) {
   assert(channels >= 1 && channels <= kLanes);
   const std::size_t n_sections = sos.size();
   const std::size_t n_groups = (n_sections + kMaxGroup - 1) / kMaxGroup;
-  alignas(64) Vec8 block[kBlock];
+  alignas(64) double block[kBlock * kLanes];
   const std::ptrdiff_t lane_end = stride > 0 ? 0 : static_cast<std::ptrdiff_t>(kBlock) - 1;
   for (std::size_t done = 0; done < count; done += kBlock) {
     const std::size_t n = std::min(kBlock, count - done);
@@ -137,19 +185,20 @@ template <bool kGather, bool kScatter>
     double* group_state = state.lanes.data();
     std::size_t left = n_sections;
     for (std::size_t g = 0; g < n_groups; ++g) {
-      const bool gather = g == 0;
-      const bool scatter = g + 1 == n_groups;
+      const bool gather_input = g == 0;
+      const bool scatter_output = g + 1 == n_groups;
       // Groups as even as possible (10 sections: 4 + 3 + 3).
       const std::size_t size = (left + (n_groups - g) - 1) / (n_groups - g);
       left -= size;
-      if (gather && scatter) {
-        cascadeGroupOfSize<true, true>(size, sections, group_state, lanes, stride, block, n);
-      } else if (gather) {
-        cascadeGroupOfSize<true, false>(size, sections, group_state, lanes, stride, block, n);
-      } else if (scatter) {
-        cascadeGroupOfSize<false, true>(size, sections, group_state, lanes, stride, block, n);
+      if (gather_input && scatter_output) {
+        cascadeGroupOfSize<V, true, true>(size, sections, group_state, lanes, stride, block, n);
+      } else if (gather_input) {
+        cascadeGroupOfSize<V, true, false>(size, sections, group_state, lanes, stride, block, n);
+      } else if (scatter_output) {
+        cascadeGroupOfSize<V, false, true>(size, sections, group_state, lanes, stride, block, n);
       } else {
-        cascadeGroupOfSize<false, false>(size, sections, group_state, lanes, stride, block, n);
+        cascadeGroupOfSize<V, false, false>(size, sections, group_state, lanes, stride, block,
+                                            n);
       }
       sections += size;
       group_state += size * 2 * kLanes;
@@ -159,7 +208,7 @@ template <bool kGather, bool kScatter>
 
 void runGeneric(const Sos& sos, LaneState& state, int channels, const double* const* src,
                 double* const* dst, std::ptrdiff_t stride, std::size_t count) {
-  cascadeGeneric(sos, state, channels, src, dst, stride, count);
+  cascadeGeneric<Vec2>(sos, state, channels, src, dst, stride, count);
 }
 
 #if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
@@ -167,14 +216,14 @@ void runGeneric(const Sos& sos, LaneState& state, int channels, const double* co
 __attribute__((target("avx2"))) void runAvx2(const Sos& sos, LaneState& state, int channels,
                                              const double* const* src, double* const* dst,
                                              std::ptrdiff_t stride, std::size_t count) {
-  cascadeGeneric(sos, state, channels, src, dst, stride, count);
+  cascadeGeneric<Vec4>(sos, state, channels, src, dst, stride, count);
 }
 
 __attribute__((target("avx512f"))) void runAvx512(const Sos& sos, LaneState& state,
                                                   int channels, const double* const* src,
                                                   double* const* dst, std::ptrdiff_t stride,
                                                   std::size_t count) {
-  cascadeGeneric(sos, state, channels, src, dst, stride, count);
+  cascadeGeneric<Vec8>(sos, state, channels, src, dst, stride, count);
 }
 #endif
 
