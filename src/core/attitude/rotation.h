@@ -51,7 +51,9 @@ Mat3 matrixFromEuler(const EulerZyxDeg& euler);
 // M) gives angles read from its entries, which is what the report did.
 EulerZyxDeg eulerFromMatrix(const Mat3& sensor_to_earth);
 
-// Unit quaternion with w ≥ 0 (Shepperd's method through Eigen, then normalised).
+// Unit quaternion with w ≥ 0 (Shepperd's method through Eigen, then normalised). For a nearly
+// orthonormal matrix (the report's raw M) it is the quaternion of a nearby rotation, not the
+// nearest one (that would be the polar factor, i.e. an SVD).
 Quat quaternionFromMatrix(const Mat3& sensor_to_earth);
 Mat3 matrixFromQuaternion(const Quat& q);  // normalises q first
 Quat quaternionFromEuler(const EulerZyxDeg& euler);

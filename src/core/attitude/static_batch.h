@@ -38,7 +38,8 @@ struct StaticBatchOutputs {
 
 struct StaticBatchSummary {
   std::size_t samples = 0;
-  std::size_t unusable = 0;   // status != kOk: no attitude at all
+  std::size_t unusable = 0;   // status != kOk: no attitude (counted when angles, quaternion
+                              // or status are computed)
   std::size_t moving = 0;     // quality.moving (counted only when quality is computed)
   std::size_t disturbed = 0;  // quality.disturbed (idem)
 };
