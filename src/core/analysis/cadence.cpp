@@ -99,6 +99,9 @@ bool CadenceOptions::isValid(std::string* why) const {
     return fail("the cadence band needs 0 < min_frequency_hz < max_frequency_hz");
   }
   if (!positiveFinite(welch_segment_s)) return fail("welch_segment_s must be > 0 s");
+  if (!positiveFinite(band_octaves) || band_octaves > 4.0) {
+    return fail("band_octaves must be in (0, 4]");
+  }
   if (!(hysteresis >= 0.0 && hysteresis < 1.0)) return fail("hysteresis must be in [0, 1)");
   if (!(max_cycle_deviation >= 0.0) || !std::isfinite(max_cycle_deviation)) {
     return fail("max_cycle_deviation must be a finite number >= 0 (0 keeps every cycle)");
@@ -160,21 +163,24 @@ Result<CadenceResult> analyzeCadence(std::span<const double> x, double fs,
   for (std::size_t k = std::max<std::size_t>(min_lag, 1); k <= max_lag && k + 1 < r.size(); ++k) {
     if (r[k] >= r[k - 1] && r[k] > r[k + 1] && (best == 0 || r[k] > r[best])) best = k;
   }
-  if (best != 0) {
-    out.cycle_period_s =
-        (static_cast<double>(best) + parabolicPeakOffset(r[best - 1], r[best], r[best + 1])) / fs;
-    out.autocorrelation_peak = r[best];
-  } else {
-    out.cycle_period_s = 1.0 / out.dominant_frequency_hz;  // no periodic structure: the spectrum
+  if (best == 0) {
+    return Error::processing("cadence: nothing repeats — the autocorrelation has no peak between " +
+                             std::to_string(static_cast<double>(min_lag) / fs) + " and " +
+                             std::to_string(static_cast<double>(max_lag) / fs) + " s");
   }
-  out.cycle_frequency_hz = 1.0 / out.cycle_period_s;
+  out.autocorrelation_period_s =
+      (static_cast<double>(best) + parabolicPeakOffset(r[best - 1], r[best], r[best + 1])) / fs;
+  out.autocorrelation_peak = r[best];
+  const double period_s = out.autocorrelation_period_s;
+  out.cycle_frequency_hz = 1.0 / period_s;
 
   // Cycles one by one, on the signal band-passed around the cadence.
   dsp::ButterworthSpec band;
   band.type = dsp::FilterType::kBandPass;
   band.order = 2;
-  band.low_hz = 0.5 * out.cycle_frequency_hz;
-  band.high_hz = std::min(2.0 * out.cycle_frequency_hz, 0.45 * fs);
+  const double widen = std::exp2(options.band_octaves);
+  band.low_hz = out.cycle_frequency_hz / widen;
+  band.high_hz = std::min(out.cycle_frequency_hz * widen, 0.45 * fs);
   band.sample_rate_hz = fs;
   auto sos = dsp::designButterworth(band);
   if (!sos) return sos.error();
@@ -188,7 +194,7 @@ Result<CadenceResult> analyzeCadence(std::span<const double> x, double fs,
   for (std::size_t i = 0; i + 1 < crossings.size(); ++i) {
     const double duration = (crossings[i + 1] - crossings[i]) / fs;
     if (options.max_cycle_deviation > 0.0 &&
-        std::abs(duration - out.cycle_period_s) > options.max_cycle_deviation * out.cycle_period_s) {
+        std::abs(duration - period_s) > options.max_cycle_deviation * period_s) {
       ++out.rejected_cycles;
       continue;
     }
@@ -199,6 +205,7 @@ Result<CadenceResult> analyzeCadence(std::span<const double> x, double fs,
     double sum = 0.0;
     for (double d : out.cycle_durations_s) sum += d;
     out.mean_cycle_s = sum / static_cast<double>(cycles);
+    out.cycle_frequency_hz = 1.0 / out.mean_cycle_s;
   }
   if (cycles > 1) {
     double ss = 0.0;

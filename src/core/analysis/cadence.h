@@ -7,13 +7,16 @@
 //   by a parabola through the peak's bins. Robust to noise, but its resolution is fs / nperseg
 //   and for a non-sinusoidal cycle (a lift and a pause) the strongest line may be a harmonic.
 // - The autocorrelation: the lag of its highest peak in the same band is the cycle period,
-//   fundamental included, to a fraction of a sample (parabolic refinement).
+//   fundamental included (parabolic refinement between lags).
 // - Cycles one by one: the signal band-passed around the fundamental (zero-phase Butterworth,
-//   order 2, one octave each side), then rising crossings of zero with hysteresis (the signal
-//   must go below −h before a crossing counts, h = hysteresis × the band-passed amplitude
-//   √2·RMS), interpolated linearly between samples. Cycle i runs from crossing i to i + 1.
-// The cycle frequency (1 / autocorrelation period) is the cadence; the Welch peak is reported as
-// the dominant frequency.
+//   order 2, band_octaves each side: f/4 .. 4f by default), then rising crossings of zero
+//   with hysteresis (the signal must go below −h before a crossing counts, h = hysteresis ×
+//   the band-passed amplitude √2·RMS), interpolated linearly between samples. Cycle i runs
+//   from crossing i to i + 1.
+// The cadence is 1 / the mean counted cycle; the Welch peak is reported as the dominant
+// frequency. Per-cycle durations are exact to the noise on a steady rhythm; when consecutive
+// cycles differ abruptly (±10 %), the band-pass blends them and a duration can be off by
+// ≈ 2 % of the period (measured: 19 ms for 0.9–1.1 s strokes).
 
 #include <cstddef>
 #include <optional>
@@ -48,6 +51,10 @@ struct CadenceOptions {
   // resolves it; the default suits cadences from 0.2 Hz.
   double welch_segment_s = 20.0;
   double hysteresis = 0.3;         // fraction of the band-passed amplitude (see above) [-]
+  // Half-width of the band-pass around the cadence f [octaves]: f / 2^b .. f · 2^b. Narrow
+  // rejects more noise but blends neighbouring cycles of different lengths (its impulse
+  // response is longer), shifting their crossings.
+  double band_octaves = 2.0;
   // Cycles longer or shorter than this factor of the period are not counted as cycles (a
   // pause, a stumble); 0 keeps them all [-].
   double max_cycle_deviation = 0.5;
@@ -57,8 +64,12 @@ struct CadenceOptions {
 
 struct CadenceResult {
   double dominant_frequency_hz = 0.0;  // Welch's peak in the band [Hz]
-  double cycle_frequency_hz = 0.0;     // 1 / cycle_period_s [Hz]: the cadence
-  double cycle_period_s = 0.0;         // from the autocorrelation [s]
+  // The cadence [Hz]: 1 / mean_cycle_s when a cycle was counted, else 1 / the
+  // autocorrelation's period. (The mean of the cycles is the finer estimate: one
+  // autocorrelation peak is blurred by the noise of its neighbours and by the estimator's
+  // 1 − k/n taper, which pulls it towards shorter lags by ~1/(n ω²) samples.)
+  double cycle_frequency_hz = 0.0;
+  double autocorrelation_period_s = 0.0;  // the lag of the autocorrelation's peak [s]
   double autocorrelation_peak = 0.0;   // r at that lag, in (−1, 1]: how periodic [-]
   std::vector<double> cycle_starts_s;  // rising crossings, seconds from the first sample
   std::vector<double> cycle_durations_s;  // durations of the counted cycles [s]
@@ -68,9 +79,9 @@ struct CadenceResult {
   std::size_t welch_segment_samples = 0;
 };
 
-// `x` sampled uniformly at sample_rate_hz. Errors: invalid options, a rate that is not > 0, a
-// signal shorter than two of the slowest cycles (it cannot show a period) or not finite, a
-// constant signal, no spectral peak in the band.
+// `x` sampled uniformly at sample_rate_hz. Periods are searched up to half the signal's length
+// (a cycle must show twice). Errors: invalid options, a rate that is not > 0, a signal too
+// short for two of the fastest cycles or not finite, a constant signal, no spectral peak in the band, no autocorrelation peak (nothing repeats).
 Result<CadenceResult> analyzeCadence(std::span<const double> x, double sample_rate_hz,
                                      const CadenceOptions& options = {});
 

@@ -25,6 +25,33 @@ Result<std::vector<Vec3>> smooth(std::span<const Vec3> v, std::size_t window) {
   return out;
 }
 
+// Per sample, the standard deviation of the vector v over a centred window (√ of the sum of
+// the axis variances), from moving averages of the deviations about the series' mean and of
+// their squares (so values near 10 m/s² do not cancel a variance of 1e-3 away).
+Result<std::vector<double>> windowedStd(std::span<const Vec3> v, std::size_t window) {
+  std::vector<double> variance(v.size(), 0.0);
+  if (v.empty()) return variance;
+  Vec3 mean = Vec3::Zero();
+  for (const Vec3& x : v) mean += x;
+  mean /= static_cast<double>(v.size());
+  dsp::MovingAverageOptions options;
+  options.window_samples = window;
+  std::vector<double> d(v.size()), d2(v.size());
+  for (int k = 0; k < 3; ++k) {
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      d[i] = v[i][k] - mean[k];
+      d2[i] = d[i] * d[i];
+    }
+    auto m1 = dsp::movingAverage(d, options);
+    if (!m1) return m1.error();
+    auto m2 = dsp::movingAverage(d2, options);
+    if (!m2) return m2.error();
+    for (std::size_t i = 0; i < v.size(); ++i) variance[i] += (*m2)[i] - (*m1)[i] * (*m1)[i];
+  }
+  for (double& x : variance) x = std::sqrt(std::max(x, 0.0));
+  return variance;
+}
+
 double angleDeg(const Vec3& a, const Vec3& b) {
   // atan2 of |a×b| and a·b: accurate at every angle (acos loses digits near 0° and 180°).
   return std::atan2(a.cross(b).norm(), a.dot(b)) * kDegPerRad;
@@ -44,8 +71,12 @@ bool DisturbanceOptions::isValid(std::string* why) const {
     return fail("the disturbance thresholds must be > 0 (+inf switches one off)");
   }
   if (!nonNegativeFinite(smoothing_s) || !nonNegativeFinite(min_interval_s) ||
-      !nonNegativeFinite(merge_gap_s)) {
-    return fail("smoothing_s, min_interval_s and merge_gap_s must be finite and >= 0 s");
+      !nonNegativeFinite(merge_gap_s) || !nonNegativeFinite(steady_window_s)) {
+    return fail("smoothing_s, steady_window_s, min_interval_s and merge_gap_s must be finite "
+                "and >= 0 s");
+  }
+  if (!(steady_threshold_mps2 > 0.0)) {
+    return fail("steady_threshold_mps2 must be > 0 (+inf switches it off)");
   }
   return true;
 }
@@ -74,6 +105,10 @@ Result<DisturbanceSeries> flagDisturbances(std::span<const Vec3> acc, std::span<
   if (!reportProgress(progress, 0.3)) return Error::cancelled();
   auto h = smooth(field, window);
   if (!h) return h.error();
+  const std::size_t steady_window =
+      options.steady_window_s > 0.0 && dt > 0.0 ? dsp::oddWindowSamples(options.steady_window_s, 1.0 / dt) : 1;
+  auto steadiness = windowedStd(acc, steady_window);
+  if (!steadiness) return steadiness.error();
   if (!reportProgress(progress, 0.6)) return Error::cancelled();
 
   const double field_ref = references.field_earth_unit.norm();
@@ -91,7 +126,9 @@ Result<DisturbanceSeries> flagDisturbances(std::span<const Vec3> acc, std::span<
     std::uint8_t f = 0;
     // Written so that NaN (a broken sample) is flagged rather than trusted.
     if (!(std::abs(ratio - 1.0) <= norm_limit)) f |= kNormFlag;
-    if (std::abs(gi.norm() - gravity_ref) <= options.moving_threshold_mps2 && hi.norm() > 0.0) {
+    const bool steady = std::abs(gi.norm() - gravity_ref) <= options.moving_threshold_mps2 &&
+                        (*steadiness)[i] <= options.steady_threshold_mps2;
+    if (steady && hi.norm() > 0.0) {
       const double error = angleDeg(gi, hi) - out.reference_dip_deg;
       out.dip_error_deg[i] = error;
       if (!(std::abs(error) <= options.dip_threshold_deg)) f |= kDipFlag;

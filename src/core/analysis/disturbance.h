@@ -5,8 +5,11 @@
 // −B in Paris, 154° for a +B sensor: derived from the vectors, never hard-coded).
 //
 // The dip needs gravity: while the sensor accelerates, the measured G is not gravity and its
-// angle to H means nothing, so the dip is judged only on samples whose |G| is within
-// moving_threshold_mps2 of |Gt|; the norm is judged everywhere. G and H are smoothed first
+// angle to H means nothing (a 2.5 m/s² sideways push tilts G by 14°), so the dip is judged only
+// on steady samples: |G| within moving_threshold_mps2 of |Gt| (which misses sideways pushes:
+// they change |G| only to second order) and the acceleration's standard deviation over
+// steady_window_s below steady_threshold_mps2 (which catches them, human pushes being
+// anything but constant). The norm is judged everywhere. G and H are smoothed first
 // (centred moving average of smoothing_s) so the per-sample noise (0.13° of dip, 0.2 % of norm
 // for the seed's medallion) is far below the thresholds. A field merely turned about the
 // vertical is invisible to both checks (no single-sample test can see it).
@@ -35,8 +38,13 @@ struct DisturbanceOptions {
   // | dip − dip_ref | above this is flagged [deg]. Noise ≈ 0.13° per sample, a calibration's
   // axis errors and the seed's rounded 64° a few tenths; 3° as the attitude's confidence flag.
   double dip_threshold_deg = 3.0;
-  // The dip is judged only where | |G| − |Gt| | is below this [m/s²] (else G is not gravity).
-  double moving_threshold_mps2 = 0.5;
+  // The dip is judged only where | |G| − |Gt| | is below this [m/s²] (12σ of the seed's
+  // noise, as the attitude's moving flag) ...
+  double moving_threshold_mps2 = 0.25;
+  // ... and where the std of the acceleration vector over a centred steady_window_s is below
+  // this [m/s²] (≈ 2× the seed's noise of 0.034 over 3 axes).
+  double steady_threshold_mps2 = 0.08;
+  double steady_window_s = 1.0;  // [s]
   double smoothing_s = 0.1;       // centred moving average of G and H [s]; 0 = none
   double min_interval_s = 0.2;    // shorter flagged runs are left out of the intervals [s]
   double merge_gap_s = 0.5;       // flagged runs closer than this are one interval [s]
