@@ -94,9 +94,9 @@ std::vector<std::size_t> allIndices(std::size_t n) {
 
 enum class Which { kAny, kReal, kComplex };
 
-// scipy's _nearest_real_complex_idx (a stable order for ties; numpy's is stable for the
-// fewer-than-17 values of a design up to order 8 and only differs on exactly equal
-// distances, where the values picked are equal too).
+// scipy's _nearest_real_complex_idx. Ties are broken by position (a stable sort); numpy's
+// argsort is only stable below 17 values, but equal distances to a pole come from equal
+// zeros (the N zeros at −1 of a low-pass), so the value picked is the same either way.
 std::size_t nearestIndex(const std::vector<Complex>& from, Complex to, Which which) {
   std::vector<std::size_t> order = allIndices(from.size());
   std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
