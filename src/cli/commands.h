@@ -16,4 +16,6 @@ void registerFilterCommand(CLI::App& app, int& exit_status);
 
 void registerSimulateCommand(CLI::App& app, int& exit_status);
 
+void registerAnalyzeCommand(CLI::App& app, int& exit_status);
+
 }  // namespace geste::cli

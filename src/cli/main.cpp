@@ -15,6 +15,7 @@ const RegisterCommand kCommands[] = {
     registerSiteCommand,
     registerFilterCommand,
     registerSimulateCommand,
+    registerAnalyzeCommand,
     nullptr,
 };
 }  // namespace geste::cli
