@@ -1,0 +1,109 @@
+#include "core/pipeline/series_ops.h"
+
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include "core/attitude/rotation.h"
+#include "core/dsp/butterworth.h"
+#include "core/dsp/filtfilt.h"
+#include "core/dsp/session_filter.h"
+#include "core/dsp/sos_filter.h"
+
+namespace geste::pipeline {
+
+void unwrapDeg(std::span<double> a) {
+  // numpy's algorithm, step for step, so the Python oracle of the speed bench and the tests
+  // agree to the last bit: dd = mod(d + 180, 360) − 180 (numpy's mod: fmod, then + 360 for a
+  // negative remainder), −180 turned into +180 when the step was positive, no correction for
+  // steps under 180°, the corrections summed in order.
+  if (a.empty()) return;
+  double correction = 0.0;
+  double previous = a[0];  // the original value before a[i]
+  for (std::size_t i = 1; i < a.size(); ++i) {
+    const double original = a[i];
+    const double d = original - previous;
+    double m = std::fmod(d + 180.0, 360.0);
+    if (m != 0.0 && m < 0.0) m += 360.0;
+    double dd = m - 180.0;
+    if (dd == -180.0 && d > 0.0) dd = 180.0;
+    if (!(std::abs(d) < 180.0)) correction += dd - d;
+    a[i] = original + correction;
+    previous = original;
+  }
+}
+
+void wrapDeg(std::span<double> a) {
+  for (double& v : a) v = attitude::wrapDeg180(v);
+}
+
+std::size_t fillGaps(std::span<double> v, bool circular) {
+  const std::size_t n = v.size();
+  std::size_t filled = 0;
+  std::size_t previous = n;  // last finite index, n = none yet
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!std::isfinite(v[i])) continue;
+    const std::size_t gap_begin = previous == n ? 0 : previous + 1;
+    if (previous == n) {
+      for (std::size_t k = 0; k < i; ++k) v[k] = v[i];
+    } else if (i > gap_begin) {
+      const double a = v[previous];
+      const double span = circular ? attitude::wrapDeg180(v[i] - a) : v[i] - a;
+      const double steps = static_cast<double>(i - previous);
+      for (std::size_t k = gap_begin; k < i; ++k) {
+        const double x = a + span * static_cast<double>(k - previous) / steps;
+        v[k] = circular ? attitude::wrapDeg180(x) : x;
+      }
+    }
+    filled += i - gap_begin;
+    previous = i;
+  }
+  if (previous == n) return n;
+  for (std::size_t k = previous + 1; k < n; ++k) v[k] = v[previous];
+  filled += n - 1 - previous;
+  return filled;
+}
+
+Status lowpassChannels(std::span<const std::span<double>> channels, double rate_hz,
+                       double cutoff_hz, int order, bool zero_phase, std::string_view what,
+                       const ProgressCallback& progress) {
+  dsp::ButterworthSpec spec;
+  spec.type = dsp::FilterType::kLowPass;
+  spec.order = order;
+  spec.cutoff_hz = cutoff_hz;
+  spec.sample_rate_hz = rate_hz;
+  auto prefixed = [what](Error e) {
+    e.message = std::string(what) + ": " + e.message;
+    return e;
+  };
+  auto sos = dsp::designButterworth(spec);
+  if (!sos) return prefixed(sos.error());
+  if (zero_phase) {
+    std::vector<std::span<const double>> inputs(channels.begin(), channels.end());
+    Status s = dsp::filtfiltChannels(*sos, inputs, channels, {}, progress);
+    if (!s) return s.error().kind == ErrorKind::kCancelled ? s.error() : prefixed(s.error());
+    return {};
+  }
+  for (std::size_t c = 0; c < channels.size(); ++c) {
+    if (!reportProgress(progress, static_cast<double>(c) / channels.size())) {
+      return Error::cancelled();
+    }
+    if (channels[c].empty()) continue;
+    dsp::SosFilter filter(*sos);
+    filter.resetToSteadyState(channels[c].front());
+    filter.process(channels[c]);
+  }
+  if (!reportProgress(progress, 1.0)) return Error::cancelled();
+  return {};
+}
+
+std::string describeLowpass(double cutoff_hz, int order, bool zero_phase) {
+  dsp::SessionFilterOptions options;
+  options.type = dsp::FilterType::kLowPass;
+  options.cutoff_hz = cutoff_hz;
+  options.order = order;
+  options.zero_phase = zero_phase;
+  return dsp::describeFilter(options);
+}
+
+}  // namespace geste::pipeline

@@ -1,0 +1,164 @@
+// Static mode (seed-methods §5): the attitude of every sample, its confidence, the gaps
+// interpolated, the low-pass of the angle series, the quaternions of the output angles.
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "core/attitude/static_batch.h"
+#include "core/pipeline/series_ops.h"
+#include "core/pipeline/steps.h"
+
+namespace geste::pipeline::detail {
+namespace {
+
+// The batch runs in blocks so that its per-sample records (Euler triple, quality, status:
+// ≈ 70 bytes) never exist for the whole session at once: a 1-hour 1 kHz session would
+// otherwise allocate (and page-fault) 250 MB just to scatter them into the curves.
+constexpr std::size_t kBlock = 1 << 16;
+
+constexpr double kAttitudeShare = 0.7;  // of this step's progress
+constexpr double kFilterShare = 0.2;
+
+Status attitudeBlocks(const analysis::CalibratedSeries& series, const ProcessingOptions& o,
+                      ProcessingResult& r, std::size_t* first_unusable,
+                      attitude::PairStatus* first_status, const ProgressCallback& progress) {
+  const std::size_t n = series.size();
+  attitude::StaticBatchOptions batch;
+  batch.method = o.method;
+  batch.noise = o.noise;
+  batch.confidence = o.confidence;
+  std::vector<attitude::EulerZyxDeg> euler(std::min(n, kBlock));
+  std::vector<attitude::SampleQuality> quality(euler.size());
+  std::vector<attitude::PairStatus> status(euler.size());
+  const bool keep_quality = o.contents.quality;
+  if (keep_quality) {
+    r.gravity_norm_error_mps2.resize(n);
+    r.field_norm_error.resize(n);
+    r.dip_error_deg.resize(n);
+  }
+  for (std::size_t begin = 0; begin < n; begin += kBlock) {
+    if (!reportProgress(progress, static_cast<double>(begin) / static_cast<double>(n))) {
+      return Error::cancelled();
+    }
+    const std::size_t m = std::min(kBlock, n - begin);
+    const attitude::StaticBatchOutputs out{std::span(euler).first(m), {},
+                                           std::span(quality).first(m),
+                                           std::span(status).first(m)};
+    auto summary = attitude::computeStaticAttitudeInto(
+        std::span(series.acc_sensor_mps2).subspan(begin, m),
+        std::span(series.field_sensor_unit).subspan(begin, m), r.attitude_references, batch, out);
+    if (!summary) return summary.error();
+    for (std::size_t j = 0; j < m; ++j) {
+      const std::size_t i = begin + j;
+      r.roll_deg[i] = euler[j].roll_deg;
+      r.pitch_deg[i] = euler[j].pitch_deg;
+      r.yaw_deg[i] = euler[j].yaw_deg;
+      std::uint8_t f = 0;
+      if (quality[j].moving) f |= kFlagMoving;
+      if (quality[j].disturbed) f |= kFlagDisturbed;
+      if (status[j] != attitude::PairStatus::kOk) {
+        f |= kFlagNoAttitude;
+        if (*first_unusable == n) {
+          *first_unusable = i;
+          *first_status = status[j];
+        }
+      }
+      r.flags[i] = f;
+    }
+    if (keep_quality) {
+      for (std::size_t j = 0; j < m; ++j) {
+        r.gravity_norm_error_mps2[begin + j] = quality[j].gravity_norm_error_mps2;
+        r.field_norm_error[begin + j] = quality[j].field_norm_error;
+        r.dip_error_deg[begin + j] = quality[j].dip_error_deg;
+      }
+    }
+  }
+  return {};
+}
+
+}  // namespace
+
+Status runStatic(const Session& session, const analysis::CalibratedSeries& series,
+                 const ProcessingOptions& o, ProcessingResult& r,
+                 const ProgressCallback& progress) {
+  const std::size_t n = series.size();
+  r.roll_deg.resize(n);
+  r.pitch_deg.resize(n);
+  r.yaw_deg.resize(n);
+  r.flags.assign(n, 0);
+  std::size_t first_unusable = n;
+  attitude::PairStatus first_status = attitude::PairStatus::kOk;
+  if (Status s = attitudeBlocks(series, o, r, &first_unusable, &first_status,
+                                subProgress(progress, 0.0, kAttitudeShare));
+      !s) {
+    return s;
+  }
+
+  if (first_unusable < n) {
+    // Interpolated rather than left NaN: the low-pass would smear a NaN over the whole
+    // series, and every reader of the output CSV refuses NaN. The samples stay flagged.
+    const std::size_t filled = fillGaps(r.roll_deg, true);
+    fillGaps(r.pitch_deg, false);
+    fillGaps(r.yaw_deg, true);
+    const std::string where = "(first at t = " + number(r.time.at(first_unusable), 6) +
+                              " s: " + std::string(attitude::describePairStatus(first_status)) +
+                              ")";
+    if (filled == n) {
+      return sessionError(session, ErrorKind::kProcessing,
+                          "no sample gives an attitude " + where);
+    }
+    r.warnings.push_back(std::to_string(filled) + " of " + std::to_string(n) +
+                         " samples give no attitude " + where +
+                         "; their angles are interpolated from their neighbours");
+  }
+
+  if (o.filter.lowpass_hz > 0.0) {
+    // Roll and yaw are unwrapped first: filtering across the ±180° seam would average 179°
+    // and −179° to 0°. (interfaces.md asks it for yaw; roll has the same seam, met by every
+    // pose upside down.) Pitch has none: it stays in [−90°, 90°] (clamped after the filter,
+    // whose overshoot could step past the pole).
+    unwrapDeg(r.roll_deg);
+    unwrapDeg(r.yaw_deg);
+    const std::span<double> angles[] = {r.roll_deg, r.pitch_deg, r.yaw_deg};
+    if (Status s = lowpassChannels(angles, r.sample_rate_hz, o.filter.lowpass_hz,
+                                   o.filter.order, o.filter.zero_phase, "--lowpass",
+                                   subProgress(progress, kAttitudeShare,
+                                               kAttitudeShare + kFilterShare));
+        !s) {
+      if (s.error().kind != ErrorKind::kCancelled) s.error().file = session.source_path;
+      return s;
+    }
+    wrapDeg(r.roll_deg);
+    wrapDeg(r.yaw_deg);
+    for (double& p : r.pitch_deg) p = std::clamp(p, -90.0, 90.0);
+  }
+
+  if (o.contents.quaternions) {
+    for (auto* v : {&r.q_w, &r.q_x, &r.q_y, &r.q_z}) v->resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      const attitude::Quat q =
+          attitude::quaternionFromEuler({r.roll_deg[i], r.pitch_deg[i], r.yaw_deg[i]});
+      r.q_w[i] = q.w();
+      r.q_x[i] = q.x();
+      r.q_y[i] = q.y();
+      r.q_z[i] = q.z();
+    }
+  }
+
+  if (o.contents.static_periods) {
+    auto periods = analysis::detectStaticPeriods(
+        series.acc_sensor_mps2, series.field_sensor_unit, series.time, o.static_periods,
+        subProgress(progress, kAttitudeShare + kFilterShare, 1.0));
+    if (!periods) {
+      // Too short a session for the window is not a reason to refuse its attitude.
+      if (periods.error().kind == ErrorKind::kCancelled) return periods.error();
+      r.warnings.push_back("no still periods detected: " + periods.error().message);
+    } else {
+      r.static_periods = std::move(*periods);
+    }
+  }
+  return {};
+}
+
+}  // namespace geste::pipeline::detail

@@ -1,0 +1,3 @@
+# The simulator (geste_sim) gives sessions with known truth; nlohmann-json reads the numpy
+# golden file (tests/data/pipeline/, made by make_golden.py; the tests never run Python).
+geste_add_test_suite(geste_pipeline_tests DEPENDS geste_pipeline geste_sim geste_io nlohmann_json::nlohmann_json)

@@ -1,0 +1,86 @@
+#pragma once
+// Shared by the pipeline tests: simulated sessions with their truth, the device's
+// calibration, per-hold and RMS error statistics, synthetic generic-profile sessions.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "core/attitude/rotation.h"
+#include "core/common/math_types.h"
+#include "core/model/session.h"
+#include "core/pipeline/process.h"
+#include "core/sim/device.h"
+#include "core/sim/simulator.h"
+
+namespace geste::pipeline::testing {
+
+inline sim::SimulatedSession simulateScenario(sim::Scenario scenario, std::uint64_t seed,
+                                              std::uint64_t device_seed,
+                                              double rate_hz = 200.0) {
+  sim::ScenarioOptions options;
+  options.scenario = scenario;
+  options.seed = seed;
+  options.device_seed = device_seed;
+  options.rate_hz = rate_hz;
+  auto simulated = sim::simulate(options);
+  EXPECT_TRUE(simulated.ok()) << simulated.error().toString();
+  return std::move(*simulated);
+}
+
+// The device's calibration as the accuracy tests use it. The calibration module (ellipsoid
+// fit on a simulated tumble of the same device) is not in the tree yet: until it is, this is
+// the device's true calibration (docs/accuracy.md says which one the figures used).
+inline Calibration deviceCalibration(std::uint64_t device_seed) {
+  const sim::SimulatedSession s = simulateScenario(sim::Scenario::kStatic, 1, device_seed);
+  return sim::trueCalibration(s.truth.device, s.truth.gravity_mps2);
+}
+
+inline double median(std::vector<double> v) {
+  if (v.empty()) return std::nan("");
+  const std::size_t mid = v.size() / 2;
+  std::nth_element(v.begin(), v.begin() + mid, v.end());
+  double m = v[mid];
+  if (v.size() % 2 == 0) m = 0.5 * (m + *std::max_element(v.begin(), v.begin() + mid));
+  return m;
+}
+
+inline double rms(const std::vector<double>& v) {
+  double s = 0.0;
+  for (double x : v) s += x * x;
+  return v.empty() ? 0.0 : std::sqrt(s / static_cast<double>(v.size()));
+}
+
+// A generic-profile session (physical readings, +B field) from per-sample specific force
+// [m/s²] and field [field unit], sensor frame, uniform at rate_hz from t = 0.
+inline Session genericSession(const std::vector<Vec3>& acc, const std::vector<Vec3>& field,
+                              double rate_hz) {
+  Session s;
+  s.source_path = "synthetic.csv";
+  s.format = "simulated";
+  s.time = TimeBase::uniform(rate_hz, 0.0, acc.size());
+  const char* names[] = {"ax", "ay", "az", "hx", "hy", "hz"};
+  for (int k = 0; k < 6; ++k) {
+    Channel c;
+    c.name = names[k];
+    c.unit = k < 3 ? "m/s^2" : "";
+    c.values.resize(acc.size());
+    for (std::size_t i = 0; i < acc.size(); ++i) c.values[i] = k < 3 ? acc[i][k] : field[i][k - 3];
+    s.channels.push_back(std::move(c));
+  }
+  return s;
+}
+
+// Options for a generic session without calibration, the seed's references.
+inline ProcessingOptions genericOptions(Mode mode = Mode::kStatic) {
+  ProcessingOptions o;
+  o.profile = SensorProfile::generic();
+  o.mode = mode;
+  return o;
+}
+
+}  // namespace geste::pipeline::testing

@@ -1,0 +1,122 @@
+// The issue's static accuracy target on the simulator's `static` sessions (8 holds at known
+// attitudes, the seed's noise, the whole measurement chain): with a calibration of the same
+// device, the median error over each hold is ≤ 0.1° in roll and pitch and ≤ 0.2° in yaw
+// (yaw against the truth's magnetic north, which is the simulator's x axis).
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+#include "pipeline_test_helpers.h"
+
+namespace geste::pipeline {
+namespace {
+
+using testing::deviceCalibration;
+using testing::median;
+using testing::simulateScenario;
+
+struct HoldErrors {
+  double roll_deg = 0.0, pitch_deg = 0.0, yaw_deg = 0.0;  // signed medians over the hold
+  double abs_roll_deg = 0.0, abs_yaw_deg = 0.0;           // median |per-sample error|
+};
+
+std::vector<HoldErrors> holdErrors(const ProcessingResult& r, const sim::Truth& truth) {
+  std::vector<HoldErrors> out;
+  for (const sim::HoldTruth& hold : truth.holds) {
+    std::vector<double> er, ep, ey, ar, ay;
+    for (std::size_t i = 0; i < r.size(); ++i) {
+      const double t = r.time.at(i);
+      if (t < hold.start_s || t > hold.end_s) continue;
+      const Vec3& e = truth.series[i].euler_deg;
+      er.push_back(attitude::wrapDeg180(r.roll_deg[i] - e.x()));
+      ep.push_back(r.pitch_deg[i] - e.y());
+      ey.push_back(attitude::wrapDeg180(r.yaw_deg[i] - e.z()));
+      ar.push_back(std::abs(er.back()));
+      ay.push_back(std::abs(ey.back()));
+    }
+    EXPECT_GT(er.size(), 500u);
+    out.push_back({median(er), median(ep), median(ey), median(ar), median(ay)});
+  }
+  return out;
+}
+
+class StaticAccuracy : public ::testing::TestWithParam<attitude::StaticMethod> {};
+
+TEST_P(StaticAccuracy, MedianErrorOverEachHoldMeetsTheIssueTarget) {
+  constexpr std::uint64_t kDeviceSeed = 2007;
+  const Calibration calibration = deviceCalibration(kDeviceSeed);
+  double worst_tilt = 0.0, worst_yaw = 0.0;
+  for (std::uint64_t seed : {101u, 102u, 103u, 104u, 105u}) {
+    const sim::SimulatedSession s = simulateScenario(sim::Scenario::kStatic, seed, kDeviceSeed);
+    ProcessingOptions o;
+    o.calibration = calibration;
+    o.method = GetParam();
+    auto r = process(s.session, o);
+    ASSERT_TRUE(r.ok()) << r.error().toString();
+    EXPECT_EQ(r->summary.no_attitude, 0u);
+    const auto holds = holdErrors(*r, s.truth);
+    ASSERT_EQ(holds.size(), 8u);
+    for (std::size_t h = 0; h < holds.size(); ++h) {
+      SCOPED_TRACE("seed " + std::to_string(seed) + " hold " + std::to_string(h));
+      EXPECT_LE(std::abs(holds[h].roll_deg), 0.1);
+      EXPECT_LE(std::abs(holds[h].pitch_deg), 0.1);
+      EXPECT_LE(std::abs(holds[h].yaw_deg), 0.2);
+      worst_tilt = std::max({worst_tilt, std::abs(holds[h].roll_deg),
+                             std::abs(holds[h].pitch_deg)});
+      worst_yaw = std::max(worst_yaw, std::abs(holds[h].yaw_deg));
+    }
+  }
+  std::printf("[ figures ] %s: worst hold median |error| roll/pitch %.4f deg, yaw %.4f deg\n",
+              std::string(attitude::staticMethodName(GetParam())).c_str(), worst_tilt,
+              worst_yaw);
+}
+
+INSTANTIATE_TEST_SUITE_P(Methods, StaticAccuracy,
+                         ::testing::Values(attitude::StaticMethod::kTriad,
+                                           attitude::StaticMethod::kWahba),
+                         [](const auto& info) {
+                           return std::string(attitude::staticMethodName(info.param));
+                         });
+
+// The per-sample noise is what the attitude module's theory says (TRIAD: roll and pitch
+// σ ≈ σ_G/g ≈ 0.11°, so a median |error| of 0.674σ ≈ 0.08°, scaled up near the pitch of 75°);
+// the median over a hold removes it and leaves the calibration's and the chain's bias.
+TEST(StaticAccuracy, PerSampleErrorIsTheSensorNoise) {
+  constexpr std::uint64_t kDeviceSeed = 2007;
+  const sim::SimulatedSession s = simulateScenario(sim::Scenario::kStatic, 101, kDeviceSeed);
+  ProcessingOptions o;
+  o.calibration = deviceCalibration(kDeviceSeed);
+  auto r = process(s.session, o);
+  ASSERT_TRUE(r.ok()) << r.error().toString();
+  const auto holds = holdErrors(*r, s.truth);
+  // The first hold is flat: roll σ = σ_G/g, yaw σ ≈ 0.28° (docs/attitude.md).
+  EXPECT_GT(holds[0].abs_roll_deg, 0.5 * 0.674 * 0.114);
+  EXPECT_LT(holds[0].abs_roll_deg, 1.5 * 0.674 * 0.114);
+  EXPECT_GT(holds[0].abs_yaw_deg, 0.5 * 0.674 * 0.284);
+  EXPECT_LT(holds[0].abs_yaw_deg, 1.5 * 0.674 * 0.284);
+}
+
+// The low-pass of the angle series (the report's 2 Hz order 5) leaves the holds' attitude
+// where it was and takes the noise down by the filter's noise bandwidth.
+TEST(StaticAccuracy, LowpassedAnglesKeepTheHoldsAndLoseTheNoise) {
+  constexpr std::uint64_t kDeviceSeed = 2007;
+  const sim::SimulatedSession s = simulateScenario(sim::Scenario::kStatic, 102, kDeviceSeed);
+  ProcessingOptions o;
+  o.calibration = deviceCalibration(kDeviceSeed);
+  o.filter.lowpass_hz = 2.0;
+  auto r = process(s.session, o);
+  ASSERT_TRUE(r.ok()) << r.error().toString();
+  const auto holds = holdErrors(*r, s.truth);
+  for (const HoldErrors& h : holds) {
+    EXPECT_LE(std::abs(h.roll_deg), 0.1);
+    EXPECT_LE(std::abs(h.pitch_deg), 0.1);
+    EXPECT_LE(std::abs(h.yaw_deg), 0.2);
+  }
+  // Zero-phase 2 Hz at 200 Hz: the noise bandwidth is ≈ 2 Hz of the 100 Hz, σ down ≈ 7×.
+  EXPECT_LT(holds[0].abs_roll_deg, 0.674 * 0.114 / 3.0);
+  EXPECT_LT(holds[0].abs_yaw_deg, 0.674 * 0.284 / 3.0);
+}
+
+}  // namespace
+}  // namespace geste::pipeline
