@@ -10,6 +10,9 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -75,6 +78,29 @@ TEST(LvmReference, EveryFileMatchesTheIndependentPythonParse) {
     EXPECT_EQ(s.format, "lvm");
     EXPECT_TRUE(s.time_column);
   }
+}
+
+// The one entry point the CLI and the GUI use sends LVM files here: by extension, and by the
+// signature when LabVIEW saved the file as .txt.
+TEST(LvmReference, ReadSessionDispatchesToTheLvmReader) {
+  for (const Golden& g : kGolden) {
+    SCOPED_TRACE(g.file);
+    auto r = readSession(dataPath(g.file));
+    ASSERT_TRUE(r.ok()) << r.error().toString();
+    EXPECT_EQ(r->format, "lvm");
+    EXPECT_EQ(r->rows(), g.rows);
+    EXPECT_EQ(r->channels.size(), g.channels);
+  }
+  std::ifstream in(dataPath("ladisk_short.lvm"), std::ios::binary);
+  const std::string bytes{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  const auto txt = std::filesystem::temp_directory_path() /
+                   ("geste_lvm_as_txt_" + std::to_string(::getpid()) + ".txt");
+  std::ofstream(txt, std::ios::binary) << bytes;
+  auto r = readSession(txt.string());
+  std::filesystem::remove(txt);
+  ASSERT_TRUE(r.ok()) << r.error().toString();
+  EXPECT_EQ(r->format, "lvm");
+  EXPECT_EQ(r->channels[0].values[0], 0.914018);
 }
 
 TEST(LvmReference, ShortFileHasDecimalCommasAndTwoNamedChannels) {
