@@ -9,6 +9,7 @@
 //                        last chart: pyramids on the worker, charts built, laid out, painted
 // Figures: docs/performance.md, "## Workbench". Run: ./build/bench/workbench/bench_workbench
 #include <benchmark/benchmark.h>
+#include <sys/resource.h>
 
 #include <QApplication>
 #include <QElapsedTimer>
@@ -16,7 +17,6 @@
 #include <cmath>
 #include <memory>
 #include <random>
-#include <sys/resource.h>
 
 #include "app/controllers/session_controller.h"
 #include "app/models/loaded_session.h"
@@ -44,13 +44,13 @@ Session hourSession() {
   s.time = TimeBase::uniform(kRateHz, 0.0, kRows);
   for (std::size_t k = 0; k < kMedallionChannels.size(); ++k) {
     // Built, not assigned: GCC 12 warns falsely (-Wrestrict, PR 105329) on `unit = "V"`.
-    Channel c{.name = std::string(kMedallionChannels[k]), .unit = "V", .source_name = {},
-              .values = {}};
+    Channel c{
+        .name = std::string(kMedallionChannels[k]), .unit = "V", .source_name = {}, .values = {}};
     c.values.resize(kRows);
     for (std::size_t i = 0; i < kRows; ++i) {
       const double t = static_cast<double>(i) / kRateHz;
-      c.values[i] = (k == 6 ? 5.0 : 2.5 + 0.3 * std::sin(0.7 * t + static_cast<double>(k))) +
-                    noise(prng);
+      c.values[i] =
+          (k == 6 ? 5.0 : 2.5 + 0.3 * std::sin(0.7 * t + static_cast<double>(k))) + noise(prng);
     }
     s.channels.push_back(std::move(c));
   }
@@ -117,7 +117,8 @@ void redrawLoop(benchmark::State& state, bool paint) {
     if (paint) benchmark::DoNotOptimize(f.view.grab());
   }
   state.counters["columns"] = f.view.charts().front()->columns();
-  state.counters["points"] = static_cast<double>(f.view.charts().front()->series().front()->count());
+  state.counters["points"] =
+      static_cast<double>(f.view.charts().front()->series().front()->count());
 }
 
 void BM_FullRangeRedraw(benchmark::State& state) { redrawLoop(state, false); }
@@ -136,8 +137,10 @@ class FirstPaintProbe : public QObject {
 void BM_FirstPaint(benchmark::State& state) {
   for (auto _ : state) {
     auto session = std::make_shared<Session>(*sharedHour());  // the reader's output, moved in
-    SessionController controller([session](const std::string&, const io::ReadOptions&)
-                                     -> Result<Session> { return std::move(*session); });
+    SessionController controller(
+        [session](const std::string&, const io::ReadOptions&) -> Result<Session> {
+          return std::move(*session);
+        });
     MainWindow window(&controller);
     window.resize(1400, 900);
     FirstPaintProbe probe;

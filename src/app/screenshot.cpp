@@ -36,12 +36,13 @@ void captureAfterLoad(QWidget* window, SessionController* sessions, const QStrin
   };
   QObject::connect(sessions, &SessionController::loaded, guard, capture);
   QObject::connect(sessions, &SessionController::cancelled, guard, capture);
-  QObject::connect(sessions, &SessionController::failed, guard, [sessions, done, guard](const Error& error) {
-    QObject::disconnect(sessions, nullptr, guard, nullptr);
-    guard->deleteLater();
-    std::fprintf(stderr, "geste-workbench: %s\n", error.toString().c_str());
-    done(1);
-  });
+  QObject::connect(sessions, &SessionController::failed, guard,
+                   [sessions, done, guard](const Error& error) {
+                     QObject::disconnect(sessions, nullptr, guard, nullptr);
+                     guard->deleteLater();
+                     std::fprintf(stderr, "geste-workbench: %s\n", error.toString().c_str());
+                     done(1);
+                   });
 }
 
 }  // namespace geste::app

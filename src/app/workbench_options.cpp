@@ -27,8 +27,7 @@ Result<WorkbenchOptions> parseWorkbenchOptions(const QStringList& arguments) {
   const QCommandLineOption help = parser.addHelpOption();
   const QCommandLineOption version = parser.addVersionOption();
   const QCommandLineOption rate(QStringLiteral("rate"),
-                                tr("Sample rate of a file without a time column [Hz]."),
-                                tr("HZ"));
+                                tr("Sample rate of a file without a time column [Hz]."), tr("HZ"));
   const QCommandLineOption columns(
       QStringLiteral("columns"),
       tr("One role per file column, e.g. time,ax,ay,az,hx,hy,hz,vcc ('-' skips a column)."),
@@ -49,8 +48,8 @@ Result<WorkbenchOptions> parseWorkbenchOptions(const QStringList& arguments) {
   out.help_text = parser.helpText();
 
   const QStringList positional = parser.positionalArguments();
-  if (positional.size() > 1) return Error::usage("expected at most one FILE, found " +
-                                                 std::to_string(positional.size()));
+  if (positional.size() > 1)
+    return Error::usage("expected at most one FILE, found " + std::to_string(positional.size()));
   if (!positional.isEmpty()) out.file = positional.front();
 
   if (parser.isSet(rate)) {

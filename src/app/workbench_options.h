@@ -15,10 +15,10 @@
 namespace geste::app {
 
 struct WorkbenchOptions {
-  QString file;                       // "" opens on the start page
-  io::ReadOptions read;               // --rate HZ, --columns SPEC
-  QString screenshot_path;            // --screenshot OUT.png; "" = an ordinary window
-  QSize screenshot_size{1400, 900};   // --size WxH [logical pixels]
+  QString file;                      // "" opens on the start page
+  io::ReadOptions read;              // --rate HZ, --columns SPEC
+  QString screenshot_path;           // --screenshot OUT.png; "" = an ordinary window
+  QSize screenshot_size{1400, 900};  // --size WxH [logical pixels]
   bool show_help = false;
   bool show_version = false;
   QString help_text;

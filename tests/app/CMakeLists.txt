@@ -12,13 +12,6 @@ target_link_libraries(geste_app_test_support PUBLIC geste_app Qt6::Test)
 target_include_directories(geste_app_test_support PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 geste_set_warnings(geste_app_test_support)
 
-# Under the sanitizers, LeakSanitizer reports allocations Qt, fontconfig and the platform
-# plugin keep until exit on purpose; lsan.supp names them (and only them).
-set(lsan_suppressions "")
-if(GESTE_SANITIZE)
-  set(lsan_suppressions "${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
-endif()
-
 file(GLOB suites CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp")
 foreach(source IN LISTS suites)
   get_filename_component(stem "${source}" NAME_WE)
@@ -38,7 +31,6 @@ foreach(source IN LISTS suites)
             "-DTEST_EXECUTABLE=$<TARGET_FILE:${target}>"
             "-DTEST_PREFIX=App.${suite}."
             "-DCTEST_FILE=${ctest_file}"
-            "-DLSAN_SUPPRESSIONS=${lsan_suppressions}"
             -P "${CMAKE_CURRENT_SOURCE_DIR}/discover_qt_tests.cmake"
     BYPRODUCTS "${ctest_file}"
     VERBATIM)

@@ -1,10 +1,11 @@
 // Which channels share a chart, their colours and axis titles; the status-bar summary.
+#include "app/plot/channel_groups.h"
+
 #include <QLocale>
 #include <QtTest>
 #include <random>
 
 #include "app/models/session_summary.h"
-#include "app/plot/channel_groups.h"
 #include "test_support.h"
 
 using namespace geste;
@@ -40,9 +41,9 @@ void ChannelGroupsTest::medallionGetsThreeChartsInAxisColours() {
   }
   QCOMPARE(groups[0].channels[2].label, QStringLiteral("az"));
   QCOMPARE(groups[2].channels[0].colour, kScalarColour);
-  QVERIFY(kAxisXColour.red() > 180 && kAxisXColour.green() < 80);   // red
-  QVERIFY(kAxisYColour.green() > 140 && kAxisYColour.red() < 80);   // green
-  QVERIFY(kAxisZColour.blue() > 150 && kAxisZColour.red() < 80);    // blue
+  QVERIFY(kAxisXColour.red() > 180 && kAxisXColour.green() < 80);  // red
+  QVERIFY(kAxisYColour.green() > 140 && kAxisYColour.red() < 80);  // green
+  QVERIFY(kAxisZColour.blue() > 150 && kAxisZColour.red() < 80);   // blue
 }
 
 void ChannelGroupsTest::otherChannelsGetOneChartEach() {
@@ -59,8 +60,8 @@ void ChannelGroupsTest::otherChannelsGetOneChartEach() {
 
 void ChannelGroupsTest::everyChannelIsPlottedExactlyOnce() {
   std::mt19937 prng(42);
-  const std::vector<std::string> names = {"ax", "ay", "az", "hx", "hy", "hz", "vcc",
-                                          "temp", "ch9", "gyro_x"};
+  const std::vector<std::string> names = {"ax", "ay",  "az",   "hx",  "hy",
+                                          "hz", "vcc", "temp", "ch9", "gyro_x"};
   for (int trial = 0; trial < 200; ++trial) {
     Session s;
     s.time = TimeBase::uniform(10.0, 0.0, 4);

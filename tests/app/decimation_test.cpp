@@ -1,11 +1,11 @@
 // decimate(): for any visible range and width, each pixel column shows exactly the min and
 // max of the samples whose times fall in it (checked against a scan that follows the
 // definition, not the implementation), in time order, with at most two points per column.
+#include "app/plot/decimation.h"
+
 #include <QtTest>
 #include <random>
 #include <vector>
-
-#include "app/plot/decimation.h"
 
 using geste::TimeBase;
 using geste::app::columnBoundaries;

@@ -10,10 +10,8 @@ if(NOT status EQUAL 0)
   message(FATAL_ERROR "${TEST_EXECUTABLE} -functions failed (${status}):\n${errors}")
 endif()
 
+# LeakSanitizer stays on under GESTE_SANITIZE: the Qt suites run clean without suppressions.
 set(environment "QT_QPA_PLATFORM=offscreen")
-if(LSAN_SUPPRESSIONS)
-  string(APPEND environment ";LSAN_OPTIONS=suppressions=${LSAN_SUPPRESSIONS}:print_suppressions=0")
-endif()
 
 set(content "")
 set(count 0)

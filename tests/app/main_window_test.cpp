@@ -1,6 +1,8 @@
 // The first workbench window end to end, offscreen: opening (argument, dialog, drop) shows
 // the charts and the status line; a bad file gives an error dialog and never a crash; Cancel
 // leaves no session and no dialog; a second file replaces the first.
+#include "app/views/main_window.h"
+
 #include <QAction>
 #include <QFile>
 #include <QFileDialog>
@@ -20,7 +22,6 @@
 #include "app/screenshot.h"
 #include "app/views/channel_chart_view.h"
 #include "app/views/load_progress_widget.h"
-#include "app/views/main_window.h"
 #include "app/views/start_page.h"
 #include "app/views/time_plots_view.h"
 #include "core/common/version.h"
@@ -64,6 +65,7 @@ class MainWindowTest : public QObject {
   void cancelLeavesNoSessionAndNoDialog();
   void dropOpensTheFile();
   void dropRefusesWhatIsNotOneLocalFile();
+  void dropOnAChartReachesTheWindow();
   void secondFileReplacesTheFirst();
   void openActionOpensTheChosenFile();
   void resetZoomShowsTheWholeSession();
@@ -110,13 +112,15 @@ void MainWindowTest::loadShowsChartsAndStatus() {
   QVERIFY(window.resetZoomAction()->isEnabled());
   QVERIFY(!window.progressWidget()->isVisible());
   int series = 0;
-  for (ChannelChartView* c : window.plots()->charts()) series += static_cast<int>(c->series().size());
+  for (ChannelChartView* c : window.plots()->charts())
+    series += static_cast<int>(c->series().size());
   QCOMPARE(series, 7);
 }
 
 void MainWindowTest::progressBarShowsWhileReading() {
   auto probe = std::make_shared<test::SlowLoaderProbe>();
-  SessionController controller(test::slowLoader(test::medallionSession(1000, 100.0), 60, 10, probe));
+  SessionController controller(
+      test::slowLoader(test::medallionSession(1000, 100.0), 60, 10, probe));
   MainWindow window(&controller);
   window.show();
   controller.open(QStringLiteral("slow.txt"));
@@ -162,12 +166,14 @@ void MainWindowTest::badFilesNeverCrash() {
   SessionController controller;
   MainWindow window(&controller);
   window.show();
-  for (const QString& path : {dir_.filePath(QStringLiteral("missing.txt")), empty, binary, dir_.path()}) {
+  for (const QString& path :
+       {dir_.filePath(QStringLiteral("missing.txt")), empty, binary, dir_.path()}) {
     QSignalSpy failed(&controller, &SessionController::failed);
     controller.open(path);
     QTRY_VERIFY_WITH_TIMEOUT(test::visibleMessageBox(QStringLiteral("sessionErrorBox")), kWaitMs);
     QCOMPARE(failed.count(), 1);
-    const QString text = test::visibleMessageBox(QStringLiteral("sessionErrorBox"))->informativeText();
+    const QString text =
+        test::visibleMessageBox(QStringLiteral("sessionErrorBox"))->informativeText();
     QVERIFY2(!text.trimmed().isEmpty(), qPrintable(path));
     QCOMPARE(test::closeMessageBoxes(), 1);
     QVERIFY(!showsPlots(window));
@@ -212,7 +218,8 @@ void MainWindowTest::dropOpensTheFile() {
 
 void MainWindowTest::dropRefusesWhatIsNotOneLocalFile() {
   QMimeData two;
-  two.setUrls({QUrl::fromLocalFile(QStringLiteral("/a.txt")), QUrl::fromLocalFile(QStringLiteral("/b.txt"))});
+  two.setUrls({QUrl::fromLocalFile(QStringLiteral("/a.txt")),
+               QUrl::fromLocalFile(QStringLiteral("/b.txt"))});
   QMimeData remote;
   remote.setUrls({QUrl(QStringLiteral("https://example.org/a.txt"))});
   QMimeData text;
@@ -232,6 +239,23 @@ void MainWindowTest::dropRefusesWhatIsNotOneLocalFile() {
   QApplication::sendEvent(&window, &enter);
   QVERIFY(!enter.isAccepted());
   QCOMPARE(started.count(), 0);
+}
+
+void MainWindowTest::dropOnAChartReachesTheWindow() {
+  // Qt gives a drag to the widget under the pointer that accepts drops, walking up its
+  // parents (QWidgetWindow's findDnDTarget); a chart (a QGraphicsView) must not take it.
+  SessionController controller(twoSessions());
+  MainWindow window(&controller);
+  window.show();
+  controller.open(QStringLiteral("a.txt"));
+  QTRY_VERIFY_WITH_TIMEOUT(showsPlots(window), kWaitMs);
+  ChannelChartView* chart = window.plots()->charts()[1];
+  for (const QPointF at : {chart->plotRect().center(), QPointF(5.0, 5.0)}) {
+    QWidget* w = window.childAt(chart->viewport()->mapTo(&window, at.toPoint()));
+    QVERIFY(w != nullptr);
+    while (w != nullptr && !w->acceptDrops()) w = w->parentWidget();
+    QCOMPARE(w, static_cast<QWidget*>(&window));
+  }
 }
 
 void MainWindowTest::secondFileReplacesTheFirst() {

@@ -1,10 +1,10 @@
 // MinMaxPyramid: every range query equals a left-to-right scan (min, max, and which comes
 // first), and the pyramid stays small next to the channel it indexes.
+#include "app/plot/min_max_pyramid.h"
+
 #include <QtTest>
 #include <random>
 #include <vector>
-
-#include "app/plot/min_max_pyramid.h"
 
 using geste::app::MinMax;
 using geste::app::MinMaxPyramid;
@@ -66,7 +66,11 @@ void MinMaxPyramidTest::rangeMatchesScanOnRandomRanges() {
         QCOMPARE(got.min, want.min);
         QCOMPARE(got.max, want.max);
         QVERIFY2(got.min_first == want.min_first,
-                 qPrintable(QStringLiteral("order of [%1, %2) of %3 (kind %4)").arg(a).arg(b).arg(n).arg(kind)));
+                 qPrintable(QStringLiteral("order of [%1, %2) of %3 (kind %4)")
+                                .arg(a)
+                                .arg(b)
+                                .arg(n)
+                                .arg(kind)));
       }
     }
   }

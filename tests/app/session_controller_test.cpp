@@ -1,13 +1,14 @@
 // SessionController: loads off the GUI thread, reports progress that never goes back,
 // cancels for real (the reader's ProgressCallback answers false), lets a newer file win, and
 // turns every failure (an Error, an exception, an inconsistent session) into failed().
+#include "app/controllers/session_controller.h"
+
 #include <QSignalSpy>
 #include <QtTest>
 #include <atomic>
 #include <stdexcept>
 #include <thread>
 
-#include "app/controllers/session_controller.h"
 #include "test_support.h"
 
 using namespace geste;
@@ -57,11 +58,11 @@ void SessionControllerTest::loadSucceedsWithAPyramidPerChannel() {
 void SessionControllerTest::loadRunsOffTheGuiThread() {
   auto gui = std::this_thread::get_id();
   auto reader_thread = std::make_shared<std::atomic<bool>>(false);
-  SessionController controller([gui, reader_thread](const std::string&, const io::ReadOptions&)
-                                   -> Result<Session> {
-    *reader_thread = std::this_thread::get_id() != gui;
-    return test::medallionSession(10, 100.0);
-  });
+  SessionController controller(
+      [gui, reader_thread](const std::string&, const io::ReadOptions&) -> Result<Session> {
+        *reader_thread = std::this_thread::get_id() != gui;
+        return test::medallionSession(10, 100.0);
+      });
   QSignalSpy loaded(&controller, &SessionController::loaded);
   controller.open(QStringLiteral("x"));
   QVERIFY(loaded.wait(kWaitMs));
@@ -125,10 +126,10 @@ void SessionControllerTest::newerOpenWins() {
   auto probe = std::make_shared<test::SlowLoaderProbe>();
   const auto slow = test::slowLoader(test::medallionSession(100, 100.0), 2000, 5, probe);
   const auto quick = test::fixedLoader(test::genericSession(50, 2, 10.0));
-  SessionController controller([slow, quick](const std::string& path,
-                                             const io::ReadOptions& options) {
-    return path == "first.txt" ? slow(path, options) : quick(path, options);
-  });
+  SessionController controller(
+      [slow, quick](const std::string& path, const io::ReadOptions& options) {
+        return path == "first.txt" ? slow(path, options) : quick(path, options);
+      });
   QSignalSpy loaded(&controller, &SessionController::loaded);
   QSignalSpy cancelled(&controller, &SessionController::cancelled);
   QSignalSpy progress(&controller, &SessionController::progress);
@@ -195,7 +196,8 @@ void SessionControllerTest::defaultLoaderReportsAMissingFile() {
   controller.open(QStringLiteral("/nonexistent/geste/session.txt"));
   QVERIFY(failed.wait(kWaitMs));
   const Error got = failed.first().at(0).value<Error>();
-  QVERIFY(QString::fromStdString(got.toString()).contains(QStringLiteral("/nonexistent/geste/session.txt")));
+  QVERIFY(QString::fromStdString(got.toString())
+              .contains(QStringLiteral("/nonexistent/geste/session.txt")));
 }
 
 QTEST_GUILESS_MAIN(SessionControllerTest)

@@ -21,15 +21,16 @@ Session medallionSession(std::size_t rows, double rate_hz, std::uint32_t seed, d
   const double swing[7] = {0.30, 0.25, 0.20, 0.35, 0.30, 0.25, 0.0};
   for (std::size_t k = 0; k < 7; ++k) {
     // Built, not assigned: GCC 12 warns falsely (-Wrestrict, PR 105329) on `unit = "V"`.
-    Channel c{.name = std::string(kMedallionChannels[k]), .unit = "V", .source_name = {},
-              .values = {}};
+    Channel c{
+        .name = std::string(kMedallionChannels[k]), .unit = "V", .source_name = {}, .values = {}};
     c.values.resize(rows);
     const double phase = 0.7 * static_cast<double>(k);
     for (std::size_t i = 0; i < rows; ++i) {
       const double t = static_cast<double>(i) / rate_hz;
-      c.values[i] = levels[k] + swing[k] * std::sin(2.0 * kPi * 0.2 * t + phase) *
-                                    std::sin(2.0 * kPi * 0.013 * t) +
-                    (k == 6 ? 0.2 : 1.0) * noise(prng);
+      c.values[i] =
+          levels[k] +
+          swing[k] * std::sin(2.0 * kPi * 0.2 * t + phase) * std::sin(2.0 * kPi * 0.013 * t) +
+          (k == 6 ? 0.2 : 1.0) * noise(prng);
     }
     s.channels.push_back(std::move(c));
   }
@@ -70,8 +71,8 @@ SessionController::Loader slowLoader(Session session, int steps, int step_ms,
                                      std::shared_ptr<SlowLoaderProbe> probe, bool jitter) {
   auto shared = std::make_shared<const Session>(std::move(session));
   if (!probe) probe = std::make_shared<SlowLoaderProbe>();
-  return [shared, steps, step_ms, probe, jitter](const std::string& path,
-                                                 const io::ReadOptions& options) -> Result<Session> {
+  return [shared, steps, step_ms, probe, jitter](
+             const std::string& path, const io::ReadOptions& options) -> Result<Session> {
     ++probe->calls;
     for (int i = 1; i <= steps; ++i) {
       double fraction = static_cast<double>(i) / steps;
@@ -89,8 +90,8 @@ SessionController::Loader slowLoader(Session session, int steps, int step_ms,
 }
 
 SessionController::Loader pathLoader(std::vector<std::pair<std::string, Session>> sessions) {
-  auto shared = std::make_shared<const std::vector<std::pair<std::string, Session>>>(
-      std::move(sessions));
+  auto shared =
+      std::make_shared<const std::vector<std::pair<std::string, Session>>>(std::move(sessions));
   return [shared](const std::string& path, const io::ReadOptions&) -> Result<Session> {
     for (const auto& [name, session] : *shared) {
       if (path == name || (path.size() > name.size() &&

@@ -42,6 +42,7 @@ class TimePlotsTest : public QObject {
   void resizeRedecimates();
   void plotAreasLineUp();
   void legendClickHidesACurve();
+  void tinySessionsDrawWithoutTrouble();
 
  private:
   void settle();
@@ -234,6 +235,19 @@ void TimePlotsTest::legendClickHidesACurve() {
   QVERIFY(marker->isVisible());  // still there, to bring the curve back
   emit marker->clicked();
   QVERIFY(c->series()[1]->isVisible());
+}
+
+void TimePlotsTest::tinySessionsDrawWithoutTrouble() {
+  // No sample, one sample, two: nothing to decimate, a zero-length session, a step.
+  for (const std::size_t rows : {0, 1, 2}) {
+    view_->setSession(prepared(test::medallionSession(rows, 100.0)));
+    settle();
+    QCOMPARE(view_->charts().size(), std::size_t{3});
+    QVERIFY(window_->full().isValid());
+    QCOMPARE(chart(0)->series()[0]->count(), static_cast<int>(rows));
+    window_->zoomIn();
+    window_->reset();
+  }
 }
 
 QTEST_MAIN(TimePlotsTest)

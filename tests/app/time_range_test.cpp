@@ -1,12 +1,13 @@
 // Zoom and pan arithmetic and the shared TimeWindow: the time under the cursor stays put,
 // edges keep the zoom level, the window only speaks when its range changes.
+#include "app/plot/time_range.h"
+
 #include <QSignalSpy>
 #include <QtTest>
 #include <cmath>
 #include <random>
 
 #include "app/models/time_window.h"
-#include "app/plot/time_range.h"
 
 using namespace geste::app;
 

@@ -47,10 +47,10 @@ void SessionController::openWith(const QString& path, io::ReadOptions options) {
   last_progress_ = 0.0;
   emit loadingStarted(path);
   // The pool's queue, not a dedicated QThread: a worker is only needed while reading.
-  (void)QtConcurrent::run(&pool_, [this, job, path = path.toStdString(),
-                                   options = std::move(options)]() mutable {
-    run(job, std::move(path), std::move(options));
-  });
+  (void)QtConcurrent::run(
+      &pool_, [this, job, path = path.toStdString(), options = std::move(options)]() mutable {
+        run(job, std::move(path), std::move(options));
+      });
 }
 
 void SessionController::cancel() {

@@ -31,8 +31,8 @@ class SessionController : public QObject {
  public:
   // Reads a session; called on a worker thread with options.progress set to a callback that
   // returns false once the load is cancelled. Must be safe to call from any thread.
-  using Loader = std::function<Result<Session>(const std::string& path,
-                                               const io::ReadOptions& options)>;
+  using Loader =
+      std::function<Result<Session>(const std::string& path, const io::ReadOptions& options)>;
 
   explicit SessionController(QObject* parent = nullptr);  // reads with io::readSession
   explicit SessionController(Loader loader, QObject* parent = nullptr);

@@ -30,16 +30,19 @@ void showOpenSessionDialog(QWidget* parent, SessionController* sessions) {
 QString adviceFor(const Error& error) {
   switch (error.kind) {
     case ErrorKind::kIo:
-      return tr("Check that the file exists, that you may read it, and that its disk is "
-                "still connected.");
+      return tr(
+          "Check that the file exists, that you may read it, and that its disk is "
+          "still connected.");
     case ErrorKind::kInput:
-      return tr("Geste reads NI text (.txt), LabVIEW .lvm and CSV sessions with one column per "
-                "channel. Open the file in a text editor at the line and column shown to see "
-                "what is wrong; the geste command line's --rate and --columns options read files "
-                "without a time column or channel names.");
+      return tr(
+          "Geste reads NI text (.txt), LabVIEW .lvm and CSV sessions with one column per "
+          "channel. Open the file in a text editor at the line and column shown to see "
+          "what is wrong; the geste command line's --rate and --columns options read files "
+          "without a time column or channel names.");
     case ErrorKind::kProcessing:
-      return tr("The file was read, but its contents cannot be plotted. Check the file, or "
-                "report it with the message above.");
+      return tr(
+          "The file was read, but its contents cannot be plotted. Check the file, or "
+          "report it with the message above.");
     case ErrorKind::kUsage:
     case ErrorKind::kCancelled:
       break;

@@ -17,7 +17,8 @@ Status checkPlottable(const Session& session) {
     const std::vector<double>& t = session.time.explicitTimesS();
     for (std::size_t i = 1; i < t.size(); ++i) {
       if (!(t[i] >= t[i - 1])) {
-        return Error::processing("the sample times go backwards at sample " + std::to_string(i + 1));
+        return Error::processing("the sample times go backwards at sample " +
+                                 std::to_string(i + 1));
       }
     }
   }
@@ -34,8 +35,8 @@ Result<std::shared_ptr<const LoadedSession>> prepareForPlotting(
   for (std::size_t i = 0; i < count; ++i) {
     const double begin = static_cast<double>(i) / static_cast<double>(count);
     const double end = static_cast<double>(i + 1) / static_cast<double>(count);
-    loaded->pyramids.push_back(MinMaxPyramid::build(session->channels[i].values,
-                                                    subProgress(progress, begin, end)));
+    loaded->pyramids.push_back(
+        MinMaxPyramid::build(session->channels[i].values, subProgress(progress, begin, end)));
     if (loaded->pyramids.back().isCancelled()) return Error::cancelled();
   }
   if (!reportProgress(progress, 1.0)) return Error::cancelled();

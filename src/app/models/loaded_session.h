@@ -15,8 +15,8 @@
 namespace geste::app {
 
 struct LoadedSession {
-  std::shared_ptr<const Session> session;   // never null
-  std::vector<MinMaxPyramid> pyramids;      // pyramids[i] indexes session->channels[i].values
+  std::shared_ptr<const Session> session;  // never null
+  std::vector<MinMaxPyramid> pyramids;     // pyramids[i] indexes session->channels[i].values
 };
 
 // What the views rely on and a reader bug must not turn into a crash: every channel has one

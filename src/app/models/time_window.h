@@ -27,9 +27,9 @@ class TimeWindow : public QObject {
   void setVisible(TimeRange range);
   void zoomAround(double anchor_s, double factor);
   void pan(double delta_s);
-  void zoomIn();    // around the centre, for the menu and keyboard
+  void zoomIn();  // around the centre, for the menu and keyboard
   void zoomOut();
-  void reset();     // the whole session
+  void reset();  // the whole session
 
  signals:
   void visibleChanged(geste::app::TimeRange visible);

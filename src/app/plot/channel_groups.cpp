@@ -59,10 +59,17 @@ QColor channelColour(const std::string& name) {
     if (sep == '_' || sep == ' ' || sep == '-' || sep == '.') axis = name.back();
   }
   switch (axis) {
-    case 'x': case 'X': return kAxisXColour;
-    case 'y': case 'Y': return kAxisYColour;
-    case 'z': case 'Z': return kAxisZColour;
-    default: return kScalarColour;
+    case 'x':
+    case 'X':
+      return kAxisXColour;
+    case 'y':
+    case 'Y':
+      return kAxisYColour;
+    case 'z':
+    case 'Z':
+      return kAxisZColour;
+    default:
+      return kScalarColour;
   }
 }
 

@@ -18,8 +18,8 @@ inline const QColor kAxisZColour{0x1f, 0x77, 0xb4};   // blue
 inline const QColor kScalarColour{0x40, 0x40, 0x40};  // dark grey: norms, supply, others
 
 struct PlotChannel {
-  std::size_t index = 0;   // into session.channels
-  QString label;           // legend text
+  std::size_t index = 0;  // into session.channels
+  QString label;          // legend text
   QColor colour;
 };
 

@@ -7,8 +7,9 @@ namespace geste::app {
 
 std::size_t firstSampleAt(const TimeBase& time, double t_s, bool strictly_after) {
   const std::size_t n = time.size();
-  const auto before = [&](std::size_t i) { return strictly_after ? time.at(i) <= t_s
-                                                                 : time.at(i) < t_s; };
+  const auto before = [&](std::size_t i) {
+    return strictly_after ? time.at(i) <= t_s : time.at(i) < t_s;
+  };
   if (!time.isUniform()) {
     const auto& times = time.explicitTimesS();
     const auto it = strictly_after ? std::upper_bound(times.begin(), times.end(), t_s)
@@ -44,8 +45,8 @@ std::vector<std::size_t> columnBoundaries(const TimeBase& time, TimeRange visibl
   return bounds;
 }
 
-void decimate(const MinMaxPyramid& pyramid, const TimeBase& time, TimeRange visible,
-              int columns, QList<QPointF>* out) {
+void decimate(const MinMaxPyramid& pyramid, const TimeBase& time, TimeRange visible, int columns,
+              QList<QPointF>* out) {
   out->clear();
   const std::size_t n = std::min(time.size(), pyramid.size());
   if (n == 0 || columns <= 0 || !visible.isValid()) return;
@@ -53,7 +54,7 @@ void decimate(const MinMaxPyramid& pyramid, const TimeBase& time, TimeRange visi
 
   const std::size_t lo = firstSampleAt(time, visible.begin_s);
   const std::size_t hi = std::min(n, firstSampleAt(time, visible.end_s, true));
-  const std::size_t first = lo > 0 ? lo - 1 : 0;    // the neighbours outside the range
+  const std::size_t first = lo > 0 ? lo - 1 : 0;  // the neighbours outside the range
   const std::size_t last = std::min(n, hi + 1);
   if (first >= last) return;
 

@@ -26,7 +26,7 @@ std::vector<std::size_t> columnBoundaries(const TimeBase& time, TimeRange visibl
 
 // The points to draw for one channel, replacing *out. The samples just outside `visible` are
 // included (at their own times) so the line runs to the edges of the plot.
-void decimate(const MinMaxPyramid& pyramid, const TimeBase& time, TimeRange visible,
-              int columns, QList<QPointF>* out);
+void decimate(const MinMaxPyramid& pyramid, const TimeBase& time, TimeRange visible, int columns,
+              QList<QPointF>* out);
 
 }  // namespace geste::app

@@ -63,9 +63,8 @@ MinMaxPyramid MinMaxPyramid::build(std::span<const double> values,
         }
       }
       up.blocks[b] = acc;
-      const bool min_first = min_child == max_child
-                                 ? below.min_first[first_child + min_child] != 0
-                                 : min_child < max_child;
+      const bool min_first = min_child == max_child ? below.min_first[first_child + min_child] != 0
+                                                    : min_child < max_child;
       up.min_first[b] = min_first ? 1 : 0;
     }
     pyramid.levels_.push_back(std::move(up));
@@ -96,11 +95,9 @@ MinMax MinMaxPyramid::range(std::size_t first, std::size_t last) const {
       ++pos;
     } else {
       // The largest block that starts at pos (aligned) and ends inside the range.
-      const std::size_t aligned =
-          pos == 0 ? 64 : static_cast<std::size_t>(std::countr_zero(pos));
+      const std::size_t aligned = pos == 0 ? 64 : static_cast<std::size_t>(std::countr_zero(pos));
       const std::size_t fits = static_cast<std::size_t>(std::bit_width(remaining)) - 1;
-      const std::size_t i =
-          std::min((std::min(aligned, fits) - kBaseShift) / kFanoutShift, top);
+      const std::size_t i = std::min((std::min(aligned, fits) - kBaseShift) / kFanoutShift, top);
       const std::size_t shift = kBaseShift + kFanoutShift * i;
       const Level& level = levels_[i];
       const std::size_t b = pos >> shift;

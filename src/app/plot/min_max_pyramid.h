@@ -78,7 +78,7 @@ class MinMaxPyramid {
     double max;
   };
   struct Level {
-    std::vector<Block> blocks;       // block b covers samples [b·size, (b + 1)·size)
+    std::vector<Block> blocks;            // block b covers samples [b·size, (b + 1)·size)
     std::vector<std::uint8_t> min_first;  // one flag per block (vector<bool> is slower)
   };
 

@@ -16,20 +16,20 @@
 namespace geste::app {
 
 namespace {
-constexpr double kWheelZoomPerStep = 0.8;   // one wheel notch forward shows 80 % of the span
-constexpr double kKeyPanFraction = 0.1;     // an arrow key pans by a tenth of the span
-constexpr double kMinRubberBandPx = 4.0;    // a shorter drag is a click, not a zoom
-constexpr double kTimePxPerTick = 110.0;    // room for a time label such as "1234.5"
+constexpr double kWheelZoomPerStep = 0.8;  // one wheel notch forward shows 80 % of the span
+constexpr double kKeyPanFraction = 0.1;    // an arrow key pans by a tenth of the span
+constexpr double kMinRubberBandPx = 4.0;   // a shorter drag is a click, not a zoom
+constexpr double kTimePxPerTick = 110.0;   // room for a time label such as "1234.5"
 constexpr double kValuePxPerTick = 40.0;
-constexpr double kValueMargin = 0.05;       // of the data's span, above and below
+constexpr double kValueMargin = 0.05;  // of the data's span, above and below
 // The value axis spans at least this fraction of the level: a steady 5.000 V supply with
 // 0.2 mV of noise would otherwise fill its chart with the noise and read as a wild signal.
 constexpr double kMinValueSpanFraction = 0.01;
 const QMargins kBaseMargins{4, 2, 12, 2};
 }  // namespace
 
-ChannelChartView::ChannelChartView(std::shared_ptr<const LoadedSession> session,
-                                   ChannelGroup group, TimeWindow* window, QWidget* parent)
+ChannelChartView::ChannelChartView(std::shared_ptr<const LoadedSession> session, ChannelGroup group,
+                                   TimeWindow* window, QWidget* parent)
     : QChartView(new QChart, parent),
       session_(std::move(session)),
       group_(std::move(group)),
@@ -227,8 +227,9 @@ void ChannelChartView::mousePressEvent(QMouseEvent* event) {
   const bool shift = event->modifiers().testFlag(Qt::ShiftModifier);
   if (event->button() == Qt::LeftButton && !shift) {
     drag_ = Drag::kZoom;
-    rubber_band_->setGeometry(QRect(QPoint(static_cast<int>(press_pos_.x()), static_cast<int>(plot.top())),
-                                    QSize(1, static_cast<int>(plot.height()))));
+    rubber_band_->setGeometry(
+        QRect(QPoint(static_cast<int>(press_pos_.x()), static_cast<int>(plot.top())),
+              QSize(1, static_cast<int>(plot.height()))));
     rubber_band_->show();
   } else {
     drag_ = Drag::kPan;
@@ -242,8 +243,8 @@ void ChannelChartView::mouseMoveEvent(QMouseEvent* event) {
   const double x = std::clamp(event->position().x(), plot.left(), plot.right());
   if (drag_ == Drag::kZoom) {
     const double left = std::min(x, press_pos_.x());
-    rubber_band_->setGeometry(QRectF(left, plot.top(), std::abs(x - press_pos_.x()), plot.height())
-                                  .toAlignedRect());
+    rubber_band_->setGeometry(
+        QRectF(left, plot.top(), std::abs(x - press_pos_.x()), plot.height()).toAlignedRect());
   } else if (drag_ == Drag::kPan && plot.width() > 0.0) {
     const double dx = event->position().x() - press_pos_.x();
     window_->setVisible(panned(press_range_, -dx / plot.width() * press_range_.spanS()));
@@ -278,11 +279,22 @@ void ChannelChartView::mouseReleaseEvent(QMouseEvent* event) {
 void ChannelChartView::keyPressEvent(QKeyEvent* event) {
   const double span = window_->visible().spanS();
   switch (event->key()) {
-    case Qt::Key_Left: window_->pan(-kKeyPanFraction * span); break;
-    case Qt::Key_Right: window_->pan(kKeyPanFraction * span); break;
-    case Qt::Key_Plus: case Qt::Key_Equal: window_->zoomIn(); break;
-    case Qt::Key_Minus: window_->zoomOut(); break;
-    default: QChartView::keyPressEvent(event); return;
+    case Qt::Key_Left:
+      window_->pan(-kKeyPanFraction * span);
+      break;
+    case Qt::Key_Right:
+      window_->pan(kKeyPanFraction * span);
+      break;
+    case Qt::Key_Plus:
+    case Qt::Key_Equal:
+      window_->zoomIn();
+      break;
+    case Qt::Key_Minus:
+      window_->zoomOut();
+      break;
+    default:
+      QChartView::keyPressEvent(event);
+      return;
   }
   event->accept();
 }

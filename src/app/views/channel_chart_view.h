@@ -78,7 +78,7 @@ class ChannelChartView : public QChartView {
   QValueAxis* value_axis_;
   std::vector<QLineSeries*> series_;
   std::vector<QList<QPointF>> buffers_;  // one per series, reused across redraws
-  QTimer redraw_timer_;  // coalesces the redraws a resize asks for
+  QTimer redraw_timer_;                  // coalesces the redraws a resize asks for
   int columns_ = 0;
   bool applying_ = false;
   qreal extra_left_ = 0.0;

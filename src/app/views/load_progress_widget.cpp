@@ -14,7 +14,9 @@ constexpr int kBarSteps = 1000;  // per mille: smooth on a long file, cheap to u
 }
 
 LoadProgressWidget::LoadProgressWidget(QWidget* parent)
-    : QWidget(parent), label_(new QLabel(this)), bar_(new QProgressBar(this)),
+    : QWidget(parent),
+      label_(new QLabel(this)),
+      bar_(new QProgressBar(this)),
       cancel_(new QPushButton(tr("Cancel"), this)) {
   auto* layout = new QHBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);

@@ -21,7 +21,7 @@ class LoadProgressWidget : public QWidget {
 
   void start(const QString& path);  // shows the strip at 0 %
   void setFraction(double fraction);
-  void finish();                     // hides it
+  void finish();  // hides it
 
  signals:
   void cancelRequested();

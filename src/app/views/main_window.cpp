@@ -57,10 +57,12 @@ MainWindow::MainWindow(SessionController* sessions, QWidget* parent)
 }
 
 void MainWindow::createActions() {
-  open_action_ = new QAction(style()->standardIcon(QStyle::SP_DialogOpenButton), tr("&Open…"), this);
+  open_action_ =
+      new QAction(style()->standardIcon(QStyle::SP_DialogOpenButton), tr("&Open…"), this);
   open_action_->setShortcut(QKeySequence::Open);
   open_action_->setStatusTip(tr("Open a recorded session (NI text, LabVIEW .lvm, CSV)"));
-  connect(open_action_, &QAction::triggered, this, [this] { showOpenSessionDialog(this, sessions_); });
+  connect(open_action_, &QAction::triggered, this,
+          [this] { showOpenSessionDialog(this, sessions_); });
 
   quit_action_ = new QAction(tr("&Quit"), this);
   quit_action_->setShortcut(QKeySequence::Quit);
@@ -73,12 +75,14 @@ void MainWindow::createActions() {
   zoom_out_action_ = new QAction(tr("Zoom &out"), this);
   zoom_out_action_->setShortcut(QKeySequence::ZoomOut);
   connect(zoom_out_action_, &QAction::triggered, time_window_, &TimeWindow::zoomOut);
-  reset_zoom_action_ = new QAction(style()->standardIcon(QStyle::SP_BrowserReload),
-                                   tr("&Reset zoom"), this);
-  reset_zoom_action_->setShortcuts({QKeySequence(Qt::CTRL | Qt::Key_0), QKeySequence(Qt::Key_Home)});
+  reset_zoom_action_ =
+      new QAction(style()->standardIcon(QStyle::SP_BrowserReload), tr("&Reset zoom"), this);
+  reset_zoom_action_->setShortcuts(
+      {QKeySequence(Qt::CTRL | Qt::Key_0), QKeySequence(Qt::Key_Home)});
   reset_zoom_action_->setStatusTip(tr("Show the whole session"));
   connect(reset_zoom_action_, &QAction::triggered, time_window_, &TimeWindow::reset);
-  for (QAction* zoom : {zoom_in_action_, zoom_out_action_, reset_zoom_action_}) zoom->setEnabled(false);
+  for (QAction* zoom : {zoom_in_action_, zoom_out_action_, reset_zoom_action_})
+    zoom->setEnabled(false);
 
   about_action_ = new QAction(tr("&About Geste workbench"), this);
   about_action_->setMenuRole(QAction::AboutRole);
@@ -116,7 +120,8 @@ void MainWindow::connectSessions() {
 
   // A session: the plots, the page, the status line, the title, the zoom actions.
   connect(sessions_, &SessionController::loaded, plots_, &TimePlotsView::setSession);
-  connect(sessions_, &SessionController::loaded, this, [this] { pages_->setCurrentWidget(plots_); });
+  connect(sessions_, &SessionController::loaded, this,
+          [this] { pages_->setCurrentWidget(plots_); });
   connect(sessions_, &SessionController::loaded, summary_,
           [this](const auto& s) { summary_->setText(sessionSummary(*s->session)); });
   connect(sessions_, &SessionController::loaded, summary_,

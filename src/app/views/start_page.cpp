@@ -12,10 +12,10 @@ StartPage::StartPage(QWidget* parent)
   QFont title_font = title->font();
   title_font.setPointSizeF(title_font.pointSizeF() * 1.8);
   title->setFont(title_font);
-  auto* hint = new QLabel(
-      tr("Open a recorded session (NI text .txt, LabVIEW .lvm or CSV) with File > Open "
-         "(Ctrl+O), or drop the file anywhere on this window."),
-      this);
+  auto* hint =
+      new QLabel(tr("Open a recorded session (NI text .txt, LabVIEW .lvm or CSV) with File > Open "
+                    "(Ctrl+O), or drop the file anywhere on this window."),
+                 this);
   hint->setWordWrap(true);
   hint->setAlignment(Qt::AlignCenter);
   hint->setMaximumWidth(480);

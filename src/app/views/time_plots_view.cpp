@@ -56,8 +56,7 @@ void TimePlotsView::setSession(std::shared_ptr<const LoadedSession> session) {
     const int stretch = group.channels.size() >= 3 ? 3 : 2;
     auto* chart = new ChannelChartView(session, std::move(group), window_, content_);
     layout_->addWidget(chart, stretch);
-    connect(chart, &ChannelChartView::plotRectChanged, &align_timer_,
-            qOverload<>(&QTimer::start));
+    connect(chart, &ChannelChartView::plotRectChanged, &align_timer_, qOverload<>(&QTimer::start));
     charts_.push_back(chart);
   }
   if (!charts_.empty()) charts_.back()->setTimeTitleVisible(true);
