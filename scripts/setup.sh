@@ -12,6 +12,7 @@ packages=(
   # core: linear algebra, least squares, parsing, JSON, geodesy
   libeigen3-dev libceres-dev libcli11-dev nlohmann-json3-dev libfast-float-dev
   libgeographiclib-dev libmatio-dev libusb-1.0-0-dev
+  nettle-dev  # SHA-256 of a calibration's source session (src/core/calibration/source_checksum.h)
   # workbench: Qt 6 Widgets, Charts, SerialPort, Multimedia, SVG, translations
   qt6-base-dev qt6-charts-dev qt6-serialport-dev qt6-multimedia-dev qt6-svg-dev
   qt6-tools-dev qt6-tools-dev-tools qt6-l10n-tools qt6-qpa-plugins libgl-dev libxkbcommon-dev fonts-dejavu-core

@@ -18,4 +18,6 @@ void registerSimulateCommand(CLI::App& app, int& exit_status);
 
 void registerAnalyzeCommand(CLI::App& app, int& exit_status);
 
+void registerCalibrateCommand(CLI::App& app, int& exit_status);
+
 }  // namespace geste::cli

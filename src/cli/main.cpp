@@ -16,6 +16,7 @@ const RegisterCommand kCommands[] = {
     registerFilterCommand,
     registerSimulateCommand,
     registerAnalyzeCommand,
+    registerCalibrateCommand,
     nullptr,
 };
 }  // namespace geste::cli

@@ -1,0 +1,1 @@
+geste_add_test_suite(geste_calibration_tests DEPENDS geste_calibration geste_sim)
