@@ -18,13 +18,17 @@
 
 namespace {
 
-const std::string& inputPath() {
-  static const std::string path = [] {
-    std::string p = "/dev/shm/geste_fuzz_lvm_" + std::to_string(::getpid()) + ".lvm";
-    std::atexit([] { std::remove(inputPath().c_str()); });
-    return p;
-  }();
-  return path;
+// A plain buffer, not a std::string: the atexit handler runs after static destructors of
+// objects constructed before it was registered, and must not read a destroyed string.
+char g_input_path[64] = {};
+
+const char* inputPath() {
+  if (g_input_path[0] == '\0') {
+    std::snprintf(g_input_path, sizeof g_input_path, "/dev/shm/geste_fuzz_lvm_%ld.lvm",
+                  static_cast<long>(::getpid()));
+    std::atexit([] { std::remove(g_input_path); });
+  }
+  return g_input_path;
 }
 
 void check(bool ok, const char* what) {
@@ -53,7 +57,7 @@ void checkRead(const geste::io::ReadOptions& base) {
     const Error& e = r.error();
     check(!e.message.empty(), "an error has a message");
     check(e.kind == ErrorKind::kInput || e.kind == ErrorKind::kIo, "an input or I/O error");
-    check(e.file == inputPath(), "an error names the file");
+    check(e.file == std::string(inputPath()), "an error names the file");
     if (e.kind == ErrorKind::kInput) check(e.line >= 1, "an input error names a line");
     return;
   }
@@ -83,7 +87,7 @@ void checkRead(const geste::io::ReadOptions& base) {
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view bytes(reinterpret_cast<const char*>(data), size);
   (void)geste::io::looksLikeLvm(bytes);
-  std::FILE* f = std::fopen(inputPath().c_str(), "wb");
+  std::FILE* f = std::fopen(inputPath(), "wb");
   if (f == nullptr) return 0;
   const bool written = std::fwrite(data, 1, size, f) == size;
   std::fclose(f);
