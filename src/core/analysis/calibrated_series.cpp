@@ -129,16 +129,23 @@ Result<CalibratedSeries> applyCalibration(const Session& session, const Calibrat
     }
   }
 
-  auto acc = sensorVolts(session, SensorKind::kAccelerometer, calibration.vcc_V, profile, options);
-  if (!acc) return acc.error();
-  auto field = sensorVolts(session, SensorKind::kMagnetometer, calibration.vcc_V, profile, options);
-  if (!field) return field.error();
-
+  const std::size_t n = session.rows();
+  for (const auto* channels : {&*acc_channels, &*field_channels}) {
+    for (const Channel* c : *channels) {
+      if (c->values.size() != n) {
+        return sessionError(session, "channel " + c->name + " has " +
+                                         std::to_string(c->values.size()) + " values for " +
+                                         std::to_string(n) + " rows");
+      }
+    }
+  }
   CalibratedSeries out;
   out.time = session.time;
-  out.vcc_V = std::move(acc->vcc_V);
-  out.vcc_from_channel = acc->vcc_from_channel;
-  const std::size_t n = session.rows();
+  if (Status s = fillVcc(session, calibration.vcc_V, profile, options, out.vcc_V,
+                         out.vcc_from_channel);
+      !s) {
+    return s.error();
+  }
   out.acc_sensor_mps2.resize(n);
   out.field_sensor_unit.resize(n);
 
@@ -167,10 +174,20 @@ Result<CalibratedSeries> applyCalibration(const Session& session, const Calibrat
       calibration.accelerometer ? calibration.accelerometer->model : identity;
   const LinearModel& field_model =
       calibration.magnetometer ? calibration.magnetometer->model : identity;
+  // Straight from the channels (no intermediate voltage arrays: at 1 M samples those copies
+  // cost more than the arithmetic), with physicalFromVolts' own formula, so the numbers are
+  // the model's to the bit.
+  const double* ax = (*acc_channels)[0]->values.data();
+  const double* ay = (*acc_channels)[1]->values.data();
+  const double* az = (*acc_channels)[2]->values.data();
+  const double* hx = (*field_channels)[0]->values.data();
+  const double* hy = (*field_channels)[1]->values.data();
+  const double* hz = (*field_channels)[2]->values.data();
+  const double* vcc = out.vcc_V.data();
   for (std::size_t i = 0; i < n; ++i) {
-    const double vcc = out.vcc_V[i];
-    out.acc_sensor_mps2[i] = acc_model.physicalFromVolts(acc->volts[i], vcc) * acc_unit_scale;
-    out.field_sensor_unit[i] = field_model.physicalFromVolts(field->volts[i], vcc);
+    out.acc_sensor_mps2[i] =
+        acc_model.physicalFromVolts(Vec3(ax[i], ay[i], az[i]), vcc[i]) * acc_unit_scale;
+    out.field_sensor_unit[i] = field_model.physicalFromVolts(Vec3(hx[i], hy[i], hz[i]), vcc[i]);
   }
   return out;
 }

@@ -53,9 +53,11 @@ struct KinematicsOptions {
 struct ZuptSegment {
   std::size_t from_sample = 0;  // the last still sample before the motion
   std::size_t to_sample = 0;    // the first still sample after it (n − 1 for the open end)
-  double start_s = 0.0;
-  double end_s = 0.0;
-  bool closed = true;           // false: after the last still period (not corrected)
+  double start_s = 0.0;         // from_sample's time, counted from the first sample [s]
+  double end_s = 0.0;           // to_sample's time, counted from the first sample [s]
+  // false: before the first or after the last still period (anchored at one end only, so
+  // not corrected)
+  bool closed = true;
   // Slope of the ramp removed: the mean acceleration error over the segment [m/s per s]
   // (NaN for an open segment).
   Vec3 residual_drift_mps2 = Vec3::Zero();
