@@ -163,7 +163,7 @@ Status kinematics(const Session& session, const std::vector<Vec3>& acc_earth,
   }
   const std::size_t n = acc_earth.size();
   for (auto* v : {&r.vel_x_mps, &r.vel_y_mps, &r.vel_z_mps, &r.pos_x_m, &r.pos_y_m, &r.pos_z_m}) {
-    v->resize(n);
+    allocateCurve(*v, n);
   }
   for (std::size_t i = 0; i < n; ++i) {
     r.vel_x_mps[i] = out->velocity_mps[i].x();
@@ -176,7 +176,9 @@ Status kinematics(const Session& session, const std::vector<Vec3>& acc_earth,
   if (o.mass_kg) {
     const double m = *o.mass_kg;
     const Vec3 offset = k.force_includes_gravity ? k.gravity_earth_mps2 : Vec3::Zero();
-    for (auto* v : {&r.force_x_N, &r.force_y_N, &r.force_z_N, &r.power_W}) v->resize(n);
+    for (auto* v : {&r.force_x_N, &r.force_y_N, &r.force_z_N, &r.power_W}) {
+      allocateCurve(*v, n);
+    }
     for (std::size_t i = 0; i < n; ++i) {
       const Vec3 f = m * (Vec3(r.acc_earth_x_mps2[i], r.acc_earth_y_mps2[i],
                                r.acc_earth_z_mps2[i]) + offset);
@@ -225,8 +227,8 @@ Status runDynamic(const Session& session, const analysis::CalibratedSeries& seri
                             ": " + why + " (is it the axis the sensor turned about?)");
   }
 
-  r.theta_deg.resize(n);
-  r.axial_field_deviation.resize(n);
+  allocateCurve(r.theta_deg, n);
+  allocateCurve(r.axial_field_deviation, n);
   std::vector<Vec3> acc_earth(n);
   std::vector<attitude::Quat> q(o.contents.quaternions ? n : 0);
   std::vector<attitude::DynamicStatus> status(n);
@@ -254,7 +256,7 @@ Status runDynamic(const Session& session, const analysis::CalibratedSeries& seri
                          "axis: their angle is held at the last usable value");
   }
   if (!q.empty()) {
-    for (auto* v : {&r.q_w, &r.q_x, &r.q_y, &r.q_z}) v->resize(n);
+    for (auto* v : {&r.q_w, &r.q_x, &r.q_y, &r.q_z}) allocateCurve(*v, n);
     for (std::size_t i = 0; i < n; ++i) {
       r.q_w[i] = q[i].w();
       r.q_x[i] = q[i].x();
@@ -263,7 +265,9 @@ Status runDynamic(const Session& session, const analysis::CalibratedSeries& seri
     }
   }
 
-  for (auto* v : {&r.acc_earth_x_mps2, &r.acc_earth_y_mps2, &r.acc_earth_z_mps2}) v->resize(n);
+  for (auto* v : {&r.acc_earth_x_mps2, &r.acc_earth_y_mps2, &r.acc_earth_z_mps2}) {
+    allocateCurve(*v, n);
+  }
   for (std::size_t i = 0; i < n; ++i) {
     r.acc_earth_x_mps2[i] = acc_earth[i].x();
     r.acc_earth_y_mps2[i] = acc_earth[i].y();

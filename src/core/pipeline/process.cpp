@@ -4,6 +4,11 @@
 #include <cstdio>
 #include <vector>
 
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
+
+#include "core/pipeline/calibrated_blocks.h"
 #include "core/pipeline/series_ops.h"
 #include "core/pipeline/steps.h"
 
@@ -16,6 +21,19 @@ Error sessionError(const Session& session, ErrorKind kind, std::string message) 
   e.file = session.source_path;
   e.message = std::move(message);
   return e;
+}
+
+void allocateCurve(std::vector<double>& curve, std::size_t n) {
+  curve.clear();
+  curve.reserve(n);
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+  constexpr std::uintptr_t kHuge = std::uintptr_t{2} << 20;
+  const auto data = reinterpret_cast<std::uintptr_t>(curve.data());
+  const std::uintptr_t begin = (data + kHuge - 1) & ~(kHuge - 1);
+  const std::uintptr_t end = (data + n * sizeof(double)) & ~(kHuge - 1);
+  if (end > begin) ::madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
+#endif
+  curve.resize(n);
 }
 
 std::string number(double value, int digits) {
@@ -65,7 +83,7 @@ void keepCalibrated(const analysis::CalibratedSeries& series, ProcessingResult& 
   const std::size_t n = series.size();
   for (auto* v : {&r.acc_x_mps2, &r.acc_y_mps2, &r.acc_z_mps2, &r.acc_norm_mps2, &r.field_x,
                   &r.field_y, &r.field_z, &r.field_norm}) {
-    v->resize(n);
+    detail::allocateCurve(*v, n);
   }
   for (std::size_t i = 0; i < n; ++i) {
     const Vec3& a = series.acc_sensor_mps2[i];
@@ -134,25 +152,37 @@ Result<ProcessingResult> process(const Session& session, const ProcessingOptions
   }
 
   const Calibration none;  // generic readings used as they are
-  auto series = analysis::applyCalibration(
+  auto blocks = CalibratedBlocks::create(
       session, options.calibration ? *options.calibration : none, options.profile, options.apply);
-  if (!series) return series.error();
-  for (std::string& w : series->warnings) r.warnings.push_back(std::move(w));
-  if (!reportProgress(progress, kCalibratedAt)) return Error::cancelled();
+  if (!blocks) return blocks.error();
+  r.warnings.insert(r.warnings.end(), blocks->warnings().begin(), blocks->warnings().end());
 
-  if (options.filter.prefilter_hz > 0.0) {
-    if (Status s = prefilter(*series, r.sample_rate_hz, options.filter,
-                             subProgress(progress, kCalibratedAt, kPrefilteredAt));
-        !s) {
-      if (s.error().kind != ErrorKind::kCancelled) s.error().file = session.source_path;
-      return s.error();
+  // The static mode streams the calibration block by block unless something needs the whole
+  // calibrated series: the prefilter, the kept curves, the still periods.
+  const bool whole_series = options.mode == Mode::kDynamic || options.filter.prefilter_hz > 0.0 ||
+                            options.contents.calibrated || options.contents.static_periods;
+  std::optional<analysis::CalibratedSeries> series;
+  if (whole_series) {
+    auto all = blocks->all();
+    if (!all) return all.error();
+    series = std::move(*all);
+    if (!reportProgress(progress, kCalibratedAt)) return Error::cancelled();
+    if (options.filter.prefilter_hz > 0.0) {
+      if (Status s = prefilter(*series, r.sample_rate_hz, options.filter,
+                               subProgress(progress, kCalibratedAt, kPrefilteredAt));
+          !s) {
+        if (s.error().kind != ErrorKind::kCancelled) s.error().file = session.source_path;
+        return s.error();
+      }
     }
+    if (options.contents.calibrated) keepCalibrated(*series, r);
   }
-  if (options.contents.calibrated) keepCalibrated(*series, r);
 
-  const ProgressCallback rest = subProgress(progress, kPrefilteredAt, 1.0);
+  const double begin = whole_series ? kPrefilteredAt : 0.0;
+  const ProgressCallback rest = subProgress(progress, begin, 1.0);
   Status s = options.mode == Mode::kStatic
-                 ? detail::runStatic(session, *series, options, r, rest)
+                 ? detail::runStatic(session, *blocks, series ? &*series : nullptr, options, r,
+                                     rest)
                  : detail::runDynamic(session, *series, options, r, rest);
   if (!s) return s.error();
   countFlags(r);

@@ -20,10 +20,11 @@ constexpr std::size_t kBlock = 1 << 16;
 constexpr double kAttitudeShare = 0.7;  // of this step's progress
 constexpr double kFilterShare = 0.2;
 
-Status attitudeBlocks(const analysis::CalibratedSeries& series, const ProcessingOptions& o,
-                      ProcessingResult& r, std::size_t* first_unusable,
-                      attitude::PairStatus* first_status, const ProgressCallback& progress) {
-  const std::size_t n = series.size();
+Status attitudeBlocks(const CalibratedBlocks& blocks, const analysis::CalibratedSeries* series,
+                      const ProcessingOptions& o, ProcessingResult& r,
+                      std::size_t* first_unusable, attitude::PairStatus* first_status,
+                      const ProgressCallback& progress) {
+  const std::size_t n = blocks.size();
   attitude::StaticBatchOptions batch;
   batch.method = o.method;
   batch.noise = o.noise;
@@ -31,11 +32,12 @@ Status attitudeBlocks(const analysis::CalibratedSeries& series, const Processing
   std::vector<attitude::EulerZyxDeg> euler(std::min(n, kBlock));
   std::vector<attitude::SampleQuality> quality(euler.size());
   std::vector<attitude::PairStatus> status(euler.size());
+  std::vector<Vec3> acc_block(series ? 0 : euler.size()), field_block(acc_block.size());
   const bool keep_quality = o.contents.quality;
   if (keep_quality) {
-    r.gravity_norm_error_mps2.resize(n);
-    r.field_norm_error.resize(n);
-    r.dip_error_deg.resize(n);
+    allocateCurve(r.gravity_norm_error_mps2, n);
+    allocateCurve(r.field_norm_error, n);
+    allocateCurve(r.dip_error_deg, n);
   }
   for (std::size_t begin = 0; begin < n; begin += kBlock) {
     if (!reportProgress(progress, static_cast<double>(begin) / static_cast<double>(n))) {
@@ -45,9 +47,18 @@ Status attitudeBlocks(const analysis::CalibratedSeries& series, const Processing
     const attitude::StaticBatchOutputs out{std::span(euler).first(m), {},
                                            std::span(quality).first(m),
                                            std::span(status).first(m)};
-    auto summary = attitude::computeStaticAttitudeInto(
-        std::span(series.acc_sensor_mps2).subspan(begin, m),
-        std::span(series.field_sensor_unit).subspan(begin, m), r.attitude_references, batch, out);
+    std::span<const Vec3> acc, field;
+    if (series != nullptr) {
+      acc = std::span(series->acc_sensor_mps2).subspan(begin, m);
+      field = std::span(series->field_sensor_unit).subspan(begin, m);
+    } else {
+      const auto a = std::span(acc_block).first(m), h = std::span(field_block).first(m);
+      if (Status s = blocks.convert(begin, a, h); !s) return s;
+      acc = a;
+      field = h;
+    }
+    auto summary =
+        attitude::computeStaticAttitudeInto(acc, field, r.attitude_references, batch, out);
     if (!summary) return summary.error();
     for (std::size_t j = 0; j < m; ++j) {
       const std::size_t i = begin + j;
@@ -79,17 +90,17 @@ Status attitudeBlocks(const analysis::CalibratedSeries& series, const Processing
 
 }  // namespace
 
-Status runStatic(const Session& session, const analysis::CalibratedSeries& series,
-                 const ProcessingOptions& o, ProcessingResult& r,
-                 const ProgressCallback& progress) {
-  const std::size_t n = series.size();
-  r.roll_deg.resize(n);
-  r.pitch_deg.resize(n);
-  r.yaw_deg.resize(n);
+Status runStatic(const Session& session, const CalibratedBlocks& blocks,
+                 const analysis::CalibratedSeries* series, const ProcessingOptions& o,
+                 ProcessingResult& r, const ProgressCallback& progress) {
+  const std::size_t n = blocks.size();
+  allocateCurve(r.roll_deg, n);
+  allocateCurve(r.pitch_deg, n);
+  allocateCurve(r.yaw_deg, n);
   r.flags.assign(n, 0);
   std::size_t first_unusable = n;
   attitude::PairStatus first_status = attitude::PairStatus::kOk;
-  if (Status s = attitudeBlocks(series, o, r, &first_unusable, &first_status,
+  if (Status s = attitudeBlocks(blocks, series, o, r, &first_unusable, &first_status,
                                 subProgress(progress, 0.0, kAttitudeShare));
       !s) {
     return s;
@@ -135,7 +146,7 @@ Status runStatic(const Session& session, const analysis::CalibratedSeries& serie
   }
 
   if (o.contents.quaternions) {
-    for (auto* v : {&r.q_w, &r.q_x, &r.q_y, &r.q_z}) v->resize(n);
+    for (auto* v : {&r.q_w, &r.q_x, &r.q_y, &r.q_z}) allocateCurve(*v, n);
     for (std::size_t i = 0; i < n; ++i) {
       const attitude::Quat q =
           attitude::quaternionFromEuler({r.roll_deg[i], r.pitch_deg[i], r.yaw_deg[i]});
@@ -146,9 +157,9 @@ Status runStatic(const Session& session, const analysis::CalibratedSeries& serie
     }
   }
 
-  if (o.contents.static_periods) {
+  if (o.contents.static_periods && series != nullptr) {
     auto periods = analysis::detectStaticPeriods(
-        series.acc_sensor_mps2, series.field_sensor_unit, series.time, o.static_periods,
+        series->acc_sensor_mps2, series->field_sensor_unit, series->time, o.static_periods,
         subProgress(progress, kAttitudeShare + kFilterShare, 1.0));
     if (!periods) {
       // Too short a session for the window is not a reason to refuse its attitude.
