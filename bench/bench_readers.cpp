@@ -9,6 +9,7 @@
 // by bench/readers_whole_command.sh (/usr/bin/time on `geste info`), not here.
 
 #include <benchmark/benchmark.h>
+#include <sys/resource.h>
 
 #include <charconv>
 #include <cmath>
@@ -17,7 +18,6 @@
 #include <cstring>
 #include <filesystem>
 #include <string>
-#include <sys/resource.h>
 #include <vector>
 
 #include "core/io/cell_parse.h"
@@ -56,13 +56,16 @@ bool generate(const std::string& path, int minutes, bool french) {
   std::FILE* f = std::fopen(path.c_str(), "wb");
   if (f == nullptr) return false;
   const char* eol = french ? "\r\n" : "\n";
-  std::string out = french ? "Nom de la t\xE2" "che\tSimulateur Geste\r\nDate\t13/12/2026\r\n"
-                             "Heure de d\xE9" "but\t10:31:12,345\r\nFr\xE9quence d'\xE9"
-                             "chantillonnage (Hz)\t1000\r\nVoies\t7\r\n\r\n"
-                             "Temps (s)\tAx (V)\tAy (V)\tAz (V)\tHx (V)\tHy (V)\tHz (V)\tVcc (V)\r\n"
-                           : "Task Name\tGeste simulator\nDate\t2026-12-13\nStart Time\t10:31:12.345\n"
-                             "Sample Rate (Hz)\t1000\nChannels\t7\n\n"
-                             "Time (s)\tAx (V)\tAy (V)\tAz (V)\tHx (V)\tHy (V)\tHz (V)\tVcc (V)\n";
+  std::string out = french
+                        ? "Nom de la t\xE2"
+                          "che\tSimulateur Geste\r\nDate\t13/12/2026\r\n"
+                          "Heure de d\xE9"
+                          "but\t10:31:12,345\r\nFr\xE9quence d'\xE9"
+                          "chantillonnage (Hz)\t1000\r\nVoies\t7\r\n\r\n"
+                          "Temps (s)\tAx (V)\tAy (V)\tAz (V)\tHx (V)\tHy (V)\tHz (V)\tVcc (V)\r\n"
+                        : "Task Name\tGeste simulator\nDate\t2026-12-13\nStart Time\t10:31:12.345\n"
+                          "Sample Rate (Hz)\t1000\nChannels\t7\n\n"
+                          "Time (s)\tAx (V)\tAy (V)\tAz (V)\tHx (V)\tHy (V)\tHz (V)\tVcc (V)\n";
   const double base[7] = {2.5, 2.5, 3.2, 2.74, 1.65, 2.26, 5.0};
   const double swing[7] = {0.35, 0.35, 0.2, 0.16, 0.16, 0.16, 0.0};
   const double noise[7] = {0.7e-3, 0.7e-3, 0.7e-3, 1e-3, 1e-3, 1e-3, 0.2e-3};
@@ -91,8 +94,8 @@ const std::string& fileOf(bool french, int minutes) {
   static std::string paths[2][2];
   std::string& path = paths[french][minutes == 60];
   if (path.empty()) {
-    path = "/tmp/geste_bench_" + std::string(french ? "fr" : "en") + "_" +
-           std::to_string(minutes) + "min_1khz.txt";
+    path = "/tmp/geste_bench_" + std::string(french ? "fr" : "en") + "_" + std::to_string(minutes) +
+           "min_1khz.txt";
     if (!std::filesystem::exists(path) && !generate(path, minutes, french)) {
       std::fprintf(stderr, "bench_readers: cannot write %s\n", path.c_str());
       std::exit(1);
@@ -140,8 +143,8 @@ BENCHMARK(BM_ReadNiTextFrench_10min_1kHz_8col)->Unit(benchmark::kMillisecond)->I
 
 // The inner parse alone: one cell like "2.4512031" (what a row is made of).
 void BM_ParseCell(benchmark::State& state) {
-  const std::string_view cells[] = {"2.4512031\t", "-0.0031045\t", "3599.999000\t",
-                                     "5.0012001\t", "1.6521987\n"};
+  const std::string_view cells[] = {"2.4512031\t", "-0.0031045\t", "3599.999000\t", "5.0012001\t",
+                                    "1.6521987\n"};
   std::size_t i = 0;
   double sum = 0.0;
   for (auto _ : state) {

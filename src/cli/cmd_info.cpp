@@ -27,7 +27,7 @@ std::string number(double v) {
 
 std::string rateLine(const Session& session, const InfoCommandOptions& options) {
   if (const auto rate = session.time.rateHz()) {
-    const char* source = session.time_column ? "from the time column"
+    const char* source = session.time_column     ? "from the time column"
                          : options.input.rate_hz ? "from --rate"
                                                  : "from the header";
     return number(*rate) + " Hz (" + source + ")";
@@ -114,8 +114,9 @@ int runInfo(const InfoCommandOptions& options) {
 void registerInfoCommand(CLI::App& app, int& exit_status) {
   auto options = std::make_shared<InfoCommandOptions>();
   CLI::App* command = app.add_subcommand(
-      "info", "What a session file holds: format, rows, sample rate, duration, channels with "
-              "their units, and warnings");
+      "info",
+      "What a session file holds: format, rows, sample rate, duration, channels with "
+      "their units, and warnings");
   addSessionInputOptions(command, options->input);
   command->add_flag("--json", options->json, "print one JSON object (interfaces.md)");
   command->callback([options, &exit_status] { exit_status = runInfo(*options); });

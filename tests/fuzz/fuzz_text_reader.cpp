@@ -7,13 +7,14 @@
 // channel values are the same bits.
 // fuzz-seeds: tests/data/ni-text tests/data/csv
 
+#include <unistd.h>
+
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <string>
-#include <unistd.h>
 
 #include "core/io/csv_writer.h"
 #include "core/io/delimited_reader.h"

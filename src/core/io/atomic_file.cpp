@@ -1,10 +1,11 @@
 #include "core/io/atomic_file.h"
 
+#include <unistd.h>
+
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
 #include <random>
-#include <unistd.h>
 
 namespace geste::io {
 
@@ -34,8 +35,8 @@ Result<std::unique_ptr<AtomicFile>> AtomicFile::create(const std::string& path) 
     if (out->file_ == nullptr && last_errno != EEXIST) break;
   }
   if (out->file_ == nullptr) {
-    return Error::io(path, std::string("cannot create a file in its folder: ") +
-                               std::strerror(last_errno));
+    return Error::io(
+        path, std::string("cannot create a file in its folder: ") + std::strerror(last_errno));
   }
   return out;
 }

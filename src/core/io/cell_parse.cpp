@@ -17,8 +17,8 @@ std::string lower(std::string_view s) {
 bool isNonFiniteSpelling(std::string_view cell) {
   std::string s = lower(cell);
   if (!s.empty() && (s[0] == '+' || s[0] == '-')) s.erase(0, 1);
-  static const char* const kSpellings[] = {"nan", "inf", "infinity", "1.#inf", "1.#qnan",
-                                           "1.#ind", "nan(ind)", "-nan(ind)"};
+  static const char* const kSpellings[] = {"nan",     "inf",    "infinity", "1.#inf",
+                                           "1.#qnan", "1.#ind", "nan(ind)", "-nan(ind)"};
   return std::any_of(std::begin(kSpellings), std::end(kSpellings),
                      [&](const char* k) { return s == k; });
 }

@@ -3,6 +3,8 @@
 // parse (fast_float with the file's decimal separator; never the C locale), the printed
 // resolution of a time cell, and, on the slow path only, why a cell is not a number.
 
+#include <fast_float/fast_float.h>
+
 #include <algorithm>
 #include <bit>
 #include <cmath>
@@ -12,8 +14,6 @@
 #include <string>
 #include <string_view>
 #include <system_error>
-
-#include <fast_float/fast_float.h>
 
 namespace geste::io {
 
@@ -71,8 +71,7 @@ inline const char* appendDigits(const char* s, const char* end, std::uint64_t& m
 // most 19 digits, a mantissa m below 2^53 and at most 22 decimals, m and 10^k are exact
 // doubles and m / 10^k is the correctly rounded value — the same bits fast_float gives, about
 // three times sooner. Anything else (an exponent, more digits) returns nullptr for fast_float.
-inline const char* parsePlainDecimal(const char* p, const char* end, char decimal,
-                                     double& value) {
+inline const char* parsePlainDecimal(const char* p, const char* end, char decimal, double& value) {
   const char* s = p;
   const bool negative = s < end && *s == '-';
   if (negative) ++s;
@@ -117,7 +116,7 @@ inline const char* parseNumberPrefix(const char* p, const char* end, char decima
 }
 
 inline double pow10i(int k) {
-  static constexpr double kPow10[] = {1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8,
+  static constexpr double kPow10[] = {1e0, 1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7, 1e8,
                                       1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15, 1e16};
   if (k >= 0 && k <= 16) return kPow10[k];
   if (k < 0 && k >= -16) return 1.0 / kPow10[-k];
@@ -173,9 +172,9 @@ inline NumberShape numberShape(const char* s, const char* e, char decimal) {
   // "0.0" does not count: shortest round-trip writers that always show a decimal point
   // (Python's repr, Java) print integral values that way.
   out.trailing_zero = out.fraction_digits >= 2 && last_fraction_digit == '0';
-  out.leading_exponent = out.exponent + (integer_digits_after_lead > 0
-                                             ? integer_digits_after_lead - 1
-                                             : -lead_fraction_position);
+  out.leading_exponent =
+      out.exponent +
+      (integer_digits_after_lead > 0 ? integer_digits_after_lead - 1 : -lead_fraction_position);
   return out;
 }
 

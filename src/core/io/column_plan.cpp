@@ -40,8 +40,7 @@ Result<ColumnPlan> planColumns(const TextLayout& layout, const ReadOptions& opti
     const std::vector<std::string>& roles = options.columns->roles;
     if (roles.size() > n) {
       return usageAt(path, "--columns gives " + std::to_string(roles.size()) +
-                               " column roles but the file has " + std::to_string(n) +
-                               " columns");
+                               " column roles but the file has " + std::to_string(n) + " columns");
     }
     if (roles.size() < n) {
       const std::size_t dropped = n - roles.size();
@@ -59,8 +58,10 @@ Result<ColumnPlan> planColumns(const TextLayout& layout, const ReadOptions& opti
         continue;
       }
       if (k == 0 && layout.first_is_datetime) {
-        return usageAt(path, "--columns: column 1 holds date-times; give it the role 'time' "
-                             "or '-', not '" + roles[k] + "'");
+        return usageAt(path,
+                       "--columns: column 1 holds date-times; give it the role 'time' "
+                       "or '-', not '" +
+                           roles[k] + "'");
       }
       plan.roles[k] = ColumnRole::kChannel;
       plan.channel_of[k] = plan.channels.size();
@@ -96,8 +97,7 @@ Result<ColumnPlan> planColumns(const TextLayout& layout, const ReadOptions& opti
   if (channel_columns.empty()) {
     return Error::at(path, layout.first_data_line, 1,
                      "at least one data column besides the time column",
-                     "only " + std::to_string(n) + (n == 1 ? " column" : " columns") +
-                         " of times");
+                     "only " + std::to_string(n) + (n == 1 ? " column" : " columns") + " of times");
   }
   const ChannelNaming naming = nameChannels(naming_headers);
   for (std::size_t i = 0; i < channel_columns.size(); ++i) {

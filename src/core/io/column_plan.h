@@ -24,13 +24,13 @@ enum class ColumnRole : std::uint8_t {
 };
 
 struct ColumnPlan {
-  std::vector<ColumnRole> roles;         // one per file column
-  std::vector<std::size_t> channel_of;   // per file column: the channel index (kChannel only)
+  std::vector<ColumnRole> roles;        // one per file column
+  std::vector<std::size_t> channel_of;  // per file column: the channel index (kChannel only)
   std::optional<std::size_t> time_column;
   // The time column was named (a header, or --columns): irregular times are kept as explicit
   // times. Without a name a column is time only because it looked uniform in the window.
   bool time_named = false;
-  std::vector<Channel> channels;         // names, units and source names; no values yet
+  std::vector<Channel> channels;  // names, units and source names; no values yet
   std::vector<std::string> warnings;
 };
 

@@ -48,8 +48,8 @@ std::string csvHeaderCell(const std::string& name) {
   return out + '"';
 }
 
-Status writeCsv(const std::string& path, const TimeBase& time, const std::vector<CsvColumn>& columns,
-                const CsvWriteOptions& options) {
+Status writeCsv(const std::string& path, const TimeBase& time,
+                const std::vector<CsvColumn>& columns, const CsvWriteOptions& options) {
   const std::size_t rows = time.size();
   // Everything a user could get wrong is checked before the file is created.
   for (const CsvColumn& column : columns) {
@@ -62,9 +62,8 @@ Status writeCsv(const std::string& path, const TimeBase& time, const std::vector
     }
     for (std::size_t i = 0; i < rows; ++i) {
       if (!std::isfinite(column.values[i])) {
-        Error e = Error::processing("column \"" + column.name + "\", row " +
-                                    std::to_string(i + 1) + ", is " +
-                                    (std::isnan(column.values[i]) ? "NaN" : "infinite") +
+        Error e = Error::processing("column \"" + column.name + "\", row " + std::to_string(i + 1) +
+                                    ", is " + (std::isnan(column.values[i]) ? "NaN" : "infinite") +
                                     "; a CSV file holds finite numbers only");
         e.file = path;
         return e;
@@ -78,8 +77,9 @@ Status writeCsv(const std::string& path, const TimeBase& time, const std::vector
     // A start so large that start + i / rate rounds to the previous time would write a
     // time_s column no reader can take for time.
     if (!std::isfinite(t) || (i > 0 && !(t > previous))) {
-      Error e = Error::processing("time sample " + std::to_string(i + 1) + " (" +
-                                  std::to_string(t) + " s) is not finite or not after the previous one");
+      Error e =
+          Error::processing("time sample " + std::to_string(i + 1) + " (" + std::to_string(t) +
+                            " s) is not finite or not after the previous one");
       e.file = path;
       return e;
     }
@@ -111,7 +111,8 @@ Status writeCsv(const std::string& path, const TimeBase& time, const std::vector
     if (buffer.size() >= kFlushBytes) {
       if (Status s = file.write(buffer); !s) return s;
       buffer.clear();
-      if (!reportProgress(options.progress, static_cast<double>(i + 1) / static_cast<double>(rows))) {
+      if (!reportProgress(options.progress,
+                          static_cast<double>(i + 1) / static_cast<double>(rows))) {
         return Error::cancelled();  // ~AtomicFile removes the temporary
       }
     }

@@ -17,7 +17,7 @@
 namespace geste::io {
 
 struct CsvColumn {
-  std::string name;               // header text (UTF-8), e.g. "roll_deg"
+  std::string name;                // header text (UTF-8), e.g. "roll_deg"
   std::span<const double> values;  // one per time sample
 };
 
@@ -32,8 +32,8 @@ struct CsvWriteOptions {
 // time_s (from `time`), then `columns`, each as long as `time`. Refuses (kProcessing, nothing
 // written) a column of another length, and a NaN or infinite value, naming column and row:
 // every reader of these files refuses them, so writing one would make a file nobody can read.
-Status writeCsv(const std::string& path, const TimeBase& time, const std::vector<CsvColumn>& columns,
-                const CsvWriteOptions& options = {});
+Status writeCsv(const std::string& path, const TimeBase& time,
+                const std::vector<CsvColumn>& columns, const CsvWriteOptions& options = {});
 
 // A session's channels, headed "name (unit)" (or "name" without a unit): the reader
 // recognises the names and units again.

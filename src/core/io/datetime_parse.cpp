@@ -148,8 +148,8 @@ const char* parseDateTime(const char* first, const char* last, const char* fract
     if (iso) q = parseOffset(q, last, out.ns);
     return q;
   }
-  const char* q = parseTime(first, last, fraction_separators, tod_ns, out.quantum_s,
-                            out.fraction_digits);
+  const char* q =
+      parseTime(first, last, fraction_separators, tod_ns, out.quantum_s, out.fraction_digits);
   if (q == nullptr) return nullptr;
   out.ns = tod_ns;
   out.has_date = false;

@@ -12,11 +12,11 @@
 namespace geste::io {
 
 struct DateTimeValue {
-  std::int64_t ns = 0;         // nanoseconds since 1970-01-01T00:00:00 (UTC when an offset
-                               // was written; local time as written otherwise)
-  double quantum_s = 1.0;      // resolution of the text (1e-3 for ".345") [s]
-  bool has_date = true;        // false for a bare time of day
-  int fraction_digits = 0;     // digits written after the seconds
+  std::int64_t ns = 0;      // nanoseconds since 1970-01-01T00:00:00 (UTC when an offset
+                            // was written; local time as written otherwise)
+  double quantum_s = 1.0;   // resolution of the text (1e-3 for ".345") [s]
+  bool has_date = true;     // false for a bare time of day
+  int fraction_digits = 0;  // digits written after the seconds
 };
 
 // Parses a date-time at the start of [first, last). `fraction_separators` lists the accepted

@@ -27,16 +27,34 @@ enum class RateKind { kNone, kRate, kInterval };
 
 // What a key names, from its folded letters: "Sample Rate (Hz)" -> samplerate(hz) -> a rate.
 RateKind rateKind(std::string_view key_utf8) {
-  static const std::array<std::string_view, 14> kRateKeys = {
-      "samplerate", "samplingrate", "samplingfrequency", "samplefrequency", "rate", "fs",
-      "samplespersecond", "scanrate", "frequencedechantillonnage", "tauxdechantillonnage",
-      "cadencedechantillonnage", "frequence", "abtastrate", "abtastfrequenz"};
-  static const std::array<std::string_view, 10> kIntervalKeys = {
-      "dt", "deltax", "deltat", "sampleinterval", "samplinginterval", "samplingperiod",
-      "sampleperiod", "periodedechantillonnage", "intervalledechantillonnage", "pas"};
+  static const std::array<std::string_view, 14> kRateKeys = {"samplerate",
+                                                             "samplingrate",
+                                                             "samplingfrequency",
+                                                             "samplefrequency",
+                                                             "rate",
+                                                             "fs",
+                                                             "samplespersecond",
+                                                             "scanrate",
+                                                             "frequencedechantillonnage",
+                                                             "tauxdechantillonnage",
+                                                             "cadencedechantillonnage",
+                                                             "frequence",
+                                                             "abtastrate",
+                                                             "abtastfrequenz"};
+  static const std::array<std::string_view, 10> kIntervalKeys = {"dt",
+                                                                 "deltax",
+                                                                 "deltat",
+                                                                 "sampleinterval",
+                                                                 "samplinginterval",
+                                                                 "samplingperiod",
+                                                                 "sampleperiod",
+                                                                 "periodedechantillonnage",
+                                                                 "intervalledechantillonnage",
+                                                                 "pas"};
   // Compared without the unit: "Sample Rate (Hz)" -> "samplerate".
   const std::string base = foldKey(key_utf8.substr(0, key_utf8.find_first_of("([")));
-  if (std::find(kRateKeys.begin(), kRateKeys.end(), base) != kRateKeys.end()) return RateKind::kRate;
+  if (std::find(kRateKeys.begin(), kRateKeys.end(), base) != kRateKeys.end())
+    return RateKind::kRate;
   if (std::find(kIntervalKeys.begin(), kIntervalKeys.end(), base) != kIntervalKeys.end()) {
     return RateKind::kInterval;
   }
@@ -99,7 +117,8 @@ std::pair<std::string, std::string> parseMetadataLine(std::string_view line, cha
   std::string_view key = trimKey(s.substr(0, split));
   std::string_view value = trim(s.substr(split + split_len));
   // "Start Time: 10:31:12" keeps its colons; a key/value split on ':' stops at the first.
-  if (key.size() >= 2 && key.front() == '"' && key.back() == '"') key = key.substr(1, key.size() - 2);
+  if (key.size() >= 2 && key.front() == '"' && key.back() == '"')
+    key = key.substr(1, key.size() - 2);
   if (value.size() >= 2 && value.front() == '"' && value.back() == '"')
     value = value.substr(1, value.size() - 2);
   return {toUtf8(key, encoding), toUtf8(value, encoding)};

@@ -33,10 +33,14 @@ bool isNumberPrefix(std::string_view text, char decimal) {
 
 std::string delimiterName(char d) {
   switch (d) {
-    case '\t': return "tabs";
-    case ';': return "semicolons";
-    case ',': return "commas";
-    default: return "spaces";
+    case '\t':
+      return "tabs";
+    case ';':
+      return "semicolons";
+    case ',':
+      return "commas";
+    default:
+      return "spaces";
   }
 }
 
@@ -79,11 +83,13 @@ RowStreamer::RowStreamer(std::string path, const TextLayout& layout, ColumnPlan&
     if (!datetime && time_column_ < layout.headers.size()) {
       time_unit_s_ = timeUnitSeconds(unitInHeader(layout.headers[time_column_])).value_or(1.0);
     }
-    if (time_column_ < layout.resolutions.size()) time_resolution_ = layout.resolutions[time_column_];
+    if (time_column_ < layout.resolutions.size())
+      time_resolution_ = layout.resolutions[time_column_];
   }
   sinks_.assign(n_, nullptr);
   for (std::size_t c = 0; c < n_; ++c) {
-    if (plan.roles[c] == ColumnRole::kChannel) sinks_[c] = &plan.channels[plan.channel_of[c]].values;
+    if (plan.roles[c] == ColumnRole::kChannel)
+      sinks_[c] = &plan.channels[plan.channel_of[c]].values;
   }
 }
 
@@ -118,8 +124,8 @@ Status RowStreamer::run(const ProgressCallback& progress, const LineReaderOption
     if (line_number_ < layout_.first_data_line) continue;
     if (line_number_ == 1 && layout_.bom && line.substr(0, 3) == kUtf8Bom) line.remove_prefix(3);
     if (reader.bytesConsumed() >= next_report) {
-      if (!reportProgress(progress, static_cast<double>(reader.bytesConsumed()) /
-                                        static_cast<double>(size))) {
+      if (!reportProgress(
+              progress, static_cast<double>(reader.bytesConsumed()) / static_cast<double>(size))) {
         return Error::cancelled();
       }
       next_report = reader.bytesConsumed() + step;
@@ -131,8 +137,9 @@ Status RowStreamer::run(const ProgressCallback& progress, const LineReaderOption
       if (!slow) return slow.error();
       outcome = *slow;
     } else if (unterminated && looksCutShort(row_last_fraction_)) {
-      noteTruncated(line, last_cell_offset_, "a complete last number (the rows above have " +
-                                           std::to_string(prev_fraction_[0]) + " decimals)",
+      noteTruncated(line, last_cell_offset_,
+                    "a complete last number (the rows above have " +
+                        std::to_string(prev_fraction_[0]) + " decimals)",
                     quoteFound(cellText(line.data() + std::min(line.size(), last_cell_offset_),
                                         line.data() + line.size(), delimiter_)) +
                         " at the end of the file, without a line ending");
@@ -246,18 +253,18 @@ Result<RowStreamer::RowOutcome> RowStreamer::parseSlow(std::string_view line, bo
     return RowOutcome::kBlank;
   }
   if (blank_line_ != 0) {
-    return Error::at(path_, blank_line_, 1,
-                     "a row of " + std::to_string(n_) + " numbers (or the end of the file)",
-                     "an empty line (the data goes on at line " + std::to_string(line_number_) +
-                         ")");
+    return Error::at(
+        path_, blank_line_, 1,
+        "a row of " + std::to_string(n_) + " numbers (or the end of the file)",
+        "an empty line (the data goes on at line " + std::to_string(line_number_) + ")");
   }
   const std::vector<TextCell> cells = splitTextCells(line, delimiter_);
   const std::string count_text =
       std::to_string(n_) + (n_ == 1 ? " cell" : " cells separated by " + delimiterName(delimiter_));
   if (cells.size() > n_) {
-    return cellError(line, cells[n_].offset, count_text,
-                     std::to_string(cells.size()) + " (an extra cell " + quoteFound(cells[n_].text) +
-                         ")");
+    return cellError(
+        line, cells[n_].offset, count_text,
+        std::to_string(cells.size()) + " (an extra cell " + quoteFound(cells[n_].text) + ")");
   }
   for (std::size_t c = 0; c < cells.size(); ++c) {
     const TextCell& cell = cells[c];
@@ -267,7 +274,8 @@ Result<RowStreamer::RowOutcome> RowStreamer::parseSlow(std::string_view line, bo
     if (c == 0 && layout_.first_is_datetime) {
       const char* q = nullptr;
       if (!parseDateTimeCell(b, e, q) || q != e) {
-        return cellError(line, cell.offset, "a date-time like the rows above", quoteFound(cell.text));
+        return cellError(line, cell.offset, "a date-time like the rows above",
+                         quoteFound(cell.text));
       }
       if (time_column_ == 0) time_offset_ = cell.offset;
       continue;
@@ -303,8 +311,9 @@ Result<RowStreamer::RowOutcome> RowStreamer::parseSlow(std::string_view line, bo
     return cellError(line, line.size(), count_text, found);
   }
   if (unterminated && looksCutShort(row_last_fraction_)) {
-    noteTruncated(line, last_cell_offset_, "a complete last number (the rows above have " +
-                                               std::to_string(prev_fraction_[0]) + " decimals)",
+    noteTruncated(line, last_cell_offset_,
+                  "a complete last number (the rows above have " +
+                      std::to_string(prev_fraction_[0]) + " decimals)",
                   quoteFound(cells.back().text) + " at the end of the file, without a line ending");
     return RowOutcome::kTruncated;
   }
@@ -321,8 +330,8 @@ Status RowStreamer::commit(std::string_view line) {
     if (role == ColumnRole::kTime) {
       const double t = row_[c] * time_unit_s_;
       if (tracker_.add(t, row_quantum_ * time_unit_s_) != TimeTracker::Verdict::kOk) {
-        std::string expected = "a time after the previous row's (" +
-                               shortNumber(tracker_.last()) + " s)";
+        std::string expected =
+            "a time after the previous row's (" + shortNumber(tracker_.last()) + " s)";
         if (!plan_.time_named) {
           expected += "; column " + std::to_string(c + 1) +
                       " was read as time because it rose steadily in the first rows "

@@ -64,13 +64,13 @@ class RowStreamer {
   double time_unit_s_ = 1.0;
 
   std::vector<std::vector<double>*> sinks_;  // per column: its channel's values, or nullptr
-  std::vector<double> row_;          // the row being parsed
-  double row_quantum_ = 1.0;         // printed resolution of its time cell [file unit]
-  PrintResolution time_resolution_;  // of the time column, from the window on
-  std::size_t time_offset_ = 0;      // byte offset of its time cell in the line
-  int row_last_fraction_ = -1;       // fraction digits of its last cell (-1 = exponent form)
-  std::size_t last_cell_offset_ = 0; // byte offset of its last cell
-  int prev_fraction_[2] = {-2, -2};  // the same for the two rows before (-2 = none)
+  std::vector<double> row_;                  // the row being parsed
+  double row_quantum_ = 1.0;                 // printed resolution of its time cell [file unit]
+  PrintResolution time_resolution_;          // of the time column, from the window on
+  std::size_t time_offset_ = 0;              // byte offset of its time cell in the line
+  int row_last_fraction_ = -1;        // fraction digits of its last cell (-1 = exponent form)
+  std::size_t last_cell_offset_ = 0;  // byte offset of its last cell
+  int prev_fraction_[2] = {-2, -2};   // the same for the two rows before (-2 = none)
 
   // Date-time time column.
   std::int64_t ns0_ = 0;
@@ -79,7 +79,7 @@ class RowStreamer {
   std::optional<DateTimeValue> first_datetime_;
 
   std::size_t line_number_ = 0;
-  std::size_t blank_line_ = 0;       // first blank line after the data began; 0 = none
+  std::size_t blank_line_ = 0;  // first blank line after the data began; 0 = none
   std::size_t rows_ = 0;
   std::size_t reserved_rows_ = 0;
   TimeTracker tracker_;

@@ -29,10 +29,10 @@ void appendUtf8(std::string& out, std::uint32_t cp) {
 
 // ASCII spelling of U+00C0..U+00FF ("" for the two signs × and ÷).
 constexpr std::array<const char*, 64> kLatin1Fold = {
-    "a", "a", "a", "a", "a", "a", "ae", "c", "e", "e", "e", "e", "i", "i", "i", "i",   // C0-CF
-    "d", "n", "o", "o", "o", "o", "o", "",  "o", "u", "u", "u", "u", "y", "th", "ss",  // D0-DF
-    "a", "a", "a", "a", "a", "a", "ae", "c", "e", "e", "e", "e", "i", "i", "i", "i",   // E0-EF
-    "d", "n", "o", "o", "o", "o", "o", "",  "o", "u", "u", "u", "u", "y", "th", "y",   // F0-FF
+    "a", "a", "a", "a", "a", "a", "ae", "c", "e", "e", "e", "e", "i", "i", "i",  "i",   // C0-CF
+    "d", "n", "o", "o", "o", "o", "o",  "",  "o", "u", "u", "u", "u", "y", "th", "ss",  // D0-DF
+    "a", "a", "a", "a", "a", "a", "ae", "c", "e", "e", "e", "e", "i", "i", "i",  "i",   // E0-EF
+    "d", "n", "o", "o", "o", "o", "o",  "",  "o", "u", "u", "u", "u", "y", "th", "y",   // F0-FF
 };
 
 }  // namespace
@@ -53,12 +53,12 @@ bool isValidUtf8(std::string_view text) {
       len = 2;
     } else if (c >= 0xE0 && c <= 0xEF) {
       len = 3;
-      if (c == 0xE0) lo = 0xA0;       // no overlong forms
-      if (c == 0xED) hi = 0x9F;       // no surrogates
+      if (c == 0xE0) lo = 0xA0;  // no overlong forms
+      if (c == 0xED) hi = 0x9F;  // no surrogates
     } else if (c >= 0xF0 && c <= 0xF4) {
       len = 4;
       if (c == 0xF0) lo = 0x90;
-      if (c == 0xF4) hi = 0x8F;       // nothing above U+10FFFF
+      if (c == 0xF4) hi = 0x8F;  // nothing above U+10FFFF
     } else {
       return false;
     }
@@ -92,8 +92,7 @@ std::string toUtf8(std::string_view text, TextEncoding encoding) {
   return encoding == TextEncoding::kUtf8 ? std::string(text) : windows1252ToUtf8(text);
 }
 
-std::size_t characterColumn(std::string_view line, std::size_t byte_offset,
-                            TextEncoding encoding) {
+std::size_t characterColumn(std::string_view line, std::size_t byte_offset, TextEncoding encoding) {
   if (byte_offset > line.size()) byte_offset = line.size();
   if (encoding == TextEncoding::kWindows1252) return byte_offset + 1;
   std::size_t chars = 0;
@@ -134,8 +133,10 @@ std::string foldKey(std::string_view utf8) {
   for (std::size_t i = 0; i < utf8.size(); ++i) {
     const auto c = static_cast<unsigned char>(utf8[i]);
     if (c < 0x80) {
-      if (c >= 'A' && c <= 'Z') out += static_cast<char>(c - 'A' + 'a');
-      else if ((c >= 'a' && c <= 'z') || (c >= '0' && c <= '9')) out += static_cast<char>(c);
+      if (c >= 'A' && c <= 'Z')
+        out += static_cast<char>(c - 'A' + 'a');
+      else if ((c >= 'a' && c <= 'z') || (c >= '0' && c <= '9'))
+        out += static_cast<char>(c);
     } else if (c == 0xC3 && i + 1 < utf8.size()) {
       const auto d = static_cast<unsigned char>(utf8[i + 1]);
       if (d >= 0x80 && d <= 0xBF) out += kLatin1Fold[d - 0x80];

@@ -28,8 +28,7 @@ std::string toUtf8(std::string_view text, TextEncoding encoding);
 
 // 1-based character column of byte `byte_offset` in a line of that encoding (Error::column
 // counts characters of the decoded line, not bytes).
-std::size_t characterColumn(std::string_view line, std::size_t byte_offset,
-                            TextEncoding encoding);
+std::size_t characterColumn(std::string_view line, std::size_t byte_offset, TextEncoding encoding);
 
 // Offset of the first byte that text never contains (NUL and the C0 controls other than
 // tab, LF, FF, CR, and DEL), or nullopt. Such a byte means a binary file.
@@ -40,8 +39,8 @@ std::optional<std::size_t> findBinaryByte(std::string_view text);
 bool looksLikeUtf16(std::string_view first_bytes);
 
 // Lower-case ASCII letters and digits of a UTF-8 string, with the accented Latin letters
-// folded to their base letter ("Fréquence d'échantillonnage (Hz)" -> "frequencedechantillonnagehz").
-// Used to match header keys written in any European language.
+// folded to their base letter ("Fréquence d'échantillonnage (Hz)" ->
+// "frequencedechantillonnagehz"). Used to match header keys written in any European language.
 std::string foldKey(std::string_view utf8);
 
 }  // namespace geste::io

@@ -27,16 +27,16 @@ constexpr Candidate kCandidates[] = {{'\t', '.'}, {'\t', ','}, {';', '.'}, {';',
 
 struct WindowLine {
   std::string text;
-  std::size_t number = 0;        // 1-based line number
-  std::size_t end_offset = 0;    // bytes of the file through this line's ending
+  std::size_t number = 0;      // 1-based line number
+  std::size_t end_offset = 0;  // bytes of the file through this line's ending
 };
 
 struct LineClass {
   std::size_t cells = 0;
   bool blank = false;
-  bool numeric = false;          // every cell a number (the first may be a date-time)
+  bool numeric = false;  // every cell a number (the first may be a date-time)
   bool first_datetime = false;
-  bool first_number = false;     // the first cell alone is a number or a date-time
+  bool first_number = false;  // the first cell alone is a number or a date-time
   std::size_t numeric_cells = 0;
   // The same, counting unquoted cells only: a writer quotes a name that reads as a number
   // (csv_writer.h), so a quoted cell above the data is a name, not a damaged value.
@@ -87,9 +87,9 @@ LineClass classify(std::string_view line, const Candidate& c) {
 }
 
 struct Evaluation {
-  std::size_t support = 0;       // numeric lines with `cells` cells
+  std::size_t support = 0;  // numeric lines with `cells` cells
   std::size_t cells = 0;
-  std::size_t data_start = 0;    // index into the window
+  std::size_t data_start = 0;  // index into the window
   bool names_match = false;
 };
 
@@ -109,7 +109,7 @@ std::vector<TextCell> namesCells(std::string_view line, char delimiter, std::siz
     if (i >= n) break;
     const std::size_t start = i;
     while (i < n && !(line[i] == '\t' || (line[i] == ' ' && (i + 1 >= n || line[i + 1] == ' ' ||
-                                                              line[i + 1] == '\t')))) {
+                                                             line[i + 1] == '\t')))) {
       ++i;
     }
     wide.push_back({line.substr(start, i - start), start, false});
@@ -308,13 +308,13 @@ Result<TextLayout> sniffTextLayout(const std::string& path, const SniffOptions& 
     const std::string& text = window[k].text;
     if (const auto b = findBinaryByte(text)) {
       // A DOS end-of-file mark (Ctrl-Z) closing the file is text, not binary.
-      const bool dos_eof = whole_file && k + 1 == window.size() && *b + 1 == text.size() &&
-                           text[*b] == '\x1A';
+      const bool dos_eof =
+          whole_file && k + 1 == window.size() && *b + 1 == text.size() && text[*b] == '\x1A';
       if (!dos_eof) {
         char byte[8];
         std::snprintf(byte, sizeof byte, "0x%02X", static_cast<unsigned char>(text[*b]));
-        return Error::at(path, window[k].number, characterColumn(text, *b, layout.encoding),
-                         "text", std::string("binary data (byte ") + byte + ")");
+        return Error::at(path, window[k].number, characterColumn(text, *b, layout.encoding), "text",
+                         std::string("binary data (byte ") + byte + ")");
       }
       window[k].text.pop_back();
     }
@@ -348,7 +348,8 @@ Result<TextLayout> sniffTextLayout(const std::string& path, const SniffOptions& 
 
   std::size_t start = best.data_start;
   for (std::size_t i = start; i-- > 0;) {
-    if (isBlank(window[i].text, cand.delimiter) || !looksLikeBrokenRow(window[i].text, cand, best.cells))
+    if (isBlank(window[i].text, cand.delimiter) ||
+        !looksLikeBrokenRow(window[i].text, cand, best.cells))
       break;
     start = i;
   }

@@ -40,31 +40,31 @@ struct TextLayout {
   std::vector<std::pair<std::string, std::string>> metadata;  // header pairs, in order (UTF-8)
   bool comment_metadata_only = true;  // every metadata line was a '#' comment (a plain CSV)
 
-  bool first_is_datetime = false;    // the first column holds date-times
+  bool first_is_datetime = false;  // the first column holds date-times
   // The column taken as time without --columns, and why.
   std::optional<std::size_t> time_column;
-  bool time_named = false;           // its header names time (so it is time even if irregular)
-  double time_unit_s = 1.0;          // seconds per unit of the time column ("Time (ms)": 1e-3)
-  bool pairs = false;                // LabVIEW graph export: (time, value) per channel
+  bool time_named = false;   // its header names time (so it is time even if irregular)
+  double time_unit_s = 1.0;  // seconds per unit of the time column ("Time (ms)": 1e-3)
+  bool pairs = false;        // LabVIEW graph export: (time, value) per channel
 
   // How finely each column is printed, learnt from the window's rows (for the time check).
   std::vector<PrintResolution> resolutions;
 
   // Sample rate from the header ("Sample Rate (Hz)", "Fréquence d'échantillonnage", "dt", ...).
   std::optional<double> header_rate_hz;
-  std::string header_rate_key;       // the key it came from, for messages
+  std::string header_rate_key;  // the key it came from, for messages
 
   // For sizing the column vectors: mean bytes per data row in the window, and the bytes of the
   // header block.
   double bytes_per_row = 0.0;
   std::size_t header_bytes = 0;
-  std::size_t window_rows = 0;       // data rows seen in the window
+  std::size_t window_rows = 0;  // data rows seen in the window
 };
 
 // How many lines / bytes the sniffer looks at before deciding.
 struct SniffOptions {
-  std::size_t max_lines = 1000;          // window length [lines]
-  std::size_t max_bytes = 4u << 20;      // window size [bytes]
+  std::size_t max_lines = 1000;      // window length [lines]
+  std::size_t max_bytes = 4u << 20;  // window size [bytes]
 };
 
 Result<TextLayout> sniffTextLayout(const std::string& path, const SniffOptions& options = {},

@@ -3,9 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <random>
 #include <cstdio>
 #include <cstring>
+#include <random>
 #include <string>
 
 #include "core/io/session_reader.h"
@@ -25,12 +25,18 @@ TEST(CellParse, NumberPrefixAcceptsWhatSpreadsheetsWrite) {
     double value;
     std::size_t length;
   };
-  const Case cases[] = {{"2.4512031", '.', 2.4512031, 9}, {"+1.5", '.', 1.5, 4},
-                        {"-0.25", '.', -0.25, 5},        {".5", '.', 0.5, 2},
-                        {"-.5", '.', -0.5, 3},           {"5.", '.', 5.0, 2},
-                        {"1E-3", '.', 1e-3, 4},          {"2,45", ',', 2.45, 4},
-                        {"2,45;3", ',', 2.45, 4},        {"7\t8", '.', 7.0, 1},
-                        {"4.9e-324", '.', 4.9e-324, 8},  {"1.5.3", '.', 1.5, 3}};
+  const Case cases[] = {{"2.4512031", '.', 2.4512031, 9},
+                        {"+1.5", '.', 1.5, 4},
+                        {"-0.25", '.', -0.25, 5},
+                        {".5", '.', 0.5, 2},
+                        {"-.5", '.', -0.5, 3},
+                        {"5.", '.', 5.0, 2},
+                        {"1E-3", '.', 1e-3, 4},
+                        {"2,45", ',', 2.45, 4},
+                        {"2,45;3", ',', 2.45, 4},
+                        {"7\t8", '.', 7.0, 1},
+                        {"4.9e-324", '.', 4.9e-324, 8},
+                        {"1.5.3", '.', 1.5, 3}};
   for (const Case& c : cases) {
     double v = 0.0;
     const char* end = parsedEnd(c.text, c.decimal, v);
@@ -66,8 +72,8 @@ TEST(CellParse, FastPathGivesFastFloatsBitsOnEveryShapeOfDecimal) {
     double mine = 0.0, oracle = 0.0;
     const char* end = parseNumberPrefix(cell.data(), cell.data() + cell.size(), decimal, mine);
     const fast_float::parse_options options(fast_float::chars_format::general, decimal);
-    const auto r = fast_float::from_chars_advanced(cell.data(), cell.data() + cell.size(), oracle,
-                                                   options);
+    const auto r =
+        fast_float::from_chars_advanced(cell.data(), cell.data() + cell.size(), oracle, options);
     if (r.ec != std::errc() || !std::isfinite(oracle)) {
       EXPECT_EQ(end, nullptr) << cell;
       continue;
@@ -98,7 +104,9 @@ TEST(CellParse, DiagnosisNamesTheProblem) {
   EXPECT_EQ(diagnoseCell("", '.').found, "an empty cell");
   EXPECT_EQ(diagnoseCell("NaN", '.').expected, "a finite number");
   EXPECT_EQ(diagnoseCell("-Infinity", '.').expected, "a finite number");
-  EXPECT_EQ(diagnoseCell("1e999", '.').expected, "a finite number (within \xC2\xB1" "1.8e308)");
+  EXPECT_EQ(diagnoseCell("1e999", '.').expected,
+            "a finite number (within \xC2\xB1"
+            "1.8e308)");
   EXPECT_EQ(diagnoseCell("2,5", '.').expected, "a number with '.' as decimal separator");
   EXPECT_EQ(diagnoseCell("2.5", ',').expected, "a number with ',' as decimal separator");
   const CellProblem text = diagnoseCell("abc", '.');
@@ -107,9 +115,7 @@ TEST(CellParse, DiagnosisNamesTheProblem) {
 }
 
 TEST(CellParse, NumberShapes) {
-  auto shape = [](const std::string& s) {
-    return numberShape(s.data(), s.data() + s.size(), '.');
-  };
+  auto shape = [](const std::string& s) { return numberShape(s.data(), s.data() + s.size(), '.'); };
   NumberShape a = shape("0.005000");
   EXPECT_EQ(a.fraction_digits, 6);
   EXPECT_EQ(a.significant_digits, 4);

@@ -92,7 +92,8 @@ TEST(CsvWriter, RoundTripIsBitIdentical) {
 TEST(CsvWriter, ExplicitTimesRoundTripBitIdentical) {
   std::mt19937_64 prng(42);
   std::vector<double> t = {0.0};
-  for (int i = 1; i < 400; ++i) t.push_back(t.back() + std::uniform_real_distribution<double>(1e-3, 9e-3)(prng));
+  for (int i = 1; i < 400; ++i)
+    t.push_back(t.back() + std::uniform_real_distribution<double>(1e-3, 9e-3)(prng));
   const std::vector<double> roll = awkwardDoubles(prng, t.size());
   text_test::TempDir dir;
   const std::string path = dir.path("attitude.csv");
@@ -114,11 +115,12 @@ TEST(CsvWriter, LayoutIsTheInterfacesContract) {
   const std::vector<double> roll = {0.5, -0.0}, pitch = {1e-7, 2.0};
   CsvWriteOptions options;
   options.metadata = {{"software", "geste 0.1.0"}, {"filter", "lowpass 2 Hz\norder 5"}};
-  ASSERT_TRUE(writeCsv(path, TimeBase::uniform(4.0, 0.0, 2), {{"roll_deg", roll}, {"pitch_deg", pitch}},
-                       options)
+  ASSERT_TRUE(writeCsv(path, TimeBase::uniform(4.0, 0.0, 2),
+                       {{"roll_deg", roll}, {"pitch_deg", pitch}}, options)
                   .ok());
-  EXPECT_EQ(slurp(path), "# software: geste 0.1.0\n# filter: lowpass 2 Hz order 5\n"
-                         "time_s,roll_deg,pitch_deg\n0,0.5,1e-07\n0.25,-0,2\n");
+  EXPECT_EQ(slurp(path),
+            "# software: geste 0.1.0\n# filter: lowpass 2 Hz order 5\n"
+            "time_s,roll_deg,pitch_deg\n0,0.5,1e-07\n0.25,-0,2\n");
   auto s = readSession(path);
   ASSERT_TRUE(s.ok()) << s.error().toString();
   EXPECT_EQ(s->metadata, (std::vector<std::pair<std::string, std::string>>{
@@ -141,8 +143,8 @@ TEST(CsvWriter, SessionCsvKeepsNamesAndUnits) {
             "0,1,1,1,1,1,1,1,4\n");
   auto s = readSession(path);
   ASSERT_TRUE(s.ok()) << s.error().toString();
-  EXPECT_EQ(s->channelNames(), (std::vector<std::string>{"ax", "ay", "az", "hx", "hy", "hz",
-                                                         "vcc", "label, with comma"}));
+  EXPECT_EQ(s->channelNames(), (std::vector<std::string>{"ax", "ay", "az", "hx", "hy", "hz", "vcc",
+                                                         "label, with comma"}));
   EXPECT_EQ(s->channels[0].unit, "V");
   EXPECT_EQ(*s->time.rateHz(), 100.0);
 }
@@ -173,8 +175,8 @@ TEST(CsvWriter, CancelLeavesNoFileAndKeepsTheOldOne) {
   CsvWriteOptions options;
   int calls = 0;
   options.progress = [&](double) { return ++calls < 2; };
-  const Status s = writeCsv(path, TimeBase::uniform(1000.0, 0.0, v.size()), {{"a", v}, {"b", v}},
-                            options);
+  const Status s =
+      writeCsv(path, TimeBase::uniform(1000.0, 0.0, v.size()), {{"a", v}, {"b", v}}, options);
   ASSERT_FALSE(s.ok());
   EXPECT_EQ(s.error().kind, ErrorKind::kCancelled);
   EXPECT_EQ(slurp(path), "old contents\n");
@@ -183,7 +185,8 @@ TEST(CsvWriter, CancelLeavesNoFileAndKeepsTheOldOne) {
 
 TEST(CsvWriter, MissingFolderIsAnIoErrorNamingThePath) {
   const std::vector<double> v = {1.0};
-  const Status s = writeCsv("/nonexistent/geste/out.csv", TimeBase::uniform(1.0, 0.0, 1), {{"a", v}});
+  const Status s =
+      writeCsv("/nonexistent/geste/out.csv", TimeBase::uniform(1.0, 0.0, 1), {{"a", v}});
   ASSERT_FALSE(s.ok());
   EXPECT_EQ(s.error().kind, ErrorKind::kIo);
   EXPECT_EQ(s.error().file, "/nonexistent/geste/out.csv");

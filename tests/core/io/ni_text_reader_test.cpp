@@ -59,8 +59,11 @@ TEST(NiTextReader, EnglishVariantAsTheSimulatorWritesIt) {
   expectTable(*s, 12, 7);
   EXPECT_TRUE(s->warnings.empty()) << s->warnings.front();
   const std::vector<std::pair<std::string, std::string>> metadata = {
-      {"Task Name", "Geste simulator"}, {"Date", "2026-12-13"}, {"Start Time", "10:31:12.345"},
-      {"Sample Rate (Hz)", "200"},      {"Channels", "7"}};
+      {"Task Name", "Geste simulator"},
+      {"Date", "2026-12-13"},
+      {"Start Time", "10:31:12.345"},
+      {"Sample Rate (Hz)", "200"},
+      {"Channels", "7"}};
   EXPECT_EQ(s->metadata, metadata);
 }
 
@@ -72,10 +75,15 @@ TEST(NiTextReader, FrenchVariantWindows1252DecimalCommaCrlf) {
   EXPECT_EQ(s->channelNames(), kMedallion7);
   expectTable(*s, 12, 7);
   ASSERT_EQ(s->metadata.size(), 5u);
-  EXPECT_EQ(s->metadata[0].first, "Nom de la t\xC3\xA2" "che");  // decoded to UTF-8
-  EXPECT_EQ(s->metadata[2], std::make_pair(std::string("Heure de d\xC3\xA9" "but"),
+  EXPECT_EQ(s->metadata[0].first,
+            "Nom de la t\xC3\xA2"
+            "che");  // decoded to UTF-8
+  EXPECT_EQ(s->metadata[2], std::make_pair(std::string("Heure de d\xC3\xA9"
+                                                       "but"),
                                            std::string("10:31:12,345")));
-  EXPECT_EQ(s->metadata[3].first, "Fr\xC3\xA9quence d'\xC3\xA9" "chantillonnage (Hz)");
+  EXPECT_EQ(s->metadata[3].first,
+            "Fr\xC3\xA9quence d'\xC3\xA9"
+            "chantillonnage (Hz)");
   EXPECT_TRUE(s->warnings.empty());
 }
 
@@ -144,12 +152,12 @@ TEST(NiTextReader, LabviewGraphExportPairsShareOneTimeBase) {
 
 TEST(NiTextReader, GraphExportWhoseTimesDisagreeIsRefusedWithThePosition) {
   text_test::TempDir dir;
-  const std::string path = dir.write(
-      "g.txt", "0.0\t1.0\t0.0\t2.0\t0.0\t3.0\t0.0\t4.0\n"
-               "0.1\t1.1\t0.1\t2.1\t0.1\t3.1\t0.1\t4.1\n"
-               "0.2\t1.2\t0.2\t2.2\t0.2\t3.2\t0.2\t4.2\n"
-               "0.3\t1.3\t0.3\t2.3\t0.3\t3.3\t0.3\t4.3\n"
-               "0.4\t1.4\t0.4\t2.4\t0.9\t3.4\t0.4\t4.4\n");
+  const std::string path = dir.write("g.txt",
+                                     "0.0\t1.0\t0.0\t2.0\t0.0\t3.0\t0.0\t4.0\n"
+                                     "0.1\t1.1\t0.1\t2.1\t0.1\t3.1\t0.1\t4.1\n"
+                                     "0.2\t1.2\t0.2\t2.2\t0.2\t3.2\t0.2\t4.2\n"
+                                     "0.3\t1.3\t0.3\t2.3\t0.3\t3.3\t0.3\t4.3\n"
+                                     "0.4\t1.4\t0.4\t2.4\t0.9\t3.4\t0.4\t4.4\n");
   auto s = readSession(path);
   ASSERT_FALSE(s.ok());
   EXPECT_EQ(text_test::position(s.error()), path + ":5:17") << s.error().toString();
@@ -186,8 +194,8 @@ struct Variant {
   char delimiter;
   char decimal;
   bool crlf;
-  int encoding;     // 0 UTF-8, 1 UTF-8 with BOM, 2 Windows-1252
-  int header;       // 0 none, 1 a names row, 2 an NI header block and a names row
+  int encoding;  // 0 UTF-8, 1 UTF-8 with BOM, 2 Windows-1252
+  int header;    // 0 none, 1 a names row, 2 an NI header block and a names row
   bool time;
 };
 
@@ -256,7 +264,8 @@ TEST(NiTextReader, EveryDelimiterDecimalEndingEncodingAndHeaderReadsTheSameTable
           for (int header : {0, 1, 2}) {
             for (bool time : {false, true}) {
               const Variant v{delimiter, decimal, crlf, encoding, header, time};
-              const std::string name = "v" + std::to_string(files++) + ".txt";
+              std::string name = std::to_string(files++);  // not "v" + ...: GCC 12 -Wrestrict
+              name += ".txt";
               const std::string path = dir.write(name, writeVariant(v, table, time_cells));
               ReadOptions options;
               if (!time && header < 2) options.rate_hz = 200.0;
@@ -278,7 +287,10 @@ TEST(NiTextReader, EveryDelimiterDecimalEndingEncodingAndHeaderReadsTheSameTable
               }
               if (header == 2) {
                 ASSERT_EQ(s->metadata.size(), 2u) << what;
-                EXPECT_EQ(s->metadata[0].first, "Nom de la t\xC3\xA2" "che") << what;
+                EXPECT_EQ(s->metadata[0].first,
+                          "Nom de la t\xC3\xA2"
+                          "che")
+                    << what;
               }
             }
           }

@@ -18,9 +18,12 @@ const std::string kHeader =
     "Task Name\tGeste simulator\nDate\t2026-12-13\nStart Time\t10:31:12.345\n"
     "Sample Rate (Hz)\t200\nChannels\t7\n\n"
     "Time (s)\tAx (V)\tAy (V)\tAz (V)\tHx (V)\tHy (V)\tHz (V)\tVcc (V)\n";
-const std::string kRow0 = "0.000000\t2.4512031\t2.5103320\t3.1405519\t2.7430012\t1.6521987\t2.2629934\t5.0012001\n";
-const std::string kRow1 = "0.005000\t2.4515198\t2.5108744\t3.1411811\t2.7435953\t1.6527105\t2.2634723\t5.0017692\n";
-const std::string kRow2 = "0.010000\t2.4517455\t2.5109261\t3.1410308\t2.7437990\t1.6536298\t2.2647306\t5.0028178\n";
+const std::string kRow0 =
+    "0.000000\t2.4512031\t2.5103320\t3.1405519\t2.7430012\t1.6521987\t2.2629934\t5.0012001\n";
+const std::string kRow1 =
+    "0.005000\t2.4515198\t2.5108744\t3.1411811\t2.7435953\t1.6527105\t2.2634723\t5.0017692\n";
+const std::string kRow2 =
+    "0.010000\t2.4517455\t2.5109261\t3.1410308\t2.7437990\t1.6536298\t2.2647306\t5.0028178\n";
 
 Error readError(const std::string& path, const ReadOptions& options = {}) {
   auto s = readSession(path, options);
@@ -44,12 +47,15 @@ TEST(TextReaderBadInput, OnlyBlankLines) {
 
 TEST(TextReaderBadInput, BinaryBytes) {
   const Error e = readError(niText("bad_binary.txt"));
-  EXPECT_EQ(e.toString(), niText("bad_binary.txt") + ":3:1: expected text, found binary data (byte 0x00)");
+  EXPECT_EQ(e.toString(),
+            niText("bad_binary.txt") + ":3:1: expected text, found binary data (byte 0x00)");
 }
 
 TEST(TextReaderBadInput, BinaryByteColumnCountsCharacters) {
   text_test::TempDir dir;
-  const std::string path = dir.write("b.txt", "T\xC3\xA2" "che\x01\n0\t1\n");
+  const std::string path = dir.write("b.txt",
+                                     "T\xC3\xA2"
+                                     "che\x01\n0\t1\n");
   EXPECT_EQ(position(readError(path)), path + ":1:6");
 }
 
@@ -99,7 +105,8 @@ TEST(TextReaderBadInput, NanInfAndOverflow) {
             niText("bad_nan.txt") + ":9:40: expected a finite number, found \"NaN\"");
   EXPECT_EQ(readError(niText("bad_overflow.txt")).toString(),
             niText("bad_overflow.txt") +
-                ":9:50: expected a finite number (within \xC2\xB1" "1.8e308), found \"1e999\"");
+                ":9:50: expected a finite number (within \xC2\xB1"
+                "1.8e308), found \"1e999\"");
   text_test::TempDir dir;
   for (const std::string cell : {"inf", "-Inf", "+infinity", "1.#INF", "-1e400"}) {
     std::string row = kRow1;
@@ -193,8 +200,9 @@ TEST(TextReaderBadInput, BlankLineInsideTheDataIsNotSkipped) {
   text_test::TempDir dir;
   const std::string path = dir.write("gap.txt", kHeader + kRow0 + "\n" + kRow1 + kRow2);
   const Error e = readError(path);
-  EXPECT_EQ(e.toString(), path + ":9:1: expected a row of 8 numbers (or the end of the file), "
-                                 "found an empty line (the data goes on at line 10)");
+  EXPECT_EQ(e.toString(), path +
+                              ":9:1: expected a row of 8 numbers (or the end of the file), "
+                              "found an empty line (the data goes on at line 10)");
   // Blank lines (and delimiter-only lines) at the end are fine.
   const std::string tail = dir.write("tail.txt", kHeader + kRow0 + kRow1 + "\n\t\t\n\n");
   auto s = readSession(tail);
@@ -209,7 +217,8 @@ TEST(TextReaderBadInput, FirstDataRowDamagedIsReportedNotTakenForHeader) {
   const std::string path = dir.write("first.txt", kHeader + row + kRow1 + kRow2);
   EXPECT_EQ(readError(path).toString(), path + ":8:20: expected a number, found \"2.51x3320\"");
   // ... and a first row with missing cells too.
-  const std::string short_row = dir.write("short.txt", kHeader + "0.000000\t2.4512031\n" + kRow1 + kRow2);
+  const std::string short_row =
+      dir.write("short.txt", kHeader + "0.000000\t2.4512031\n" + kRow1 + kRow2);
   EXPECT_EQ(position(readError(short_row)), short_row + ":8:19");
 }
 
@@ -237,8 +246,9 @@ TEST(TextReaderBadInput, OnlyATimeColumnHasNoChannel) {
   text_test::TempDir dir;
   const std::string path = dir.write("t.txt", "Time (s)\n0.0\n0.1\n0.2\n");
   EXPECT_EQ(readError(path).toString(),
-            path + ":2:1: expected at least one data column besides the time column, found only "
-                   "1 column of times");
+            path +
+                ":2:1: expected at least one data column besides the time column, found only "
+                "1 column of times");
 }
 
 TEST(TextReaderBadInput, MissingFileIsAnIoError) {

@@ -26,12 +26,11 @@ ReadOptions withColumns(const std::string& spec) {
 }
 
 TEST(TextReaderColumns, SpecDecidesRolesExactly) {
-  auto s = readSession(niText("english_200hz.txt"),
-                       withColumns("time,hx,hy,hz,ax,ay,az,supply"));
+  auto s = readSession(niText("english_200hz.txt"), withColumns("time,hx,hy,hz,ax,ay,az,supply"));
   ASSERT_TRUE(s.ok()) << s.error().toString();
   EXPECT_EQ(s->channelNames(),
             (std::vector<std::string>{"hx", "hy", "hz", "ax", "ay", "az", "supply"}));
-  EXPECT_EQ(values(*s, "hx")[0], 2.4512031);   // the file's "Ax (V)" column
+  EXPECT_EQ(values(*s, "hx")[0], 2.4512031);  // the file's "Ax (V)" column
   EXPECT_EQ(values(*s, "supply")[0], 5.0012001);
   EXPECT_EQ(s->find("hx")->source_name, "Ax (V)");
   EXPECT_EQ(s->find("hx")->unit, "V");
@@ -68,13 +67,14 @@ TEST(TextReaderColumns, FewerRolesDropTheLastColumnsWithAWarning) {
   ASSERT_TRUE(s.ok()) << s.error().toString();
   EXPECT_EQ(s->channels.size(), 5u);
   ASSERT_EQ(s->warnings.size(), 1u);
-  EXPECT_EQ(s->warnings[0], "--columns gives 6 column roles for the file's 8 columns; the last 2 "
-                            "columns are not read");
+  EXPECT_EQ(s->warnings[0],
+            "--columns gives 6 column roles for the file's 8 columns; the last 2 "
+            "columns are not read");
 }
 
 TEST(TextReaderColumns, MoreRolesThanColumnsIsAnErrorNamingBothCounts) {
-  auto s = readSession(niText("english_200hz.txt"),
-                       withColumns("time,ax,ay,az,hx,hy,hz,vcc,extra"));
+  auto s =
+      readSession(niText("english_200hz.txt"), withColumns("time,ax,ay,az,hx,hy,hz,vcc,extra"));
   ASSERT_FALSE(s.ok());
   EXPECT_EQ(s.error().kind, ErrorKind::kUsage);
   EXPECT_TRUE(contains(s.error().message, "9 column roles")) << s.error().toString();
@@ -114,8 +114,9 @@ TEST(TextReaderRate, DisagreeingRateWithATimeColumnIsAWarningAndTheFileWins) {
   ASSERT_TRUE(s.ok());
   EXPECT_EQ(*s->time.rateHz(), 200.0);
   ASSERT_EQ(s->warnings.size(), 1u);
-  EXPECT_EQ(s->warnings[0], "--rate 100 Hz disagrees with the time column \"Time (s)\" (200 Hz); "
-                            "the file's times are used");
+  EXPECT_EQ(s->warnings[0],
+            "--rate 100 Hz disagrees with the time column \"Time (s)\" (200 Hz); "
+            "the file's times are used");
   options.rate_hz = 200.0;  // agreeing: silent
   auto same = readSession(niText("english_200hz.txt"), options);
   ASSERT_TRUE(same.ok());
@@ -130,7 +131,8 @@ TEST(TextReaderRate, HeaderRateIsCheckedAgainstTheTimeColumn) {
   ASSERT_TRUE(s.ok()) << s.error().toString();
   EXPECT_EQ(*s->time.rateHz(), 200.0);
   ASSERT_EQ(s->warnings.size(), 1u);
-  EXPECT_TRUE(contains(s->warnings[0], "\"Sample Rate (Hz)\" (250 Hz) disagrees")) << s->warnings[0];
+  EXPECT_TRUE(contains(s->warnings[0], "\"Sample Rate (Hz)\" (250 Hz) disagrees"))
+      << s->warnings[0];
 }
 
 TEST(TextReaderRate, HeaderIntervalAndRateSpellings) {
@@ -140,7 +142,9 @@ TEST(TextReaderRate, HeaderIntervalAndRateSpellings) {
       {"Delta_X\t1.000000E-3\t1.000000E-3\n", 1000.0},
       {"Sampling interval (ms)\t2\n", 500.0},
       {"Rate\t2 kHz\n", 2000.0},
-      {"Fr\xC3\xA9quence d'\xC3\xA9" "chantillonnage (Hz)\t128\n", 128.0},
+      {"Fr\xC3\xA9quence d'\xC3\xA9"
+       "chantillonnage (Hz)\t128\n",
+       128.0},
       {"# sample rate: 64\n", 64.0},
   };
   for (const auto& [line, rate] : cases) {
@@ -215,8 +219,9 @@ TEST(TextReaderLocale, ParsingDoesNotDependOnTheCLocale) {
   const bool french = std::setlocale(LC_ALL, "fr_FR.UTF-8") != nullptr ||
                       std::setlocale(LC_ALL, "fr_FR.utf8") != nullptr;
   if (!french) {
-    std::printf("[ NOTE     ] locale fr_FR.UTF-8 is not installed: the locale half of this "
-                "test is skipped, the C-locale half runs\n");
+    std::printf(
+        "[ NOTE     ] locale fr_FR.UTF-8 is not installed: the locale half of this "
+        "test is skipped, the C-locale half runs\n");
   } else {
     char buf[16];
     std::snprintf(buf, sizeof buf, "%.1f", 1.5);

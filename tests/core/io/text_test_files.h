@@ -3,12 +3,12 @@
 // and folders removed when a test ends, and short accessors on a read Session.
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <string>
-#include <unistd.h>
 #include <vector>
 
 #include "core/io/session_reader.h"
