@@ -5,6 +5,7 @@
 #include <QLabel>
 #include <QStackedWidget>
 #include <QtTest>
+#include <algorithm>
 
 #include "app/controllers/session_controller.h"
 #include "app/views/channel_chart_view.h"
@@ -62,6 +63,7 @@ class RealFilesTest : public QObject {
   void brokenFileSaysWhereItIsBroken();
   void fileWithoutTimeNeedsARate();
   void sampleSessionsOpen();
+  void archeryDrawShowsTheRelease();
 };
 
 void RealFilesTest::niTextOpensIntoTheMedallionCharts() {
@@ -140,15 +142,39 @@ void RealFilesTest::fileWithoutTimeNeedsARate() {
 }
 
 void RealFilesTest::sampleSessionsOpen() {
+  // Every session data/README.md ships opens, into charts.
   const QDir data(QStringLiteral(GESTE_SOURCE_DATA_DIR));
   const QStringList sessions = data.entryList(
       {QStringLiteral("*.txt"), QStringLiteral("*.lvm"), QStringLiteral("*.csv")}, QDir::Files);
-  if (sessions.isEmpty()) QSKIP("no sample session in data/ yet");
+  QVERIFY2(sessions.size() >= 6, qPrintable(sessions.join(QLatin1Char(' '))));
   for (const QString& name : sessions) {
     Opened o(data.filePath(name));
     QVERIFY2(o.loaded, qPrintable(name + QStringLiteral(": ") + o.error));
-    QVERIFY(!o.window.plots()->charts().empty());
+    QCOMPARE(o.chartTitles(), kMedallionCharts);
   }
+}
+
+void RealFilesTest::archeryDrawShowsTheRelease() {
+  // The coach's sample (French NI text): the ≈ 5 g release jolt lasts 20 ms, 4 samples at
+  // 200 Hz, yet the full-session view must still show its peak (min/max decimation).
+  Opened o(
+      QDir(QStringLiteral(GESTE_SOURCE_DATA_DIR)).filePath(QStringLiteral("archery-draw.txt")));
+  QVERIFY2(o.loaded, qPrintable(o.error));
+  QVERIFY(o.window.summaryLabel()->text().startsWith(QStringLiteral("NI text · 200 Hz · ")));
+  const auto& session = *o.controller.current()->session;
+  const std::vector<double>& ax = session.find("ax")->values;
+  const double peak = *std::max_element(ax.begin(), ax.end());
+  const double low = *std::min_element(ax.begin(), ax.end());
+  const QLineSeries* drawn = o.window.plots()->charts()[0]->series()[0];
+  QVERIFY(drawn->count() < static_cast<int>(ax.size()));  // decimated, not drawn sample by sample
+  double drawn_peak = -1e300;
+  double drawn_low = 1e300;
+  for (const QPointF& p : drawn->points()) {
+    drawn_peak = std::max(drawn_peak, p.y());
+    drawn_low = std::min(drawn_low, p.y());
+  }
+  QCOMPARE(drawn_peak, peak);
+  QCOMPARE(drawn_low, low);
 }
 
 QTEST_MAIN(RealFilesTest)
