@@ -20,4 +20,8 @@ void registerAnalyzeCommand(CLI::App& app, int& exit_status);
 
 void registerCalibrateCommand(CLI::App& app, int& exit_status);
 
+void registerAttitudeCommand(CLI::App& app, int& exit_status);
+
+void registerDynamicCommand(CLI::App& app, int& exit_status);
+
 }  // namespace geste::cli

@@ -17,6 +17,8 @@ const RegisterCommand kCommands[] = {
     registerSimulateCommand,
     registerAnalyzeCommand,
     registerCalibrateCommand,
+    registerAttitudeCommand,
+    registerDynamicCommand,
     nullptr,
 };
 }  // namespace geste::cli
