@@ -74,13 +74,13 @@ struct AxisCase {
 class DynamicAccuracy : public ::testing::TestWithParam<AxisCase> {};
 
 TEST_P(DynamicAccuracy, EarthAccelerationRmsErrorMeetsTheIssueTarget) {
-  const Calibration calibration = deviceCalibration(kDeviceSeed);
   Vec3 worst_raw = Vec3::Zero(), worst_filtered = Vec3::Zero();
+  for (std::uint64_t device_seed : {kDeviceSeed, std::uint64_t{4242}})
   for (std::uint64_t seed : {201u, 202u, 203u}) {
-    SCOPED_TRACE("seed " + std::to_string(seed));
-    const sim::SimulatedSession s = simulateScenario(GetParam().scenario, seed, kDeviceSeed);
+    SCOPED_TRACE("device " + std::to_string(device_seed) + " seed " + std::to_string(seed));
+    const sim::SimulatedSession s = simulateScenario(GetParam().scenario, seed, device_seed);
     ProcessingOptions o;
-    o.calibration = calibration;
+    o.calibration = deviceCalibration(device_seed);
     o.mode = Mode::kDynamic;
     o.dynamic.axis = GetParam().axis;
     auto raw = process(s.session, o);

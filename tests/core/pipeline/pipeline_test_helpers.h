@@ -7,10 +7,12 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
 #include "core/attitude/rotation.h"
+#include "core/calibration/calibrate.h"
 #include "core/common/math_types.h"
 #include "core/model/session.h"
 #include "core/pipeline/process.h"
@@ -32,10 +34,24 @@ inline sim::SimulatedSession simulateScenario(sim::Scenario scenario, std::uint6
   return std::move(*simulated);
 }
 
-// The device's calibration as the accuracy tests use it. The calibration module (ellipsoid
-// fit on a simulated tumble of the same device) is not in the tree yet: until it is, this is
-// the device's true calibration (docs/accuracy.md says which one the figures used).
+// The device's calibration as the accuracy tests use it: "a calibration from the calibration
+// issue", i.e. the calibration module's ellipsoid fit (its defaults: robust axis-aligned Eq. 3
+// fit, quasi-static selection) on a simulated 75 s hand tumble of the same device (the same
+// device seed), with the seed's noise. Cached per device seed: the fit takes ~1 s.
 inline Calibration deviceCalibration(std::uint64_t device_seed) {
+  static std::map<std::uint64_t, Calibration> cache;
+  if (auto it = cache.find(device_seed); it != cache.end()) return it->second;
+  const sim::SimulatedSession tumble =
+      simulateScenario(sim::Scenario::kCalibration, 11, device_seed);
+  calib::CalibrationOptions options;  // method ellipsoid, both sensors, 9.81 m/s², 64°
+  auto report = calib::calibrateSession(tumble.session, options);
+  EXPECT_TRUE(report.ok()) << report.error().toString();
+  EXPECT_EQ(report->verdict, calib::Verdict::kGood);
+  return cache[device_seed] = report->calibration;
+}
+
+// The device's true calibration (what the simulator made the voltages with).
+inline Calibration trueCalibration(std::uint64_t device_seed) {
   const sim::SimulatedSession s = simulateScenario(sim::Scenario::kStatic, 1, device_seed);
   return sim::trueCalibration(s.truth.device, s.truth.gravity_mps2);
 }

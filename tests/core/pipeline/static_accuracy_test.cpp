@@ -44,13 +44,13 @@ std::vector<HoldErrors> holdErrors(const ProcessingResult& r, const sim::Truth& 
 class StaticAccuracy : public ::testing::TestWithParam<attitude::StaticMethod> {};
 
 TEST_P(StaticAccuracy, MedianErrorOverEachHoldMeetsTheIssueTarget) {
-  constexpr std::uint64_t kDeviceSeed = 2007;
-  const Calibration calibration = deviceCalibration(kDeviceSeed);
   double worst_tilt = 0.0, worst_yaw = 0.0;
+  // Two devices (the sample data's and another), each calibrated from its own tumble.
+  for (std::uint64_t device_seed : {2007u, 4242u})
   for (std::uint64_t seed : {101u, 102u, 103u, 104u, 105u}) {
-    const sim::SimulatedSession s = simulateScenario(sim::Scenario::kStatic, seed, kDeviceSeed);
+    const sim::SimulatedSession s = simulateScenario(sim::Scenario::kStatic, seed, device_seed);
     ProcessingOptions o;
-    o.calibration = calibration;
+    o.calibration = deviceCalibration(device_seed);
     o.method = GetParam();
     auto r = process(s.session, o);
     ASSERT_TRUE(r.ok()) << r.error().toString();
@@ -58,7 +58,8 @@ TEST_P(StaticAccuracy, MedianErrorOverEachHoldMeetsTheIssueTarget) {
     const auto holds = holdErrors(*r, s.truth);
     ASSERT_EQ(holds.size(), 8u);
     for (std::size_t h = 0; h < holds.size(); ++h) {
-      SCOPED_TRACE("seed " + std::to_string(seed) + " hold " + std::to_string(h));
+      SCOPED_TRACE("device " + std::to_string(device_seed) + " seed " + std::to_string(seed) +
+                   " hold " + std::to_string(h));
       EXPECT_LE(std::abs(holds[h].roll_deg), 0.1);
       EXPECT_LE(std::abs(holds[h].pitch_deg), 0.1);
       EXPECT_LE(std::abs(holds[h].yaw_deg), 0.2);
