@@ -91,6 +91,13 @@ class Parser {
   // After the last line: checks the file ended in a sensible place and builds the session.
   Result<Session> finish(std::size_t lines_read);
 
+  // What has been read so far, for io::previewSession (session_preview.h), which feeds only
+  // the first rows. Read before finish(), which moves the values out.
+  const std::vector<DataColumn>& dataColumns() const { return columns_; }
+  std::size_t rowsRead() const { return total_rows_; }
+  char fieldSeparator() const { return sep_; }
+  char decimalSeparator() const { return decimal_; }
+
  private:
   enum class State { kFileHeader, kBetween, kSegmentHeader, kNames, kData, kSpecial };
 
