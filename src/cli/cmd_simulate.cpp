@@ -2,9 +2,10 @@
 // The medallion simulator (docs/simulator.md): writes a session of voltages as NI text (or CSV
 // when SESSION ends in .csv) and, on request, its ground truth.
 
+#include <cctype>
 #include <cstdio>
-#include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -202,9 +203,10 @@ void registerSimulateCommand(CLI::App& app, int& exit_status) {
                   "date and start time written in the header, YYYY-MM-DDTHH:MM:SS[.mmm] "
                   "(default 2026-12-13T10:31:12.345)");
   cmd->add_option("--decimals", c->decimals,
-                  "decimals of the voltages (default 7, enough for 16 bits; -1 = shortest "
+                  "decimals of the voltages (7 carries a 16-bit code exactly; -1 = shortest "
                   "round trip)")
-      ->check(CLI::Range(-1, 17));
+      ->check(CLI::Range(-1, 17))
+      ->capture_default_str();
   cmd->add_option("--axis", c->shaker_axis, "shaker: sensor axis")
       ->check(CLI::IsMember({"x", "y", "z"}))
       ->capture_default_str();

@@ -102,6 +102,7 @@ std::vector<double> autocorrelation(std::span<const double> x, std::size_t max_l
   for (std::size_t i = 0; i < n; ++i) padded[i] = x[i] - mean;
   Eigen::FFT<double> fft;
   fft.fwd(spectrum, padded);
+  std::vector<std::complex<double>>().swap(padded);  // two buffers at a time, not three
   for (auto& c : spectrum) c = std::norm(c);
   fft.inv(back, spectrum);
   const double zero_lag = back[0].real();
