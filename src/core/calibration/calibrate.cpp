@@ -131,7 +131,8 @@ Result<SensorReport> calibrateSensor(std::span<const Vec3> ratios, double rate_h
   if (!reportProgress(progress, 0.75)) return Error::cancelled();
   std::span<const std::uint8_t> use = selection.use;
   if (selection.used < 10) use = {};  // nothing left: the fit runs on every sample, refused
-  auto final_fit = refineFit(ratios, use, current->model, R, r.form, options.robust, true);
+  // One robust pass: `current` is already a robust fit of (nearly) these samples.
+  auto final_fit = refineFit(ratios, use, current->model, R, r.form, options.robust, true, 1);
   if (!final_fit) return forSensor(kind, final_fit.error());
   setUncertainties(r, *final_fit);
 

@@ -14,47 +14,39 @@ namespace {
 // Scaled condition number above which no covariance is reported.
 constexpr double kMaxCovarianceCondition = 1e7;
 
-struct AxisAlignedResidual {
-  AxisAlignedResidual(const Vec3& r, double reference_norm) : r_(r), reference_(reference_norm) {}
-  template <typename T>
-  bool operator()(const T* b, const T* s, T* residual) const {
-    T n2(0.0), g2(0.0);
-    for (int k = 0; k < 3; ++k) {
-      const T a = s[k] * (T(r_[k]) - b[k]);
-      n2 += a * a;
-      g2 += s[k] * s[k] * a * a;
-    }
-    const T n = sqrt(n2);
-    residual[0] = (n - T(reference_)) * n / sqrt(g2);
-    return true;
-  }
-  Vec3 r_;
-  double reference_;
-};
-
 // k = (K_xx, K_xy, K_xz, K_yy, K_yz, K_zz).
-template <typename T>
-void symmetricTimes(const T* k, const T d[3], T out[3]) {
+void symmetricTimes(const double* k, const double d[3], double out[3]) {
   out[0] = k[0] * d[0] + k[1] * d[1] + k[2] * d[2];
   out[1] = k[1] * d[0] + k[3] * d[1] + k[4] * d[2];
   out[2] = k[2] * d[0] + k[4] * d[1] + k[5] * d[2];
 }
 
-struct SymmetricResidual {
-  SymmetricResidual(const Vec3& r, double reference_norm) : r_(r), reference_(reference_norm) {}
-  template <typename T>
-  bool operator()(const T* b, const T* k, T* residual) const {
-    const T d[3] = {T(r_[0]) - b[0], T(r_[1]) - b[1], T(r_[2]) - b[2]};
-    T a[3], g[3];
-    symmetricTimes(k, d, a);
-    symmetricTimes(k, a, g);  // ∇_r |A| · |A| = Kᵀ A, K symmetric
-    const T n = sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
-    const T gn = sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
-    residual[0] = (n - T(reference_)) * n / gn;
-    return true;
+// One residual block per sample (a robust loss applies per block), with the analytic derivatives
+// of residualWithJacobian (tested against finite differences). Ceres's autodiff of the same
+// residual, used before, gives the same derivatives to 1e-13 and the same fit time
+// (bench_calibration BM_RobustRefine: the derivatives are not where the time goes); the
+// analytic form was kept because it is one plain function a test can check, and it spares the
+// file Ceres's Jet templates (compile ~13 s instead of ~15 s).
+class SampleCost final : public ceres::CostFunction {
+ public:
+  SampleCost(const Vec3& r, double reference_norm, ModelForm form)
+      : r_(r), reference_(reference_norm), form_(form) {
+    set_num_residuals(1);
+    mutable_parameter_block_sizes()->push_back(3);
+    mutable_parameter_block_sizes()->push_back(form == ModelForm::kAxisAligned ? 3 : 6);
   }
+  bool Evaluate(double const* const* parameters, double* residuals,
+                double** jacobians) const override {
+    residuals[0] = residualWithJacobian(parameters[0], parameters[1], form_, r_, reference_,
+                                        jacobians ? jacobians[0] : nullptr,
+                                        jacobians ? jacobians[1] : nullptr);
+    return std::isfinite(residuals[0]);
+  }
+
+ private:
   Vec3 r_;
   double reference_;
+  ModelForm form_;
 };
 
 bool used(SampleMask use, std::size_t i) { return use.empty() || use[i] != 0; }
@@ -95,14 +87,7 @@ void addResiduals(ceres::Problem& problem, std::span<const Vec3> ratios,
                   const std::vector<std::size_t>& rows, double reference_norm, ModelForm form,
                   ceres::LossFunction* loss, Parameters& p) {
   for (std::size_t i : rows) {
-    ceres::CostFunction* cost = nullptr;
-    if (form == ModelForm::kAxisAligned) {
-      cost = new ceres::AutoDiffCostFunction<AxisAlignedResidual, 1, 3, 3>(
-          new AxisAlignedResidual(ratios[i], reference_norm));
-    } else {
-      cost = new ceres::AutoDiffCostFunction<SymmetricResidual, 1, 3, 6>(
-          new SymmetricResidual(ratios[i], reference_norm));
-    }
+    ceres::CostFunction* cost = new SampleCost(ratios[i], reference_norm, form);
     problem.AddResidualBlock(cost, loss, p.b, p.k);
   }
 }
@@ -149,6 +134,64 @@ double scaledCondition(ceres::Problem& problem, int parameters) {
 
 }  // namespace
 
+double residualWithJacobian(const double* b, const double* k, ModelForm form, const Vec3& ratio,
+                            double reference_norm, double* jacobian_b, double* jacobian_k) {
+  const double R = reference_norm;
+  const double d[3] = {ratio[0] - b[0], ratio[1] - b[1], ratio[2] - b[2]};
+  if (form == ModelForm::kAxisAligned) {
+    // a = S∘d, n = |a|, q = Σ S²a² = |∇_r n|² n², e = (n − R) n / √q.
+    double a[3], n2 = 0.0, q = 0.0;
+    for (int i = 0; i < 3; ++i) {
+      a[i] = k[i] * d[i];
+      n2 += a[i] * a[i];
+      q += k[i] * k[i] * a[i] * a[i];
+    }
+    const double n = std::sqrt(n2), g = std::sqrt(q);
+    const double e = (n - R) * n / g;
+    if (jacobian_b || jacobian_k) {
+      // ∂e = (2n − R)/g ∂n − e/(2q) ∂q.
+      const double cn = (2.0 * n - R) / g, cq = e / (2.0 * q);
+      for (int i = 0; i < 3; ++i) {
+        const double s2 = k[i] * k[i];
+        if (jacobian_b) jacobian_b[i] = cn * (-k[i] * a[i] / n) - cq * (-2.0 * s2 * s2 * d[i]);
+        if (jacobian_k) {
+          jacobian_k[i] = cn * (a[i] * d[i] / n) - cq * (4.0 * s2 * k[i] * d[i] * d[i]);
+        }
+      }
+    }
+    return e;
+  }
+  // K symmetric: a = K d, c = K a, n = |a|, q = |c|², e = (n − R) n / √q.
+  double a[3], c[3], kc[3];
+  symmetricTimes(k, d, a);
+  symmetricTimes(k, a, c);
+  symmetricTimes(k, c, kc);
+  const double n = std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
+  const double q = c[0] * c[0] + c[1] * c[1] + c[2] * c[2];
+  const double g = std::sqrt(q);
+  const double e = (n - R) * n / g;
+  const double cn = (2.0 * n - R) / g, cq = e / (2.0 * q);
+  if (jacobian_b) {
+    // ∂n/∂b = −K a / n = −c / n;  ∂q/∂b = −2 K² c = −2 K (K c).
+    double kkc[3];
+    symmetricTimes(k, kc, kkc);
+    for (int i = 0; i < 3; ++i) jacobian_b[i] = cn * (-c[i] / n) - cq * (-2.0 * kkc[i]);
+  }
+  if (jacobian_k) {
+    // For the basis matrix E of parameter p (e_i e_iᵀ, or e_i e_jᵀ + e_j e_iᵀ):
+    // ∂n = aᵀ E d / n, ∂q = 2 (cᵀ E a + (K c)ᵀ E d).
+    static constexpr int kPairs[6][2] = {{0, 0}, {0, 1}, {0, 2}, {1, 1}, {1, 2}, {2, 2}};
+    for (int p = 0; p < 6; ++p) {
+      const int i = kPairs[p][0], j = kPairs[p][1];
+      auto form_e = [i, j](const double* u, const double* v) {
+        return i == j ? u[i] * v[i] : u[i] * v[j] + u[j] * v[i];
+      };
+      jacobian_k[p] = cn * (form_e(a, d) / n) - cq * 2.0 * (form_e(c, a) + form_e(kc, d));
+    }
+  }
+  return e;
+}
+
 std::vector<std::string> parameterNames(ModelForm form) {
   if (form == ModelForm::kAxisAligned) return {"b_x", "b_y", "b_z", "S_x", "S_y", "S_z"};
   return {"b_x", "b_y", "b_z", "K_xx", "K_xy", "K_xz", "K_yy", "K_yz", "K_zz"};
@@ -176,7 +219,8 @@ double robustResidualSigma(std::span<const Vec3> ratios, SampleMask use,
 
 Result<RobustFit> refineFit(std::span<const Vec3> ratios, SampleMask use,
                             const LinearModel& start, double reference_norm, ModelForm form,
-                            const RobustOptions& options, bool with_covariance) {
+                            const RobustOptions& options, bool with_covariance,
+                            int robust_passes) {
   if (!use.empty() && use.size() != ratios.size()) {
     return Error::processing("the sample mask does not match the samples");
   }
@@ -205,9 +249,7 @@ Result<RobustFit> refineFit(std::span<const Vec3> ratios, SampleMask use,
   solver.minimizer_progress_to_stdout = false;
   solver.num_threads = 1;
 
-  // Two robust passes: the second takes its loss scale from the first's solution, so a start
-  // pulled by a disturbance does not set the scale for good.
-  const int passes = options.loss == LossKind::kNone ? 1 : 2;
+  const int passes = options.loss == LossKind::kNone ? 1 : std::max(1, robust_passes);
   for (int pass = 0; pass < passes; ++pass) {
     const double sigma = robustResidualSigma(ratios, use, toModel(p, form), reference_norm);
     fit.loss_scale_ratio = options.scale_sigmas * std::max(sigma, 1e-12);

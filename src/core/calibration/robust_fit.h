@@ -51,14 +51,23 @@ struct RobustFit {
 };
 
 // Refines `start` on the used samples; `with_covariance` false skips the covariance and the
-// condition number (a selection round needs only the model). Errors (kProcessing) when too few
-// samples are used or the solver fails (non-finite cost).
+// condition number (a selection round needs only the model). `robust_passes`: each pass takes
+// the loss's scale from the residuals at its start, so a second pass corrects a start pulled
+// by outliers; one pass suffices from a start that is already a robust fit. Errors
+// (kProcessing) when too few samples are used or the solver fails (non-finite cost).
 Result<RobustFit> refineFit(std::span<const Vec3> ratios, SampleMask use,
                             const LinearModel& start, double reference_norm, ModelForm form,
-                            const RobustOptions& options, bool with_covariance = true);
+                            const RobustOptions& options, bool with_covariance = true,
+                            int robust_passes = 2);
 
 // e for one sample under `model` (see above) [V/Vcc].
 double normalisedResidual(const LinearModel& model, const Vec3& ratio, double reference_norm);
+
+// e and its derivatives for the raw parameter arrays the fit optimises: b (3) and k — S (3) for
+// the axis-aligned form, (K_xx, K_xy, K_xz, K_yy, K_yz, K_zz) for the symmetric one. The
+// jacobians may be null.
+double residualWithJacobian(const double* b, const double* k, ModelForm form, const Vec3& ratio,
+                            double reference_norm, double* jacobian_b, double* jacobian_k);
 
 // 1.4826 × the median absolute value of e over the used samples: the robust σ [V/Vcc].
 double robustResidualSigma(std::span<const Vec3> ratios, SampleMask use,

@@ -43,6 +43,43 @@ TEST(RobustFit, NormalisedResidualIsFirstOrderDistanceOnAnEllipsoid) {
   }
 }
 
+// The analytic derivatives the Ceres cost uses, against central differences of the residual.
+TEST(RobustFit, JacobianMatchesFiniteDifferences) {
+  std::mt19937 prng(42);
+  std::uniform_real_distribution<double> jitter(-0.02, 0.02);
+  for (ModelForm form : {ModelForm::kAxisAligned, ModelForm::kSymmetric}) {
+    const int nk = form == ModelForm::kAxisAligned ? 3 : 6;
+    for (int trial = 0; trial < 20; ++trial) {
+      double b[3] = {0.49 + 0.01 * jitter(prng), 0.5, 0.52};
+      double k[6] = {140.0, 139.0, 134.0, 0, 0, 0};
+      if (form == ModelForm::kSymmetric) {
+        const double sym[6] = {140.0, 1.2 + 50 * jitter(prng), -0.7, 139.0, 0.4, 134.0};
+        std::copy(sym, sym + 6, k);
+      }
+      const Vec3 r = Vec3(b[0], b[1], b[2]) +
+                     (9.81 / 137.0) * (1.0 + jitter(prng)) * randomUnit(prng);
+      double jb[3], jk[6];
+      const double e = residualWithJacobian(b, k, form, r, 9.81, jb, jk);
+      EXPECT_DOUBLE_EQ(e, residualWithJacobian(b, k, form, r, 9.81, nullptr, nullptr));
+      auto numeric = [&](double* p, int i, double h) {
+        const double keep = p[i];
+        p[i] = keep + h;
+        const double plus = residualWithJacobian(b, k, form, r, 9.81, nullptr, nullptr);
+        p[i] = keep - h;
+        const double minus = residualWithJacobian(b, k, form, r, 9.81, nullptr, nullptr);
+        p[i] = keep;
+        return (plus - minus) / (2.0 * h);
+      };
+      for (int i = 0; i < 3; ++i) {
+        EXPECT_NEAR(jb[i], numeric(b, i, 1e-7), 1e-6 * std::abs(jb[i]) + 1e-9) << i;
+      }
+      for (int i = 0; i < nk; ++i) {
+        EXPECT_NEAR(jk[i], numeric(k, i, 1e-4), 1e-5 * std::abs(jk[i]) + 1e-12) << i;
+      }
+    }
+  }
+}
+
 TEST(RobustFit, RecoversAxisAlignedModelWithNoise) {
   std::mt19937 prng(42);
   const LinearModel truth = accelLikeModel();
