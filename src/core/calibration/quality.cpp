@@ -168,10 +168,16 @@ CrossChecks crossChecks(std::span<const Vec3> acc, const LinearModel* acc_model,
     x.dip_spread_deg = 1.4826 * median(std::move(dev));
   }
 
-  // Field change while still. With a trustworthy field fit: the change of the low-passed |H|
-  // (blind to a slow yaw). With a degenerate one (a few poses, the fit pulled by the
-  // disturbance) |H| means nothing, but the change of the field vector |K Δr| needs only the
-  // channels' scale, not their offsets: the fit's K if sane, else the nominal sensitivity.
+  // Field change while still. "Still" is the accelerometer's word, and a turn about the vertical
+  // is invisible to it (a tumble that starts by spinning about the up axis, as the simulator's
+  // half-sphere tumble does, reads still), so the measure must be blind to such a yaw too. With
+  // a trustworthy field fit: the change of the low-passed |H|. With a degenerate one (a few
+  // poses, the fit pulled by the disturbance) |H| means nothing, but the change of the field's
+  // vertical component ĝ · K Δr needs only the channels' scale, not their offsets (the fit's K
+  // if sane, else the nominal sensitivity), and a yaw leaves it unchanged. The whole vector
+  // |K Δr|, used before, called a yaw metal (17 % on a clean half-sphere tumble); a disturbance
+  // that changes only the horizontal field is missed by this branch, and caught by the norm
+  // test once the fit is trustworthy.
   const QualityOptions& q = options.quality;
   const SelectionOptions& s = options.selection;
   const std::vector<SampleRun> runs =
@@ -207,8 +213,14 @@ CrossChecks crossChecks(std::span<const Vec3> acc, const LinearModel* acc_model,
         for (std::size_t i = run.begin; i < run.end; ++i) axis.push_back(lp[i][k]);
         centre[k] = median(std::move(axis));
       }
+      Vec3 up = Vec3::Zero();  // the specific force of a still sensor points up
       for (std::size_t i = run.begin; i < run.end; ++i) {
-        value = std::max(value, (scale * (lp[i] - centre)).norm() / options.field_norm);
+        up += acc_model->K * (acc[i] - acc_model->b);
+      }
+      if (!(up.norm() > 0.0)) continue;
+      up.normalize();
+      for (std::size_t i = run.begin; i < run.end; ++i) {
+        value = std::max(value, std::abs(up.dot(scale * (lp[i] - centre))) / options.field_norm);
       }
     }
     if (!x.still_field_change || value > *x.still_field_change) {

@@ -139,6 +139,9 @@ TEST(Robustness, HalfSphereIsFlaggedWithTheMissingDirection) {
     const SensorReport& mag = *r->magnetometer;
     EXPECT_EQ(mag.verdict, Verdict::kRefuse);
     EXPECT_TRUE(anyReasonContains(mag, "+z points along the magnetic field"));
+    // No metal here: the tumble starts by turning about the vertical, which the accelerometer
+    // cannot see (it reads "still") while the field vector turns with the sensor.
+    EXPECT_FALSE(anyReasonContains(mag, "metal")) << seed;
   }
 }
 
