@@ -23,18 +23,39 @@ void unwrapDeg(std::span<double> a) {
   for (std::size_t i = 1; i < a.size(); ++i) {
     const double original = a[i];
     const double d = original - previous;
-    double m = std::fmod(d + 180.0, 360.0);
-    if (m != 0.0 && m < 0.0) m += 360.0;
-    double dd = m - 180.0;
-    if (dd == -180.0 && d > 0.0) dd = 180.0;
-    if (!(std::abs(d) < 180.0)) correction += dd - d;
+    // numpy computes dd for every step and uses it only for |d| >= 180: the fmod is skipped
+    // for the other steps (most of them), which changes no bit.
+    if (!(std::abs(d) < 180.0)) {
+      double m = std::fmod(d + 180.0, 360.0);
+      if (m != 0.0 && m < 0.0) m += 360.0;
+      double dd = m - 180.0;
+      if (dd == -180.0 && d > 0.0) dd = 180.0;
+      correction += dd - d;
+    }
     a[i] = original + correction;
     previous = original;
   }
 }
 
 void wrapDeg(std::span<double> a) {
-  for (double& v : a) v = attitude::wrapDeg180(v);
+  // attitude::wrapDeg180's value, bit for bit, without its std::remainder (a fifth of the
+  // static mode's own time on a tumbling 20-minute session, whose unwrapped angles run to
+  // thousands of degrees). v − 360·k is exact while ulp(v) ≤ 8 (|v| < 2^55): 360·k is a
+  // multiple of 8 and the difference is a multiple of ulp(v) no larger than |v|; the two
+  // corrections make it the one value in (−180, 180] that wrapDeg180 returns; a zero keeps
+  // v's sign, as std::remainder's does.
+  constexpr double kExactBelow = 0x1p50;
+  for (double& v : a) {
+    if (v > -180.0 && v <= 180.0) continue;  // already wrapped (wrapDeg180 returns it as is)
+    if (!(std::abs(v) < kExactBelow)) {
+      v = attitude::wrapDeg180(v);  // huge or NaN
+      continue;
+    }
+    double r = v - 360.0 * std::nearbyint(v / 360.0);
+    if (r > 180.0) r -= 360.0;
+    if (r <= -180.0) r += 360.0;
+    v = r == 0.0 ? std::copysign(0.0, v) : r;
+  }
 }
 
 std::size_t fillGaps(std::span<double> v, bool circular) {

@@ -118,7 +118,7 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(AxisCase{sim::Scenario::kDynamicX, attitude::FreeAxis::kX, "x"},
                       AxisCase{sim::Scenario::kDynamicY, attitude::FreeAxis::kY, "y"},
                       AxisCase{sim::Scenario::kDynamicZ, attitude::FreeAxis::kZ, "z"}),
-    [](const auto& info) { return std::string(info.param.name); });
+    [](const auto& param_info) { return std::string(param_info.param.name); });
 
 // seed-methods §6: "sensor flat on a table, free about z, pushed south then stopped: at shows
 // an acceleration then a deceleration along x and almost nothing on z". South is −x in NWU.

@@ -111,7 +111,7 @@ INSTANTIATE_TEST_SUITE_P(
                       AxisCase{attitude::FreeAxis::kY, {0.0, 0.0, -45.0}, "y"},
                       AxisCase{attitude::FreeAxis::kZ, {0.0, 0.0, 0.0}, "z"},
                       AxisCase{attitude::FreeAxis::kZ, {20.0, -10.0, 100.0}, "z_tilted"}),
-    [](const auto& info) { return std::string(info.param.name); });
+    [](const auto& param_info) { return std::string(param_info.param.name); });
 
 TEST(ProcessDynamicChecks, ATurnAboutAnotherAxisIsFlaggedAndReported) {
   const Motion m = makeMotion(Mat3::Identity(), attitude::FreeAxis::kZ, Vec3(1, 0, 0), 10.0);
@@ -124,7 +124,9 @@ TEST(ProcessDynamicChecks, ATurnAboutAnotherAxisIsFlaggedAndReported) {
   // Only inside the tilt (5.5–6 s, with the smoothing window's reach).
   for (std::size_t i = 0; i < r->size(); ++i) {
     const double t = r->time.at(i);
-    if (t < 5.4 || t > 6.1) EXPECT_FALSE(r->flags[i] & kFlagUnconstrained) << t;
+    if (t < 5.4 || t > 6.1) {
+      EXPECT_FALSE(r->flags[i] & kFlagUnconstrained) << t;
+    }
   }
   ASSERT_EQ(r->warnings.size(), 1u);
   EXPECT_NE(r->warnings[0].find("not constrained to the free axis z"), std::string::npos)

@@ -135,7 +135,9 @@ TEST_P(ProgressAndCancel, ProgressIsMonotoneAndEveryStepCancels) {
 
 INSTANTIATE_TEST_SUITE_P(Modes, ProgressAndCancel,
                          ::testing::Values(Mode::kStatic, Mode::kDynamic),
-                         [](const auto& info) { return std::string(modeName(info.param)); });
+                         [](const auto& param_info) {
+                           return std::string(modeName(param_info.param));
+                         });
 
 }  // namespace
 }  // namespace geste::pipeline

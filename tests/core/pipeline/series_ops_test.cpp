@@ -43,6 +43,34 @@ TEST(SeriesOps, UnwrapEqualsNumpyExactlyAndWrapGivesTheInputBack) {
   }
 }
 
+// wrapDeg skips std::remainder; it must still give attitude::wrapDeg180's value, bit for bit
+// (the bench and the tests compare angles to the last bit), at every edge: ±180, the multiples
+// of 360 (signed zeros), halves of a turn, huge values, NaN.
+TEST(SeriesOps, WrapGivesWrapDeg180sBitsEverywhere) {
+  std::vector<double> x;
+  for (double k = -40.0; k <= 40.0; k += 1.0) {
+    for (double offset : {-180.0, 180.0, 0.0, -0.0, 1e-13, -1e-13, 179.99999999999997}) {
+      x.push_back(360.0 * k + offset);
+      x.push_back(std::nextafter(x.back(), 1e300));
+      x.push_back(std::nextafter(x[x.size() - 2], -1e300));
+    }
+  }
+  std::mt19937 prng(42);
+  std::uniform_real_distribution<double> small(-1e4, 1e4), large(-1e17, 1e17);
+  for (int i = 0; i < 200000; ++i) x.push_back(i % 10 == 0 ? large(prng) : small(prng));
+  for (double v : {0x1p50, -0x1p50, 0x1p55, 1e300, -1e300, 5e-324}) x.push_back(v);
+  std::vector<double> y = x;
+  wrapDeg(y);
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    const double expected = attitude::wrapDeg180(x[i]);
+    ASSERT_EQ(std::signbit(y[i]), std::signbit(expected)) << x[i];
+    ASSERT_EQ(y[i], expected) << std::hexfloat << x[i];
+  }
+  std::vector<double> nan{std::numeric_limits<double>::quiet_NaN()};
+  wrapDeg(nan);
+  EXPECT_TRUE(std::isnan(nan[0]));
+}
+
 TEST(SeriesOps, UnwrappedStepsAreBelowHalfATurnAndEqualModulo360) {
   std::mt19937 prng(42);
   std::uniform_real_distribution<double> angle(-180.0, 180.0), step(-170.0, 170.0);
@@ -54,7 +82,9 @@ TEST(SeriesOps, UnwrappedStepsAreBelowHalfATurnAndEqualModulo360) {
   for (std::size_t i = 0; i < x.size(); ++i) {
     // Steps under 180° are recovered: the unwrapped series is the truth shifted by whole turns.
     EXPECT_NEAR(x[i] - truth[i], x[0] - truth[0], 1e-9) << i;
-    if (i > 0) EXPECT_LT(std::abs(x[i] - x[i - 1]), 180.0);
+    if (i > 0) {
+      EXPECT_LT(std::abs(x[i] - x[i - 1]), 180.0);
+    }
   }
   unwrapDeg(std::span<double>());  // empty: nothing to do, no crash
 }

@@ -44,40 +44,56 @@ std::vector<HoldErrors> holdErrors(const ProcessingResult& r, const sim::Truth& 
 class StaticAccuracy : public ::testing::TestWithParam<attitude::StaticMethod> {};
 
 TEST_P(StaticAccuracy, MedianErrorOverEachHoldMeetsTheIssueTarget) {
-  double worst_tilt = 0.0, worst_yaw = 0.0;
+  // Per hold, the worst |median error| over the devices and seeds (docs/accuracy.md's table).
+  std::vector<Vec3> worst(8, Vec3::Zero()), pose(8, Vec3::Zero());
   // Two devices (the sample data's and another), each calibrated from its own tumble.
-  for (std::uint64_t device_seed : {2007u, 4242u})
-  for (std::uint64_t seed : {101u, 102u, 103u, 104u, 105u}) {
-    const sim::SimulatedSession s = simulateScenario(sim::Scenario::kStatic, seed, device_seed);
-    ProcessingOptions o;
-    o.calibration = deviceCalibration(device_seed);
-    o.method = GetParam();
-    auto r = process(s.session, o);
-    ASSERT_TRUE(r.ok()) << r.error().toString();
-    EXPECT_EQ(r->summary.no_attitude, 0u);
-    const auto holds = holdErrors(*r, s.truth);
-    ASSERT_EQ(holds.size(), 8u);
-    for (std::size_t h = 0; h < holds.size(); ++h) {
-      SCOPED_TRACE("device " + std::to_string(device_seed) + " seed " + std::to_string(seed) +
-                   " hold " + std::to_string(h));
-      EXPECT_LE(std::abs(holds[h].roll_deg), 0.1);
-      EXPECT_LE(std::abs(holds[h].pitch_deg), 0.1);
-      EXPECT_LE(std::abs(holds[h].yaw_deg), 0.2);
-      worst_tilt = std::max({worst_tilt, std::abs(holds[h].roll_deg),
-                             std::abs(holds[h].pitch_deg)});
-      worst_yaw = std::max(worst_yaw, std::abs(holds[h].yaw_deg));
+  for (std::uint64_t device_seed : {2007u, 4242u}) {
+    for (std::uint64_t seed : {101u, 102u, 103u, 104u, 105u}) {
+      const sim::SimulatedSession s = simulateScenario(sim::Scenario::kStatic, seed, device_seed);
+      ProcessingOptions o;
+      o.calibration = deviceCalibration(device_seed);
+      o.method = GetParam();
+      auto r = process(s.session, o);
+      ASSERT_TRUE(r.ok()) << r.error().toString();
+      EXPECT_EQ(r->summary.no_attitude, 0u);
+      const auto holds = holdErrors(*r, s.truth);
+      ASSERT_EQ(holds.size(), 8u);
+      for (std::size_t h = 0; h < holds.size(); ++h) {
+        // The hold's pose (the same for every seed): the truth's angles at its middle.
+        const double middle_s = 0.5 * (s.truth.holds[h].start_s + s.truth.holds[h].end_s);
+        std::size_t i = 0;
+        while (i + 1 < r->size() && r->time.at(i) < middle_s) ++i;
+        pose[h] = s.truth.series[i].euler_deg;
+        SCOPED_TRACE("device " + std::to_string(device_seed) + " seed " + std::to_string(seed) +
+                     " hold " + std::to_string(h));
+        EXPECT_LE(std::abs(holds[h].roll_deg), 0.1);
+        EXPECT_LE(std::abs(holds[h].pitch_deg), 0.1);
+        EXPECT_LE(std::abs(holds[h].yaw_deg), 0.2);
+        worst[h] = worst[h].cwiseMax(Vec3(std::abs(holds[h].roll_deg),
+                                          std::abs(holds[h].pitch_deg),
+                                          std::abs(holds[h].yaw_deg)));
+      }
     }
   }
-  std::printf("[ figures ] %s: worst hold median |error| roll/pitch %.4f deg, yaw %.4f deg\n",
-              std::string(attitude::staticMethodName(GetParam())).c_str(), worst_tilt,
-              worst_yaw);
+  const std::string method(attitude::staticMethodName(GetParam()));
+  Vec3 overall = Vec3::Zero();
+  for (std::size_t h = 0; h < worst.size(); ++h) {
+    std::printf(
+        "[ figures ] %s hold %zu (roll %.0f, pitch %.0f, yaw %.0f): worst |median "
+        "error| over 2 devices x 5 seeds: roll %.4f, pitch %.4f, yaw %.4f deg\n",
+        method.c_str(), h, std::round(pose[h].x()) + 0.0, std::round(pose[h].y()) + 0.0,
+        std::round(pose[h].z()) + 0.0, worst[h].x(), worst[h].y(), worst[h].z());
+    overall = overall.cwiseMax(worst[h]);
+  }
+  std::printf("[ figures ] %s all holds: roll %.4f, pitch %.4f, yaw %.4f deg\n", method.c_str(),
+              overall.x(), overall.y(), overall.z());
 }
 
 INSTANTIATE_TEST_SUITE_P(Methods, StaticAccuracy,
                          ::testing::Values(attitude::StaticMethod::kTriad,
                                            attitude::StaticMethod::kWahba),
-                         [](const auto& info) {
-                           return std::string(attitude::staticMethodName(info.param));
+                         [](const auto& param_info) {
+                           return std::string(attitude::staticMethodName(param_info.param));
                          });
 
 // The per-sample noise is what the attitude module's theory says (TRIAD: roll and pitch
