@@ -16,6 +16,27 @@ target_include_directories(geste_app PUBLIC "${PROJECT_SOURCE_DIR}/src")
 # progress elsewhere cannot break the workbench's build; the processing panel (issue #6) adds
 # geste_pipeline here.
 target_link_libraries(geste_app PUBLIC geste_io Qt6::Widgets Qt6::Charts Qt6::Concurrent)
+# Processing and calibration (issue #6, "wbproc"): the pipeline, the calibration fits, the
+# Eq. 9 uncertainty, and nlohmann-json for the calibration files' extra keys.
+target_link_libraries(geste_app PUBLIC geste_pipeline geste_calibration geste_analysis
+                      nlohmann_json::nlohmann_json)
+# Export, project, languages (issue #6, "wbexport"): MATLAB .mat through Debian's matio,
+# SVG of the plots (QSvgGenerator), PDF (QPdfWriter, in Qt6::Gui).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)
+find_package(Qt6 6.4 REQUIRED COMPONENTS Svg)
+target_link_libraries(geste_app PUBLIC geste_pipeline PkgConfig::MATIO Qt6::Svg)
+# French and English, built into the app as :/i18n/geste_<lang>.qm (LanguageController).
+# `ninja geste_app_lupdate` refreshes the .ts files from the sources.
+find_package(Qt6 6.4 REQUIRED COMPONENTS LinguistTools)
+qt_add_translations(geste_app
+  TS_FILES "${PROJECT_SOURCE_DIR}/resources/translations/geste_en.ts"
+           "${PROJECT_SOURCE_DIR}/resources/translations/geste_fr.ts"
+  RESOURCE_PREFIX "/i18n"
+  LUPDATE_OPTIONS -no-obsolete -locations relative)
+# Help > About names fast_float's version, which its headers do not carry.
+set_property(SOURCE "${CMAKE_CURRENT_SOURCE_DIR}/dialogs/about_dialog.cpp" APPEND PROPERTY
+             COMPILE_DEFINITIONS GESTE_FAST_FLOAT_VERSION="${FastFloat_VERSION}")
 # QStringLiteral/tr everywhere; no implicit const char* -> QString in user-facing text.
 target_compile_definitions(geste_app PUBLIC QT_NO_CAST_FROM_BYTEARRAY QT_NO_URL_CAST_FROM_STRING)
 geste_set_warnings(geste_app)

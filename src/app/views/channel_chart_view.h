@@ -33,6 +33,9 @@ class ChannelChartView : public QChartView {
                    TimeWindow* window, QWidget* parent = nullptr);
 
   const ChannelGroup& group() const { return group_; }
+  // What this chart draws from: the time base and one pyramid per channel, whose values()
+  // are the full-resolution samples (the cursors' readouts and range statistics, issue #6).
+  const std::shared_ptr<const LoadedSession>& loadedSession() const { return session_; }
   QValueAxis* timeAxis() const { return time_axis_; }
   QValueAxis* valueAxis() const { return value_axis_; }
   const std::vector<QLineSeries*>& series() const { return series_; }

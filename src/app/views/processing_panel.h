@@ -1,0 +1,83 @@
+#pragma once
+// The Processing section of the left panel: the mode (static with TRIAD or Wahba, or dynamic
+// with its free axis and static interval), the site (SiteEditor), the Butterworth low-pass of
+// the results and/or of the readings (cut-off, order, zero phase) and the mass moved. Every
+// edit goes straight into ProcessingState (the ProcessingController re-runs); the section's
+// one-line summary and its message line (why nothing runs, or what failed) follow the state
+// and the controller. Numbers are in the user's locale, units as suffixes.
+//
+// Filter types: the pipeline filters by low-pass only (pipeline::FilterOptions); `geste
+// filter` has high-, band-pass and band-stop for raw channels, which are not results.
+
+#include <QWidget>
+
+#include "core/common/error.h"
+
+class QCheckBox;
+class QComboBox;
+class QDoubleSpinBox;
+class QLabel;
+class QRadioButton;
+class QSpinBox;
+
+namespace geste::app {
+
+class ProcessingController;
+class ProcessingState;
+class SiteEditor;
+
+class ProcessingPanel : public QWidget {
+  Q_OBJECT
+
+ public:
+  ProcessingPanel(ProcessingState* state, ProcessingController* controller,
+                  QWidget* parent = nullptr);
+
+  // The widgets show the state's options (after setOptions: a project reopened).
+  void refresh();
+  // "Static · TRIAD · g 9.81 m/s², 64° · results low-pass 2 Hz, order 5"
+  QString summary() const;
+
+  QComboBox* modeBox() const { return mode_; }
+  QComboBox* methodBox() const { return method_; }
+  QComboBox* axisBox() const { return axis_; }
+  QRadioButton* automaticIntervalButton() const { return interval_auto_; }
+  QRadioButton* untilIntervalButton() const { return interval_until_; }
+  QDoubleSpinBox* untilBox() const { return until_s_; }
+  SiteEditor* site() const { return site_; }
+  QDoubleSpinBox* lowpassBox() const { return lowpass_; }
+  QDoubleSpinBox* prefilterBox() const { return prefilter_; }
+  QSpinBox* orderBox() const { return order_; }
+  QCheckBox* zeroPhaseBox() const { return zero_phase_; }
+  QDoubleSpinBox* massBox() const { return mass_; }
+  QLabel* messageLabel() const { return message_; }
+
+ signals:
+  void summaryChanged(const QString& summary);
+
+ private:
+  void apply();  // widgets -> state
+  void enableForMode();
+  void showMessage(const QString& text, bool is_error);
+  void showFailure(const Error& error);
+  void clearMessage();
+
+  ProcessingState* state_;
+  ProcessingController* controller_;
+  QComboBox* mode_;
+  QComboBox* method_;
+  QComboBox* axis_;
+  QRadioButton* interval_auto_;
+  QRadioButton* interval_until_;
+  QDoubleSpinBox* until_s_;
+  SiteEditor* site_;
+  QDoubleSpinBox* lowpass_;
+  QDoubleSpinBox* prefilter_;
+  QSpinBox* order_;
+  QCheckBox* zero_phase_;
+  QDoubleSpinBox* mass_;
+  QLabel* message_;
+  QWidget* dynamic_rows_;
+};
+
+}  // namespace geste::app
