@@ -16,7 +16,16 @@ class QStackedWidget;
 
 namespace geste::app {
 
+class CalibrationController;
+class CalibrationLibrary;
+class CalibrationPanel;
 class LoadProgressWidget;
+class PanelSection;
+class ProcessingController;
+class ProcessingPanel;
+class ProcessingProgressWidget;
+class ProcessingState;
+class ResultPlots;
 class SessionController;
 class StartPage;
 class TimePlotsView;
@@ -35,6 +44,15 @@ class MainWindow : public QMainWindow {
   LoadProgressWidget* progressWidget() const { return progress_; }
   QAction* openAction() const { return open_action_; }
   QAction* resetZoomAction() const { return reset_zoom_action_; }
+  // Processing and calibration (issue #6, "wbproc"): the left panel, the result charts.
+  ProcessingState* processingState() const { return processing_state_; }
+  ProcessingController* processing() const { return processing_; }
+  CalibrationController* calibrations() const { return calibrations_; }
+  CalibrationLibrary* calibrationLibrary() const { return calibration_library_; }
+  ResultPlots* resultPlots() const { return result_plots_; }
+  CalibrationPanel* calibrationPanel() const { return calibration_panel_; }
+  ProcessingPanel* processingPanel() const { return processing_panel_; }
+  ProcessingProgressWidget* processingProgress() const { return processing_progress_; }
 
  protected:
   void dragEnterEvent(QDragEnterEvent* event) override;
@@ -44,6 +62,9 @@ class MainWindow : public QMainWindow {
   void createActions();
   void createMenus();
   void connectSessions();
+  // The left panel (Session / Calibration / Processing), the result charts, View > Plots,
+  // the processing progress (main_window_processing.cpp, "wbproc"). Before assembleExport.
+  void assembleProcessing();
 
   SessionController* sessions_;
   TimeWindow* time_window_;
@@ -58,6 +79,16 @@ class MainWindow : public QMainWindow {
   QAction* zoom_out_action_ = nullptr;
   QAction* reset_zoom_action_ = nullptr;
   QAction* about_action_ = nullptr;
+  // assembleProcessing()
+  ProcessingState* processing_state_ = nullptr;
+  ProcessingController* processing_ = nullptr;
+  CalibrationLibrary* calibration_library_ = nullptr;
+  CalibrationController* calibrations_ = nullptr;
+  ResultPlots* result_plots_ = nullptr;
+  CalibrationPanel* calibration_panel_ = nullptr;
+  ProcessingPanel* processing_panel_ = nullptr;
+  ProcessingProgressWidget* processing_progress_ = nullptr;
+  QLabel* calibration_status_ = nullptr;
 };
 
 // The local file a drag carries, if it carries exactly one ("" otherwise).
