@@ -53,6 +53,7 @@ MainWindow::MainWindow(SessionController* sessions, QWidget* parent)
   createActions();
   createMenus();
   connectSessions();
+  assembleTools();
   assembleProcessing();
   resize(1400, 900);
 }

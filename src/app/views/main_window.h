@@ -19,6 +19,8 @@ namespace geste::app {
 class CalibrationController;
 class CalibrationLibrary;
 class CalibrationPanel;
+class CursorCharts;
+class InspectorPanel;
 class LoadProgressWidget;
 class PanelSection;
 class ProcessingController;
@@ -30,6 +32,7 @@ class SessionController;
 class StartPage;
 class TimePlotsView;
 class TimeWindow;
+class ToolsController;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -44,6 +47,10 @@ class MainWindow : public QMainWindow {
   LoadProgressWidget* progressWidget() const { return progress_; }
   QAction* openAction() const { return open_action_; }
   QAction* resetZoomAction() const { return reset_zoom_action_; }
+  // Navigation and reading values (issue #6, "wbtools"): cursors, range, markers, the right
+  // panel.
+  ToolsController* tools() const { return tools_; }
+  InspectorPanel* inspector() const { return inspector_; }
   // Processing and calibration (issue #6, "wbproc"): the left panel, the result charts.
   ProcessingState* processingState() const { return processing_state_; }
   ProcessingController* processing() const { return processing_; }
@@ -62,6 +69,9 @@ class MainWindow : public QMainWindow {
   void createActions();
   void createMenus();
   void connectSessions();
+  // Cursors, range statistics, markers, the right panel and the Cursors menu
+  // (main_window_tools.cpp, "wbtools").
+  void assembleTools();
   // The left panel (Session / Calibration / Processing), the result charts, View > Plots,
   // the processing progress (main_window_processing.cpp, "wbproc"). Before assembleExport.
   void assembleProcessing();
@@ -79,6 +89,10 @@ class MainWindow : public QMainWindow {
   QAction* zoom_out_action_ = nullptr;
   QAction* reset_zoom_action_ = nullptr;
   QAction* about_action_ = nullptr;
+  // assembleTools()
+  ToolsController* tools_ = nullptr;
+  CursorCharts* cursor_charts_ = nullptr;
+  InspectorPanel* inspector_ = nullptr;
   // assembleProcessing()
   ProcessingState* processing_state_ = nullptr;
   ProcessingController* processing_ = nullptr;
