@@ -184,7 +184,8 @@ CalibrationPanel::CalibrationPanel(CalibrationController* controller, QWidget* p
   layout->addWidget(verdict_);
   layout->addWidget(report_);
   layout->addLayout(save_row);
-  layout->addWidget(new QLabel(tr("Library:"), this));
+  auto* library_title = new QLabel(tr("Library:"), this);
+  layout->addWidget(library_title);
   layout->addWidget(library_view_);
   layout->addWidget(folder_);
   layout->addLayout(library_row);
@@ -198,11 +199,19 @@ CalibrationPanel::CalibrationPanel(CalibrationController* controller, QWidget* p
   connect(folder_button_, &QPushButton::clicked, this, &CalibrationPanel::showFolderDialog);
   connect(use_selected_, &QPushButton::clicked, this, &CalibrationPanel::useSelected);
   connect(library_view_, &QTreeView::doubleClicked, this, &CalibrationPanel::useSelected);
-  connect(library_view_->selectionModel(), &QItemSelectionModel::selectionChanged, this,
-          [this] { use_selected_->setEnabled(library_view_->currentIndex().isValid()); });
-  connect(library_, &CalibrationLibrary::modelReset, this,
-          [this] { use_selected_->setEnabled(false); });
-  connect(library_, &CalibrationLibrary::folderChanged, this, &CalibrationPanel::showFolder);
+  if (library_ != nullptr) {
+    connect(library_view_->selectionModel(), &QItemSelectionModel::selectionChanged, this,
+            [this] { use_selected_->setEnabled(library_view_->currentIndex().isValid()); });
+    connect(library_, &CalibrationLibrary::modelReset, this,
+            [this] { use_selected_->setEnabled(false); });
+    connect(library_, &CalibrationLibrary::folderChanged, this, &CalibrationPanel::showFolder);
+  } else {  // a controller without a library (tests, embedding): no library rows to show
+    for (QWidget* w : {static_cast<QWidget*>(library_title), static_cast<QWidget*>(library_view_),
+                       static_cast<QWidget*>(folder_), static_cast<QWidget*>(folder_button_),
+                       static_cast<QWidget*>(use_selected_), static_cast<QWidget*>(save_)}) {
+      w->hide();
+    }
+  }
 
   ProcessingState* state = controller_->state();
   connect(state, &ProcessingState::calibrationChanged, this, &CalibrationPanel::showCurrent);
@@ -293,7 +302,7 @@ void CalibrationPanel::showComputed(const ComputedCalibration& computed) {
   const bool in_use = source.kind == CalibrationSource::Kind::kComputed &&
                       source.session_path == computed.session_path;
   use_anyway_->setVisible(report.verdict == calib::Verdict::kRefuse && !in_use);
-  save_->setVisible(computed.saved_path.isEmpty());
+  save_->setVisible(computed.saved_path.isEmpty() && library_ != nullptr);
   save_as_->setVisible(computed.saved_path.isEmpty());
 }
 
@@ -309,6 +318,7 @@ void CalibrationPanel::useSelected() {
 }
 
 void CalibrationPanel::showFolder() {
+  if (library_ == nullptr) return;
   folder_->setText(tr("Folder: %1").arg(QDir::toNativeSeparators(library_->folder())));
   folder_->setToolTip(library_->folder());
 }
@@ -337,6 +347,7 @@ void CalibrationPanel::showComputeDialog() {
 }
 
 void CalibrationPanel::showFolderDialog() {
+  if (library_ == nullptr) return;
   auto* dialog = new QFileDialog(window(), tr("Calibration library folder"), library_->folder());
   dialog->setObjectName(QStringLiteral("calibrationFolderDialog"));
   dialog->setFileMode(QFileDialog::Directory);
@@ -347,7 +358,8 @@ void CalibrationPanel::showFolderDialog() {
 }
 
 void CalibrationPanel::showSaveAsDialog() {
-  auto* dialog = new QFileDialog(window(), tr("Save the calibration"), library_->folder(),
+  auto* dialog = new QFileDialog(window(), tr("Save the calibration"),
+                                 library_ != nullptr ? library_->folder() : QString(),
                                  tr("Calibration files (*.json)"));
   dialog->setObjectName(QStringLiteral("saveCalibrationDialog"));
   dialog->setAcceptMode(QFileDialog::AcceptSave);
