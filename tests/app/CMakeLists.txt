@@ -40,3 +40,14 @@ foreach(source IN LISTS suites)
        "else()\n  add_test(${target}_NOT_BUILT ${target}_NOT_BUILT)\nendif()\n")
   set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${include_file}")
 endforeach()
+
+# Export tests ("wbexport") compare the workbench's files with the CLI's byte for byte: they
+# run the geste binary built here, so it is built first and its path compiled in.
+if(TARGET geste)
+  foreach(suite geste_app_export_csv_test geste_app_workbench_e2e_test)
+    if(TARGET ${suite})
+      target_compile_definitions(${suite} PRIVATE GESTE_CLI="$<TARGET_FILE:geste>")
+      add_dependencies(${suite} geste)
+    endif()
+  endforeach()
+endif()
