@@ -45,6 +45,8 @@ void SessionController::openWith(const QString& path, io::ReadOptions options) {
   auto job = std::make_shared<Job>();
   job_ = job;
   last_progress_ = 0.0;
+  pending_options_ = options;
+  pending_options_.progress = {};
   emit loadingStarted(path);
   // The pool's queue, not a dedicated QThread: a worker is only needed while reading.
   (void)QtConcurrent::run(
@@ -116,6 +118,7 @@ void SessionController::finish(const std::shared_ptr<Job>& job,
       emit progress(1.0);
     }
     current_ = outcome->value();
+    current_options_ = pending_options_;
     emit loaded(current_);
   } else if (outcome->error().kind == ErrorKind::kCancelled) {
     emit cancelled();

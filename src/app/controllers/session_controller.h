@@ -41,6 +41,9 @@ class SessionController : public QObject {
   bool isLoading() const { return job_ != nullptr; }
   // The last session loaded successfully (null before the first).
   std::shared_ptr<const LoadedSession> current() const { return current_; }
+  // The options current() was read with (--rate, --columns, format; no progress callback):
+  // the project file records them.
+  const io::ReadOptions& currentReadOptions() const { return current_options_; }
 
   // Starts reading `path`; a load already running is abandoned silently (the new file wins).
   void open(const QString& path);
@@ -66,6 +69,8 @@ class SessionController : public QObject {
   Loader loader_;
   std::shared_ptr<Job> job_;  // the load whose results are wanted; null when idle
   std::shared_ptr<const LoadedSession> current_;
+  io::ReadOptions pending_options_;  // of job_
+  io::ReadOptions current_options_;  // of current_
   double last_progress_ = 0.0;
   QThreadPool pool_;  // ours, so the destructor can wait for exactly our workers
 };
