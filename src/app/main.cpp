@@ -4,6 +4,7 @@
 #include <QTimer>
 #include <cstdio>
 
+#include "app/controllers/language_controller.h"
 #include "app/controllers/session_controller.h"
 #include "app/screenshot.h"
 #include "app/views/main_window.h"
@@ -20,6 +21,8 @@ int main(int argc, char** argv) {
   QApplication::setApplicationDisplayName(QStringLiteral("Geste workbench"));
   QApplication::setApplicationVersion(QString::fromLatin1(geste::kVersion));
   QApplication::setOrganizationName(QStringLiteral("Geste"));
+  // English or French (the saved choice, else the system locale's) before any label exists.
+  geste::app::LanguageController::instance()->applySaved();
 
   auto options = geste::app::parseWorkbenchOptions(QApplication::arguments());
   if (!options) {

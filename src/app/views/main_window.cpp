@@ -55,6 +55,7 @@ MainWindow::MainWindow(SessionController* sessions, QWidget* parent)
   connectSessions();
   assembleTools();
   assembleProcessing();
+  assembleExport();
   resize(1400, 900);
 }
 

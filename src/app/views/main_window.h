@@ -20,6 +20,8 @@ class CalibrationController;
 class CalibrationLibrary;
 class CalibrationPanel;
 class CursorCharts;
+class ExportController;
+class ProjectController;
 class InspectorPanel;
 class LoadProgressWidget;
 class PanelSection;
@@ -60,6 +62,13 @@ class MainWindow : public QMainWindow {
   CalibrationPanel* calibrationPanel() const { return calibration_panel_; }
   ProcessingPanel* processingPanel() const { return processing_panel_; }
   ProcessingProgressWidget* processingProgress() const { return processing_progress_; }
+  // Export, project files, language, About (issue #6, "wbexport").
+  ExportController* exports() const { return exports_; }
+  ProjectController* projects() const { return projects_; }
+  QAction* exportDataAction() const { return export_data_action_; }
+  QAction* exportPlotsAction() const { return export_plots_action_; }
+  QAction* saveProjectAction() const { return save_project_action_; }
+  QAction* openProjectAction() const { return open_project_action_; }
 
  protected:
   void dragEnterEvent(QDragEnterEvent* event) override;
@@ -75,6 +84,9 @@ class MainWindow : public QMainWindow {
   // The left panel (Session / Calibration / Processing), the result charts, View > Plots,
   // the processing progress (main_window_processing.cpp, "wbproc"). Before assembleExport.
   void assembleProcessing();
+  // CSV / .mat / image export, project files, View > Language, Help > About
+  // (main_window_export.cpp, "wbexport"). Called last: it uses the others' models.
+  void assembleExport();
 
   SessionController* sessions_;
   TimeWindow* time_window_;
@@ -103,6 +115,14 @@ class MainWindow : public QMainWindow {
   ProcessingPanel* processing_panel_ = nullptr;
   ProcessingProgressWidget* processing_progress_ = nullptr;
   QLabel* calibration_status_ = nullptr;
+  // assembleExport()
+  ExportController* exports_ = nullptr;
+  ProjectController* projects_ = nullptr;
+  QAction* export_data_action_ = nullptr;
+  QAction* export_plots_action_ = nullptr;
+  QAction* save_project_action_ = nullptr;
+  QAction* save_project_as_action_ = nullptr;
+  QAction* open_project_action_ = nullptr;
 };
 
 // The local file a drag carries, if it carries exactly one ("" otherwise).
