@@ -14,6 +14,7 @@
 #include <benchmark/benchmark.h>
 
 #include <Eigen/LU>
+#include <algorithm>
 #include <Eigen/SVD>
 #include <array>
 #include <chrono>
@@ -270,6 +271,8 @@ void repeatabilityReport(int runs) {
     for (int j = 0; j < 6; ++j) std::printf(" %.2f |", st.sd[j] / crb[j]);
     std::printf("\n| | Ceres σ / σ_CRB |");
     for (int j = 0; j < 6; ++j) std::printf(" %.2f |", ceres[j] / crb[j]);
+    std::printf("\n| | Ceres σ / σ over the runs |");
+    for (int j = 0; j < 6; ++j) std::printf(" %.2f |", ceres[j] / st.sd[j]);
     std::printf("\n");
   }
   std::printf("\n");
@@ -283,10 +286,14 @@ void randomDevicesReport(int devices) {
   std::mt19937 prng(42);
   double worst[2][2][2] = {};  // [method][sensor][O, S]
   double full_k[2] = {}, full_b[2] = {};
+  // The extremum's floor on the magnetometer, set by how close the tumble came to each ±axis
+  // (docs/calibration.md): with hi, lo the max and min of the true unit field along an axis,
+  // r = b + u / S gives S / S_true = 2 / (hi − lo) and O / O_true = 1 / (1 + (hi + lo) / 2Sb).
+  double floor_worst = 0.0, floor_gap = 0.0, approach_min_deg = 180.0, approach_max_deg = 0.0;
+  double floor_o_worst = 0.0, floor_o_gap = 0.0;
   std::size_t verdict_good[3] = {};
   for (int i = 0; i < devices; ++i) {
     sim::ScenarioOptions o = tumbleOptions(1000 + i, 2000 + i);
-    o.record_truth_samples = false;
     std::uniform_real_distribution<double> s(-0.08, 0.08), so(-0.04, 0.04);
     for (int k = 0; k < 3; ++k) {
       o.device.accel_S_centre[k] *= 1 + s(prng);
@@ -300,6 +307,28 @@ void randomDevicesReport(int devices) {
       options.method = m == 0 ? Method::kExtremum : Method::kEllipsoid;
       auto r = calibrateSession(sess->session, options);
       verdict_good[m] += r->verdict == Verdict::kGood;
+      if (m == 0) {
+        Vec3 hi = Vec3::Constant(-2.0), lo = Vec3::Constant(2.0);
+        for (const sim::TruthSample& t : sess->truth.series) {
+          hi = hi.cwiseMax(t.field_sensor.normalized());
+          lo = lo.cwiseMin(t.field_sensor.normalized());
+        }
+        const DiagonalModel& fit = *r->magnetometer->calibration.eq3;
+        const DiagonalModel& truth = *sess->truth.device.magnetometer.eq3;
+        for (int j = 0; j < 3; ++j) {
+          const double floor_S = 2.0 / (hi[j] - lo[j]);
+          floor_worst = std::max(floor_worst, 100 * std::abs(floor_S - 1));
+          floor_gap = std::max(floor_gap, 100 * std::abs(fit.S[j] / truth.S[j] - floor_S));
+          const double floor_O = 1.0 / (1.0 + (hi[j] + lo[j]) * truth.O[j] / (2.0 * truth.S[j]));
+          floor_o_worst = std::max(floor_o_worst, 100 * std::abs(floor_O - 1));
+          floor_o_gap = std::max(floor_o_gap, 100 * std::abs(fit.O[j] / truth.O[j] - floor_O));
+          for (double c : {hi[j], -lo[j]}) {
+            const double deg = std::acos(std::clamp(c, -1.0, 1.0)) * kDegPerRad;
+            approach_min_deg = std::min(approach_min_deg, deg);
+            approach_max_deg = std::max(approach_max_deg, deg);
+          }
+        }
+      }
       for (int k = 0; k < 2; ++k) {
         const SensorReport& sr = k == 0 ? *r->accelerometer : *r->magnetometer;
         const sim::SensorTruth& t =
@@ -342,6 +371,13 @@ void randomDevicesReport(int devices) {
                   devices);
     }
   }
+  std::printf("\nThe magnetometer's extremum against its floor: the tumbles came within %.1f° to "
+              "%.1f° of each ±axis of the field, which alone puts S off by up to %.2f %% and O "
+              "by up to %.2f %% (S / S_true = 2 / (hi − lo), O / O_true = 1 / (1 + (hi + lo) / "
+              "2Sb), hi and lo the extremes of the true unit field along the axis); the fitted S "
+              "is within %.3f %% and O within %.3f %% of that floor on every device and axis.\n",
+              approach_min_deg, approach_max_deg, floor_worst, floor_o_worst, floor_gap,
+              floor_o_gap);
   std::printf("\nFull model (the same devices with misalignment 2° and cross-axis 1 %%): "
               "largest ‖Q·K̂ − K‖/‖K‖ after the accelerometer's best rotation Q (one Q for both "
               "sensors), and largest |b error|:\n\n| sensor | worst K error | worst b error | "
