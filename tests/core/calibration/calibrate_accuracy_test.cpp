@@ -104,7 +104,7 @@ TEST_F(RandomDevices, ExtremumAccelerometerWithinTheTargets) {
 }
 
 // The extremum method cannot beat the tumble: its S is 2 / (max − min) of the true unit
-// directions seen along each axis. The simulated tumble brings the field within 3-12° of each
+// directions seen along each axis. The simulated tumble brings the field within 0-12.4° of each
 // axis (docs/accuracy.md), so the magnetometer's S is off by up to ~1.2 % whatever the
 // estimator; the test checks that the implementation adds nothing to that floor (0.1 %), and
 // the 1.5 % / 0.5 % envelope.
