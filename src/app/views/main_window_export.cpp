@@ -19,6 +19,7 @@
 #include "app/dialogs/about_dialog.h"
 #include "app/models/processing_state.h"
 #include "app/views/main_window.h"
+#include "app/views/processing_panel.h"
 #include "app/views/time_plots_view.h"
 
 namespace geste::app {
@@ -146,6 +147,10 @@ void MainWindow::assembleExport() {
              QString::fromStdString(e.toString()));
   });
 
+  // A reopened project's options go back into the panel's widgets.
+  if (processing_panel_ != nullptr) {
+    connect(projects_, &ProjectController::restored, processing_panel_, &ProcessingPanel::refresh);
+  }
   // Projects: saved and restored in the status bar, problems in a box.
   connect(projects_, &ProjectController::saved, this, [this](const QString& path) {
     statusBar()->showMessage(tr("Project saved to %1").arg(path), kStatusMs);
