@@ -20,6 +20,7 @@ class CalibrationController;
 class CalibrationLibrary;
 class CalibrationPanel;
 class CursorCharts;
+class ImportController;
 class ExportController;
 class ProjectController;
 class InspectorPanel;
@@ -53,6 +54,7 @@ class MainWindow : public QMainWindow {
   // panel.
   ToolsController* tools() const { return tools_; }
   InspectorPanel* inspector() const { return inspector_; }
+  ImportController* imports() const { return imports_; }
   // Processing and calibration (issue #6, "wbproc"): the left panel, the result charts.
   ProcessingState* processingState() const { return processing_state_; }
   ProcessingController* processing() const { return processing_; }
@@ -105,6 +107,7 @@ class MainWindow : public QMainWindow {
   ToolsController* tools_ = nullptr;
   CursorCharts* cursor_charts_ = nullptr;
   InspectorPanel* inspector_ = nullptr;
+  ImportController* imports_ = nullptr;
   // assembleProcessing()
   ProcessingState* processing_state_ = nullptr;
   ProcessingController* processing_ = nullptr;

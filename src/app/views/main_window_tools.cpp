@@ -7,6 +7,7 @@
 #include <QMenuBar>
 #include <QScrollArea>
 
+#include "app/controllers/import_controller.h"
 #include "app/controllers/session_controller.h"
 #include "app/controllers/tools_controller.h"
 #include "app/views/cursor_charts.h"
@@ -107,6 +108,26 @@ void MainWindow::assembleTools() {
     view->addAction(show_panel);
   } else {
     menu->addAction(show_panel);
+  }
+
+  // File > Import… and File > Open Recent, after File > Open.
+  imports_ = new ImportController(sessions_, this, this);
+  auto* import = new QAction(tr("&Import…"), this);
+  import->setObjectName(QStringLiteral("importSession"));
+  import->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_I));
+  import->setStatusTip(
+      tr("Open a session after checking how its columns are read (delimiter, time, mapping)"));
+  connect(import, &QAction::triggered, imports_, &ImportController::chooseAndImport);
+  auto* recent = new QMenu(tr("Open &Recent"), this);
+  recent->setObjectName(QStringLiteral("recentMenu"));
+  connect(recent, &QMenu::aboutToShow, imports_, [this, recent] { imports_->fillRecentMenu(recent); });
+  imports_->fillRecentMenu(recent);
+  if (QMenu* file = menuTitled(menuBar(), tr("&File"))) {
+    const QList<QAction*> actions = file->actions();
+    const qsizetype at = actions.indexOf(open_action_);
+    QAction* before = at >= 0 && at + 1 < actions.size() ? actions[at + 1] : nullptr;
+    file->insertAction(before, import);
+    file->insertMenu(before, recent);
   }
 
   // A new session: the old cursors, range and markers meant its times.
