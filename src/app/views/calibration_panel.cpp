@@ -146,9 +146,11 @@ CalibrationPanel::CalibrationPanel(CalibrationController* controller, QWidget* p
   library_view_->setSelectionMode(QAbstractItemView::SingleSelection);
   library_view_->setSelectionBehavior(QAbstractItemView::SelectRows);
   library_view_->setEditTriggers(QAbstractItemView::NoEditTriggers);
-  library_view_->setMinimumHeight(90);
-  library_view_->setMaximumHeight(150);
+  library_view_->setMinimumHeight(70);
+  library_view_->setMaximumHeight(130);
   library_view_->header()->setStretchLastSection(true);
+  library_view_->header()->setSectionResizeMode(QHeaderView::ResizeToContents);
+  library_view_->header()->setMinimumSectionSize(40);
   library_view_->setToolTip(tr("Double-click a calibration to use it"));
   setMuted(folder_);
   use_selected_->setEnabled(false);
@@ -187,6 +189,11 @@ CalibrationPanel::CalibrationPanel(CalibrationController* controller, QWidget* p
   auto* library_title = new QLabel(tr("Library:"), this);
   layout->addWidget(library_title);
   layout->addWidget(library_view_);
+  library_empty_ = wrappedLabel(this);
+  library_empty_->setText(tr("No calibration in this folder yet: save a computed one here, or "
+                             "choose another folder."));
+  setMuted(library_empty_);
+  layout->addWidget(library_empty_);
   layout->addWidget(folder_);
   layout->addLayout(library_row);
 
@@ -202,13 +209,16 @@ CalibrationPanel::CalibrationPanel(CalibrationController* controller, QWidget* p
   if (library_ != nullptr) {
     connect(library_view_->selectionModel(), &QItemSelectionModel::selectionChanged, this,
             [this] { use_selected_->setEnabled(library_view_->currentIndex().isValid()); });
-    connect(library_, &CalibrationLibrary::modelReset, this,
-            [this] { use_selected_->setEnabled(false); });
+    connect(library_, &CalibrationLibrary::modelReset, this, [this] {
+      use_selected_->setEnabled(false);
+      showLibraryRows();
+    });
     connect(library_, &CalibrationLibrary::folderChanged, this, &CalibrationPanel::showFolder);
   } else {  // a controller without a library (tests, embedding): no library rows to show
     for (QWidget* w : {static_cast<QWidget*>(library_title), static_cast<QWidget*>(library_view_),
                        static_cast<QWidget*>(folder_), static_cast<QWidget*>(folder_button_),
-                       static_cast<QWidget*>(use_selected_), static_cast<QWidget*>(save_)}) {
+                       static_cast<QWidget*>(use_selected_), static_cast<QWidget*>(save_),
+                       static_cast<QWidget*>(library_empty_)}) {
       w->hide();
     }
   }
@@ -317,8 +327,17 @@ void CalibrationPanel::useSelected() {
   (void)controller_->useLibraryEntry(index.row());  // an error shows through loadFailed
 }
 
+void CalibrationPanel::showLibraryRows() {
+  if (library_ == nullptr) return;
+  const bool empty = library_->rowCount() == 0;
+  library_view_->setVisible(!empty);
+  use_selected_->setVisible(!empty);
+  library_empty_->setVisible(empty);
+}
+
 void CalibrationPanel::showFolder() {
   if (library_ == nullptr) return;
+  showLibraryRows();
   folder_->setText(tr("Folder: %1").arg(QDir::toNativeSeparators(library_->folder())));
   folder_->setToolTip(library_->folder());
 }

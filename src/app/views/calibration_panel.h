@@ -66,6 +66,7 @@ class CalibrationPanel : public QWidget {
   void saveToLibrary();
   void useSelected();
   void showFolder();
+  void showLibraryRows();  // the list, or a line saying the folder has none
 
   CalibrationController* controller_;
   CalibrationLibrary* library_;
@@ -84,6 +85,7 @@ class CalibrationPanel : public QWidget {
   QPushButton* save_as_;
   QTreeView* library_view_;
   QLabel* folder_;
+  QLabel* library_empty_ = nullptr;
   QPushButton* folder_button_;
   QPushButton* use_selected_;
 };

@@ -18,6 +18,8 @@
 #include "app/controllers/calibration_controller.h"
 #include "app/controllers/processing_controller.h"
 #include "app/controllers/session_controller.h"
+#include "app/controllers/tools_controller.h"
+#include "app/models/attitude_source.h"
 #include "app/models/calibration_library.h"
 #include "app/models/processing_state.h"
 #include "app/models/session_summary.h"
@@ -165,6 +167,13 @@ void MainWindow::assembleProcessing() {
     statusBar()->showMessage(
         tr("Processing failed: %1").arg(QString::fromStdString(error.message)), kStatusMessageMs);
   });
+
+  // The 3-D medallion follows the result's attitude (the tools' view reads it at the cursor).
+  if (tools_ != nullptr) {
+    connect(processing_state_, &ProcessingState::runChanged, tools_, [this](const auto& run) {
+      tools_->setAttitudeSource(run ? attitudeFromResult(run->result) : AttitudeAt());
+    });
+  }
 }
 
 }  // namespace geste::app

@@ -35,6 +35,7 @@ PanelSection::PanelSection(const QString& title, QWidget* content, QWidget* pare
   layout->addWidget(header_);
   layout->addWidget(summary_);
   layout->addWidget(content_);
+  summary_->hide();  // expanded at first
   connect(header_, &QToolButton::toggled, this, &PanelSection::setExpanded);
 }
 
@@ -54,6 +55,7 @@ void PanelSection::setExpanded(bool expanded) {
   }
   header_->setArrowType(expanded ? Qt::DownArrow : Qt::RightArrow);
   content_->setVisible(expanded);
+  summary_->setVisible(!expanded);  // open, the content says it all
   emit expandedChanged(expanded);
 }
 

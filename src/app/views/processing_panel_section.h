@@ -1,7 +1,8 @@
 #pragma once
 // A section of the left panel (ux.md): a header that says the section's state in one line and
 // folds the content away when clicked ("Each section says its state in one line when
-// collapsed"). The summary shows beside the title whether the section is open or not.
+// collapsed"). The summary shows under the title while the section is folded; open, the
+// content itself says it (and the header's tooltip).
 
 #include <QWidget>
 

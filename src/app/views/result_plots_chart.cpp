@@ -111,10 +111,19 @@ ResultChartView::ResultChartView(std::shared_ptr<const ResultPlotData> data,
     swatch->setParent(this);
     swatch->setName(spanLabel(set.kind));
     swatch->setBrush(spanBrush(set.kind));
-    swatch->setPen(QPen(spanBrush(set.kind).color(), 0.0));
+    // The legend square takes the series' brush and pen: the shading's own colour is too
+    // faint to read there, so its border is the colour at full strength.
+    QColor border = spanBrush(set.kind).color();
+    border.setAlpha(255);
+    swatch->setPen(QPen(border, 1.5));
     c->addSeries(swatch);
     swatch->attachAxis(timeAxis());
     swatch->attachAxis(valueAxis());
+    QBrush legend_brush = spanBrush(set.kind);
+    QColor legend_colour = legend_brush.color();
+    legend_colour.setAlpha(std::max(legend_colour.alpha(), 120));
+    legend_brush.setColor(legend_colour);
+    for (QLegendMarker* m : c->legend()->markers(swatch)) m->setBrush(legend_brush);
   }
   for (QAreaSeries* area : bands_) {
     for (QLegendMarker* m : c->legend()->markers(area)) m->setVisible(false);
