@@ -8,6 +8,7 @@
 #include <QFormLayout>
 #include <QGroupBox>
 #include <QHBoxLayout>
+#include <QLabel>
 #include <QLineEdit>
 #include <QListWidget>
 #include <QLocale>
@@ -102,7 +103,9 @@ ExportDialog::ExportDialog(const ExportCurves& curves, std::optional<TimeRange> 
   auto* form = new QFormLayout;
   form->addRow(tr("&Format:"), format_);
   form->addRow(QString(), metadata_);
-  form->addRow(tr("&File:"), path_row);
+  auto* path_label = new QLabel(tr("&File:"), this);
+  path_label->setBuddy(path_);  // a row of a layout gets no buddy from addRow
+  form->addRow(path_label, path_row);
 
   auto* layout = new QVBoxLayout(this);
   layout->addWidget(curve_box, 1);

@@ -18,7 +18,7 @@ StartPage::StartPage(QWidget* parent)
                  this);
   hint->setWordWrap(true);
   hint->setAlignment(Qt::AlignCenter);
-  hint->setMaximumWidth(480);
+  hint->setFixedWidth(480);  // a fixed width gives the wrapped text its full height
 
   auto* layout = new QVBoxLayout(this);
   layout->addStretch(1);
