@@ -7,6 +7,9 @@
 //   BM_FullRangeRepaint  the same plus painting the window (QWidget::grab)
 //   BM_FirstPaint        show() + open() of the in-memory session to the first paint of the
 //                        last chart: pyramids on the worker, charts built, laid out, painted
+//   BM_ExportCsvHour     the Export dialog's standard CSV of the 7 channels of the hour
+//                        (writeCurvesCsv, on the export worker; to /dev/shm, so the disk of
+//                        the shared machine is not what is measured)
 // Figures: docs/performance.md, "## Workbench". Run: ./build/bench/workbench/bench_workbench
 #include <benchmark/benchmark.h>
 #include <sys/resource.h>
@@ -15,10 +18,13 @@
 #include <QElapsedTimer>
 #include <QLineSeries>
 #include <cmath>
+#include <cstdio>
 #include <memory>
 #include <random>
 
 #include "app/controllers/session_controller.h"
+#include "app/export/csv_export.h"
+#include "app/export/export_curves.h"
 #include "app/models/loaded_session.h"
 #include "app/models/time_window.h"
 #include "app/plot/decimation.h"
@@ -156,11 +162,29 @@ void BM_FirstPaint(benchmark::State& state) {
   }
 }
 
+void BM_ExportCsvHour(benchmark::State& state) {
+  const ExportCurves curves = ExportCurves::build(sharedHour(), nullptr);
+  CsvExportRequest request;
+  request.path = "/dev/shm/geste_bench_export.csv";
+  request.columns = curves.standardColumns();
+  for (auto _ : state) {
+    if (!writeCurvesCsv(curves, request).ok()) state.SkipWithError("export failed");
+  }
+  std::FILE* f = std::fopen(request.path.c_str(), "rb");
+  if (f != nullptr) {
+    std::fseek(f, 0, SEEK_END);
+    state.counters["MB"] = static_cast<double>(std::ftell(f)) / 1e6;
+    std::fclose(f);
+  }
+  std::remove(request.path.c_str());
+}
+
 BENCHMARK(BM_PyramidBuild)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Decimate)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_FullRangeRedraw)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_FullRangeRepaint)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_FirstPaint)->Unit(benchmark::kMillisecond)->UseManualTime()->Iterations(3);
+BENCHMARK(BM_ExportCsvHour)->Unit(benchmark::kMillisecond)->Iterations(2);
 
 }  // namespace
 

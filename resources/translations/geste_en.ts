@@ -225,7 +225,7 @@
         <translation type="unfinished" />
     </message>
     <message>
-        <location line="+15" />
+        <location line="+17" />
         <source>Double-click a calibration to use it</source>
         <translation type="unfinished" />
     </message>
@@ -240,7 +240,12 @@
         <translation type="unfinished" />
     </message>
     <message>
-        <location line="+50" />
+        <location line="+4" />
+        <source>No calibration in this folder yet: save a computed one here, or choose another folder.</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location line="+63" />
         <source>In use: %1</source>
         <translation type="unfinished" />
     </message>
@@ -261,7 +266,7 @@ Correct the file, or load, compute or choose another calibration.</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location line="+25" />
+        <location line="+35" />
         <source>Folder: %1</source>
         <translation type="unfinished" />
     </message>
@@ -286,7 +291,7 @@ Correct the file, or load, compute or choose another calibration.</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location line="+11" />
+        <location line="+12" />
         <source>Calibration library folder</source>
         <translation type="unfinished" />
     </message>
@@ -296,7 +301,7 @@ Correct the file, or load, compute or choose another calibration.</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location line="+1" />
+        <location line="+2" />
         <source>Calibration files (*.json)</source>
         <translation type="unfinished" />
     </message>
@@ -421,7 +426,7 @@ Correct the file, or load, compute or choose another calibration.</source>
 <context>
     <name>ExportDialog</name>
     <message>
-        <location filename="../../src/app/dialogs/export_dialog.cpp" line="+31" />
+        <location filename="../../src/app/dialogs/export_dialog.cpp" line="+32" />
         <source>&amp;Whole session</source>
         <translation type="unfinished" />
     </message>
@@ -521,7 +526,7 @@ Correct the file, or load, compute or choose another calibration.</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location line="+7" />
+        <location line="+9" />
         <source>&amp;Export</source>
         <translation type="unfinished" />
     </message>
@@ -542,9 +547,286 @@ Correct the file, or load, compute or choose another calibration.</source>
     </message>
 </context>
 <context>
+    <name>ImportController</name>
+    <message>
+        <location filename="../../src/app/controllers/import_controller.cpp" line="+33" />
+        <source>Import a session</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location line="+1" />
+        <source>Sessions (*.txt *.lvm *.csv *.tsv *.dat);;All files (*)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location line="+27" />
+        <source>This file has no time column and its header gives no sample rate. Give the rate at which it was recorded, check the columns, then open it.</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location line="+12" />
+        <source>&amp;%1 %2 — %3</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location line="+0" />
+        <source>%1 %2 — %3</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location line="+6" />
+        <source>No recent sessions</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location line="+2" />
+        <source>&amp;Clear the list</source>
+        <translation type="unfinished" />
+    </message>
+</context>
+<context>
+    <name>ImportDialog</name>
+    <message>
+        <location filename="../../src/app/dialogs/import_dialog.cpp" line="+26" />
+        <source>NI text</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location line="+1" />
+        <source>LabVIEW .lvm</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location line="+1" />
+        <source>CSV</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location line="+7" />
+        <source>tab</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location line="+2" />
+        <source>semicolon ;</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location line="+2" />
+        <location line="+105" />
+        <source>comma ,</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location line="-103" />
+        <source>spaces</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location line="+10" />
+        <source>column %1</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location line="+1" />
+        <source>column %1, “%2”</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location line="+4" />
+        <source>%1 (named so)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location line="+2" />
+        <source>%1 (date-times)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location line="+2" />
+        <source>%1 (rises by a constant step)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location line="+2" />
+        <source>%1 (LabVIEW X values)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location line="+2" />
+        <source>from the header (X0 and Delta_X)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location line="+4" />
+        <source>none</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location line="+8" />
+        <source>Import %1</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location line="+19" />
+        <source>Detected mapping</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location line="+2" />
+        <source>Give every column the role the reader detected</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location line="+8" />
+        <source>This file cannot be read: %1</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location line="+33" />
+        <source>Format:</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location line="+1" />
+        <source>Encoding:</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location line="+1" />
+        <source>%1 (with a byte-order mark)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location line="+2" />
+        <source>Delimiter:</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location line="+1" />
+        <source>Decimal separator:</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location line="+1" />
+        <source>point .</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location line="+1" />
+        <source>Header:</source>
+        <translation type="unfinished" />
+    </message>
+    <message numerus="yes">
+        <location line="+2" />
+        <source>%n line(s) of metadata, names on line %1, data from line %2</source>
+        <translation><numerusform>%n line of metadata, names on line %1, data from line %2</numerusform><numerusform>%n lines of metadata, names on line %1, data from line %2</numerusform></translation>
+    </message>
+    <message>
+        <location line="+4" />
+        <source>no names row, data from line %1</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location line="+1" />
+        <source>Time column:</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location line="+3" />
+        <source>%1 Hz</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location line="+2" />
+        <source>unknown: give it below</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location line="+2" />
+        <source>irregular (the file's own times are used)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location line="+2" />
+        <source>Rate:</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location line="+3" />
+        <source>Names:</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location line="+6" />
+        <source> Hz</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location line="+1" />
+        <source>not given</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location line="+2" />
+        <source>The sample rate of a file without a time column (the CLI's --rate)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location line="+8" />
+        <source>Sample rate:</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location line="+14" />
+        <source>Column %1</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location line="+3" />
+        <source>Role</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location line="+1" />
+        <source>line %1</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location line="+12" />
+        <source>Recognised from the column's name</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location line="+1" />
+        <source>Not recognised by name: check it</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location line="+12" />
+        <source>In the file: %1</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location line="+56" />
+        <source>The file cannot be read.</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location line="+17" />
+        <source>No column is the time and the file gives no rate: give the sample rate.</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location line="+12" />
+        <source>needed: no column is the time</source>
+        <translation type="unfinished" />
+    </message>
+</context>
+<context>
     <name>InspectorPanel</name>
     <message>
-        <location filename="../../src/app/views/inspector_panel.cpp" line="+96" />
+        <location filename="../../src/app/views/inspector_panel.cpp" line="+114" />
         <source>Cursors A / B</source>
         <translation type="unfinished" />
     </message>
@@ -556,18 +838,18 @@ Correct the file, or load, compute or choose another calibration.</source>
     </message>
     <message>
         <location line="-27" />
-        <location line="+125" />
+        <location line="+126" />
         <source>A</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location line="-125" />
-        <location line="+126" />
+        <location line="-126" />
+        <location line="+127" />
         <source>B</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location line="-126" />
+        <location line="-127" />
         <source>B − A</source>
         <translation type="unfinished" />
     </message>
@@ -662,7 +944,7 @@ Correct the file, or load, compute or choose another calibration.</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location line="+10" />
+        <location line="+11" />
         <source>Add</source>
         <translation type="unfinished" />
     </message>
@@ -824,13 +1106,14 @@ Correct the file, or load, compute or choose another calibration.</source>
     <message>
         <location line="+6" />
         <location filename="../../src/app/views/main_window_processing.cpp" line="+112" />
+        <location filename="../../src/app/views/main_window_tools.cpp" line="+125" />
         <source>&amp;File</source>
         <translation type="unfinished" />
     </message>
     <message>
         <location line="+4" />
         <location filename="../../src/app/views/main_window_processing.cpp" line="+12" />
-        <location filename="../../src/app/views/main_window_tools.cpp" line="+105" />
+        <location filename="../../src/app/views/main_window_tools.cpp" line="-19" />
         <source>&amp;View</source>
         <translation type="unfinished" />
     </message>
@@ -937,7 +1220,22 @@ Correct the file, or load, compute or choose another calibration.</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../../src/app/views/main_window_export.cpp" line="+60" />
+        <location line="+11" />
+        <source>&amp;Import…</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location line="+4" />
+        <source>Open a session after checking how its columns are read (delimiter, time, mapping)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location line="+2" />
+        <source>Open &amp;Recent</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../../src/app/views/main_window_export.cpp" line="+61" />
         <source>Open &amp;Project…</source>
         <translation type="unfinished" />
     </message>
@@ -1017,7 +1315,7 @@ Correct the file, or load, compute or choose another calibration.</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location line="+6" />
+        <location line="+10" />
         <source>Project saved to %1</source>
         <translation type="unfinished" />
     </message>
@@ -1462,12 +1760,12 @@ Correct the file, or load, compute or choose another calibration.</source>
 <context>
     <name>QObject</name>
     <message>
-        <location filename="../../src/app/views/inspector_panel.cpp" line="-242" />
+        <location filename="../../src/app/views/inspector_panel.cpp" line="-254" />
         <source>%1 (%2)</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location line="+6" />
+        <location line="+13" />
         <source>—</source>
         <translation type="unfinished" />
     </message>
@@ -1681,7 +1979,7 @@ Correct the file, or load, compute or choose another calibration.</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location line="+2" />
+        <location line="+3" />
         <source>&lt;b&gt;Geste workbench %1&lt;/b&gt;&lt;br&gt;Motion analysis for the accelerometer and magnetometer medallion.</source>
         <translation type="unfinished" />
     </message>
@@ -2069,7 +2367,7 @@ Correct the file, or load, compute or choose another calibration.</source>
 <context>
     <name>geste::app::About</name>
     <message>
-        <location filename="../../src/app/dialogs/about_dialog.cpp" line="-37" />
+        <location filename="../../src/app/dialogs/about_dialog.cpp" line="-38" />
         <source>%1 (built with %2)</source>
         <translation type="unfinished" />
     </message>

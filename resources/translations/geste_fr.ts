@@ -225,7 +225,7 @@
         <translation>Écrire cet étalonnage dans la bibliothèque d’étalonnages</translation>
     </message>
     <message>
-        <location line="+15" />
+        <location line="+17" />
         <source>Double-click a calibration to use it</source>
         <translation>Double-cliquez sur un étalonnage pour l’utiliser</translation>
     </message>
@@ -240,7 +240,12 @@
         <translation>Bibliothèque :</translation>
     </message>
     <message>
-        <location line="+50" />
+        <location line="+4" />
+        <source>No calibration in this folder yet: save a computed one here, or choose another folder.</source>
+        <translation>Pas encore d’étalonnage dans ce dossier : enregistrez-y un étalonnage calculé, ou choisissez un autre dossier.</translation>
+    </message>
+    <message>
+        <location line="+63" />
         <source>In use: %1</source>
         <translation>Utilisé : %1</translation>
     </message>
@@ -262,7 +267,7 @@ Corrigez le fichier, ou chargez, calculez ou choisissez un autre étalonnage.</t
         <translation>%1 : %2</translation>
     </message>
     <message>
-        <location line="+25" />
+        <location line="+35" />
         <source>Folder: %1</source>
         <translation>Dossier : %1</translation>
     </message>
@@ -287,7 +292,7 @@ Corrigez le fichier, ou chargez, calculez ou choisissez un autre étalonnage.</t
         <translation>Sessions (*.txt *.lvm *.csv);;Tous les fichiers (*)</translation>
     </message>
     <message>
-        <location line="+11" />
+        <location line="+12" />
         <source>Calibration library folder</source>
         <translation>Dossier de la bibliothèque d’étalonnages</translation>
     </message>
@@ -297,7 +302,7 @@ Corrigez le fichier, ou chargez, calculez ou choisissez un autre étalonnage.</t
         <translation>Enregistrer l’étalonnage</translation>
     </message>
     <message>
-        <location line="+1" />
+        <location line="+2" />
         <source>Calibration files (*.json)</source>
         <translation>Fichiers d’étalonnage (*.json)</translation>
     </message>
@@ -422,7 +427,7 @@ Corrigez le fichier, ou chargez, calculez ou choisissez un autre étalonnage.</t
 <context>
     <name>ExportDialog</name>
     <message>
-        <location filename="../../src/app/dialogs/export_dialog.cpp" line="+31" />
+        <location filename="../../src/app/dialogs/export_dialog.cpp" line="+32" />
         <source>&amp;Whole session</source>
         <translation>&amp;Toute la session</translation>
     </message>
@@ -522,7 +527,7 @@ Corrigez le fichier, ou chargez, calculez ou choisissez un autre étalonnage.</t
         <translation>&amp;Fichier :</translation>
     </message>
     <message>
-        <location line="+7" />
+        <location line="+9" />
         <source>&amp;Export</source>
         <translation>&amp;Exporter</translation>
     </message>
@@ -543,9 +548,286 @@ Corrigez le fichier, ou chargez, calculez ou choisissez un autre étalonnage.</t
     </message>
 </context>
 <context>
+    <name>ImportController</name>
+    <message>
+        <location filename="../../src/app/controllers/import_controller.cpp" line="+33" />
+        <source>Import a session</source>
+        <translation>Importer une session</translation>
+    </message>
+    <message>
+        <location line="+1" />
+        <source>Sessions (*.txt *.lvm *.csv *.tsv *.dat);;All files (*)</source>
+        <translation>Sessions (*.txt *.lvm *.csv *.tsv *.dat);;Tous les fichiers (*)</translation>
+    </message>
+    <message>
+        <location line="+27" />
+        <source>This file has no time column and its header gives no sample rate. Give the rate at which it was recorded, check the columns, then open it.</source>
+        <translation>Ce fichier n’a pas de colonne de temps et son en-tête ne donne pas de cadence. Indiquez la cadence d’enregistrement, vérifiez les colonnes, puis ouvrez-le.</translation>
+    </message>
+    <message>
+        <location line="+12" />
+        <source>&amp;%1 %2 — %3</source>
+        <translation>&amp;%1 %2 — %3</translation>
+    </message>
+    <message>
+        <location line="+0" />
+        <source>%1 %2 — %3</source>
+        <translation>%1 %2 — %3</translation>
+    </message>
+    <message>
+        <location line="+6" />
+        <source>No recent sessions</source>
+        <translation>Aucune session récente</translation>
+    </message>
+    <message>
+        <location line="+2" />
+        <source>&amp;Clear the list</source>
+        <translation>&amp;Vider la liste</translation>
+    </message>
+</context>
+<context>
+    <name>ImportDialog</name>
+    <message>
+        <location filename="../../src/app/dialogs/import_dialog.cpp" line="+26" />
+        <source>NI text</source>
+        <translation>Texte NI</translation>
+    </message>
+    <message>
+        <location line="+1" />
+        <source>LabVIEW .lvm</source>
+        <translation>LabVIEW .lvm</translation>
+    </message>
+    <message>
+        <location line="+1" />
+        <source>CSV</source>
+        <translation>CSV</translation>
+    </message>
+    <message>
+        <location line="+7" />
+        <source>tab</source>
+        <translation>tabulation</translation>
+    </message>
+    <message>
+        <location line="+2" />
+        <source>semicolon ;</source>
+        <translation>point-virgule ;</translation>
+    </message>
+    <message>
+        <location line="+2" />
+        <location line="+105" />
+        <source>comma ,</source>
+        <translation>virgule ,</translation>
+    </message>
+    <message>
+        <location line="-103" />
+        <source>spaces</source>
+        <translation>espaces</translation>
+    </message>
+    <message>
+        <location line="+10" />
+        <source>column %1</source>
+        <translation>colonne %1</translation>
+    </message>
+    <message>
+        <location line="+1" />
+        <source>column %1, “%2”</source>
+        <translation>colonne %1, « %2 »</translation>
+    </message>
+    <message>
+        <location line="+4" />
+        <source>%1 (named so)</source>
+        <translation>%1 (nommée ainsi)</translation>
+    </message>
+    <message>
+        <location line="+2" />
+        <source>%1 (date-times)</source>
+        <translation>%1 (dates et heures)</translation>
+    </message>
+    <message>
+        <location line="+2" />
+        <source>%1 (rises by a constant step)</source>
+        <translation>%1 (croît d’un pas constant)</translation>
+    </message>
+    <message>
+        <location line="+2" />
+        <source>%1 (LabVIEW X values)</source>
+        <translation>%1 (valeurs X de LabVIEW)</translation>
+    </message>
+    <message>
+        <location line="+2" />
+        <source>from the header (X0 and Delta_X)</source>
+        <translation>d’après l’en-tête (X0 et Delta_X)</translation>
+    </message>
+    <message>
+        <location line="+4" />
+        <source>none</source>
+        <translation>aucune</translation>
+    </message>
+    <message>
+        <location line="+8" />
+        <source>Import %1</source>
+        <translation>Importer %1</translation>
+    </message>
+    <message>
+        <location line="+19" />
+        <source>Detected mapping</source>
+        <translation>Correspondance détectée</translation>
+    </message>
+    <message>
+        <location line="+2" />
+        <source>Give every column the role the reader detected</source>
+        <translation>Donner à chaque colonne le rôle détecté par le lecteur</translation>
+    </message>
+    <message>
+        <location line="+8" />
+        <source>This file cannot be read: %1</source>
+        <translation>Ce fichier ne peut pas être lu : %1</translation>
+    </message>
+    <message>
+        <location line="+33" />
+        <source>Format:</source>
+        <translation>Format :</translation>
+    </message>
+    <message>
+        <location line="+1" />
+        <source>Encoding:</source>
+        <translation>Encodage :</translation>
+    </message>
+    <message>
+        <location line="+1" />
+        <source>%1 (with a byte-order mark)</source>
+        <translation>%1 (avec indicateur d’ordre des octets)</translation>
+    </message>
+    <message>
+        <location line="+2" />
+        <source>Delimiter:</source>
+        <translation>Séparateur :</translation>
+    </message>
+    <message>
+        <location line="+1" />
+        <source>Decimal separator:</source>
+        <translation>Séparateur décimal :</translation>
+    </message>
+    <message>
+        <location line="+1" />
+        <source>point .</source>
+        <translation>point .</translation>
+    </message>
+    <message>
+        <location line="+1" />
+        <source>Header:</source>
+        <translation>En-tête :</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+2" />
+        <source>%n line(s) of metadata, names on line %1, data from line %2</source>
+        <translation><numerusform>%n ligne de métadonnées, noms à la ligne %1, données à partir de la ligne %2</numerusform><numerusform>%n lignes de métadonnées, noms à la ligne %1, données à partir de la ligne %2</numerusform></translation>
+    </message>
+    <message>
+        <location line="+4" />
+        <source>no names row, data from line %1</source>
+        <translation>pas de ligne de noms, données à partir de la ligne %1</translation>
+    </message>
+    <message>
+        <location line="+1" />
+        <source>Time column:</source>
+        <translation>Colonne de temps :</translation>
+    </message>
+    <message>
+        <location line="+3" />
+        <source>%1 Hz</source>
+        <translation>%1 Hz</translation>
+    </message>
+    <message>
+        <location line="+2" />
+        <source>unknown: give it below</source>
+        <translation>inconnue : indiquez-la ci-dessous</translation>
+    </message>
+    <message>
+        <location line="+2" />
+        <source>irregular (the file's own times are used)</source>
+        <translation>irrégulière (les temps du fichier sont utilisés)</translation>
+    </message>
+    <message>
+        <location line="+2" />
+        <source>Rate:</source>
+        <translation>Cadence :</translation>
+    </message>
+    <message>
+        <location line="+3" />
+        <source>Names:</source>
+        <translation>Noms :</translation>
+    </message>
+    <message>
+        <location line="+6" />
+        <source> Hz</source>
+        <translation> Hz</translation>
+    </message>
+    <message>
+        <location line="+1" />
+        <source>not given</source>
+        <translation>non indiquée</translation>
+    </message>
+    <message>
+        <location line="+2" />
+        <source>The sample rate of a file without a time column (the CLI's --rate)</source>
+        <translation>La cadence d’un fichier sans colonne de temps (--rate de la ligne de commande)</translation>
+    </message>
+    <message>
+        <location line="+8" />
+        <source>Sample rate:</source>
+        <translation>Cadence :</translation>
+    </message>
+    <message>
+        <location line="+14" />
+        <source>Column %1</source>
+        <translation>Colonne %1</translation>
+    </message>
+    <message>
+        <location line="+3" />
+        <source>Role</source>
+        <translation>Rôle</translation>
+    </message>
+    <message>
+        <location line="+1" />
+        <source>line %1</source>
+        <translation>ligne %1</translation>
+    </message>
+    <message>
+        <location line="+12" />
+        <source>Recognised from the column's name</source>
+        <translation>Reconnue d’après le nom de la colonne</translation>
+    </message>
+    <message>
+        <location line="+1" />
+        <source>Not recognised by name: check it</source>
+        <translation>Non reconnue par son nom : vérifiez-la</translation>
+    </message>
+    <message>
+        <location line="+12" />
+        <source>In the file: %1</source>
+        <translation>Dans le fichier : %1</translation>
+    </message>
+    <message>
+        <location line="+56" />
+        <source>The file cannot be read.</source>
+        <translation>Le fichier ne peut pas être lu.</translation>
+    </message>
+    <message>
+        <location line="+17" />
+        <source>No column is the time and the file gives no rate: give the sample rate.</source>
+        <translation>Aucune colonne n’est le temps et le fichier ne donne pas de cadence : indiquez la cadence.</translation>
+    </message>
+    <message>
+        <location line="+12" />
+        <source>needed: no column is the time</source>
+        <translation>nécessaire : aucune colonne n’est le temps</translation>
+    </message>
+</context>
+<context>
     <name>InspectorPanel</name>
     <message>
-        <location filename="../../src/app/views/inspector_panel.cpp" line="+96" />
+        <location filename="../../src/app/views/inspector_panel.cpp" line="+114" />
         <source>Cursors A / B</source>
         <translation>Curseurs A / B</translation>
     </message>
@@ -557,18 +839,18 @@ Corrigez le fichier, ou chargez, calculez ou choisissez un autre étalonnage.</t
     </message>
     <message>
         <location line="-27" />
-        <location line="+125" />
+        <location line="+126" />
         <source>A</source>
         <translation>A</translation>
     </message>
     <message>
-        <location line="-125" />
-        <location line="+126" />
+        <location line="-126" />
+        <location line="+127" />
         <source>B</source>
         <translation>B</translation>
     </message>
     <message>
-        <location line="-126" />
+        <location line="-127" />
         <source>B − A</source>
         <translation>B − A</translation>
     </message>
@@ -663,7 +945,7 @@ Corrigez le fichier, ou chargez, calculez ou choisissez un autre étalonnage.</t
         <translation>Repères</translation>
     </message>
     <message>
-        <location line="+10" />
+        <location line="+11" />
         <source>Add</source>
         <translation>Ajouter</translation>
     </message>
@@ -825,13 +1107,14 @@ Corrigez le fichier, ou chargez, calculez ou choisissez un autre étalonnage.</t
     <message>
         <location line="+6" />
         <location filename="../../src/app/views/main_window_processing.cpp" line="+112" />
+        <location filename="../../src/app/views/main_window_tools.cpp" line="+125" />
         <source>&amp;File</source>
         <translation>&amp;Fichier</translation>
     </message>
     <message>
         <location line="+4" />
         <location filename="../../src/app/views/main_window_processing.cpp" line="+12" />
-        <location filename="../../src/app/views/main_window_tools.cpp" line="+105" />
+        <location filename="../../src/app/views/main_window_tools.cpp" line="-19" />
         <source>&amp;View</source>
         <translation>&amp;Affichage</translation>
     </message>
@@ -938,7 +1221,22 @@ Corrigez le fichier, ou chargez, calculez ou choisissez un autre étalonnage.</t
         <translation>Panneau &amp;inspecteur</translation>
     </message>
     <message>
-        <location filename="../../src/app/views/main_window_export.cpp" line="+60" />
+        <location line="+11" />
+        <source>&amp;Import…</source>
+        <translation>&amp;Importer…</translation>
+    </message>
+    <message>
+        <location line="+4" />
+        <source>Open a session after checking how its columns are read (delimiter, time, mapping)</source>
+        <translation>Ouvrir une session après avoir vérifié comment ses colonnes sont lues (séparateur, temps, correspondance)</translation>
+    </message>
+    <message>
+        <location line="+2" />
+        <source>Open &amp;Recent</source>
+        <translation>Ouvrir un fichier &amp;récent</translation>
+    </message>
+    <message>
+        <location filename="../../src/app/views/main_window_export.cpp" line="+61" />
         <source>Open &amp;Project…</source>
         <translation>Ouvrir un &amp;projet…</translation>
     </message>
@@ -1018,7 +1316,7 @@ Corrigez le fichier, ou chargez, calculez ou choisissez un autre étalonnage.</t
         <translation>Le fichier n’a pas pu être écrit.</translation>
     </message>
     <message>
-        <location line="+6" />
+        <location line="+10" />
         <source>Project saved to %1</source>
         <translation>Projet enregistré dans %1</translation>
     </message>
@@ -1464,12 +1762,12 @@ Corrigez le fichier, ou chargez, calculez ou choisissez un autre étalonnage.</t
 <context>
     <name>QObject</name>
     <message>
-        <location filename="../../src/app/views/inspector_panel.cpp" line="-242" />
+        <location filename="../../src/app/views/inspector_panel.cpp" line="-254" />
         <source>%1 (%2)</source>
         <translation>%1 (%2)</translation>
     </message>
     <message>
-        <location line="+6" />
+        <location line="+13" />
         <source>—</source>
         <translation>—</translation>
     </message>
@@ -1683,7 +1981,7 @@ Corrigez le fichier, ou chargez, calculez ou choisissez un autre étalonnage.</t
         <translation>À propos de l’atelier Geste</translation>
     </message>
     <message>
-        <location line="+2" />
+        <location line="+3" />
         <source>&lt;b&gt;Geste workbench %1&lt;/b&gt;&lt;br&gt;Motion analysis for the accelerometer and magnetometer medallion.</source>
         <translation>&lt;b&gt;Atelier Geste %1&lt;/b&gt;&lt;br&gt;Analyse du mouvement pour le médaillon accéléromètre et magnétomètre.</translation>
     </message>
@@ -2071,7 +2369,7 @@ Corrigez le fichier, ou chargez, calculez ou choisissez un autre étalonnage.</t
 <context>
     <name>geste::app::About</name>
     <message>
-        <location filename="../../src/app/dialogs/about_dialog.cpp" line="-37" />
+        <location filename="../../src/app/dialogs/about_dialog.cpp" line="-38" />
         <source>%1 (built with %2)</source>
         <translation>%1 (construit avec %2)</translation>
     </message>
