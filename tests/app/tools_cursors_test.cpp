@@ -110,10 +110,10 @@ double cellNumber(const QTableWidget* table, int row, int column) {
   return ok ? v : std::nan("");
 }
 
-// Close within the six significant digits the panel shows.
+// Close within the four significant digits the panel shows (half a unit of the fourth).
 bool shownAs(double shown, long double exact) {
   return std::abs(shown - static_cast<double>(exact)) <=
-         5e-6 * std::max(1.0, std::abs(static_cast<double>(exact)));
+         5e-4 * std::max(1e-300, std::abs(static_cast<double>(exact)));
 }
 
 }  // namespace
@@ -191,6 +191,9 @@ void ToolsCursorsTest::cursorTableReadsTheNearestSamples() {
     QVERIFY(shownAs(cellNumber(table, row, InspectorPanel::kCursorA), va));
     QVERIFY(shownAs(cellNumber(table, row, InspectorPanel::kCursorB), vb));
     QVERIFY(shownAs(cellNumber(table, row, InspectorPanel::kCursorDelta), vb - va));
+    // The tooltip has ten digits.
+    const double full = QLocale().toDouble(table->item(row, InspectorPanel::kCursorA)->toolTip());
+    QVERIFY(std::abs(full - va) <= 5e-10 * std::abs(va));
   }
   QCOMPARE(*w.tools()->cursors()->deltaS(), tb - ta);
   QVERIFY2(w.window.inspector()->cursorSummary()->text().contains(QStringLiteral("18.750")),

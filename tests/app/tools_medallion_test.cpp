@@ -117,7 +117,7 @@ void ToolsMedallionTest::widgetPaintsTheXAxisWhereTheProjectionSays() {
   view.resize(240, 190);
   view.setCamera(kFromAbove);
   view.setAttitude(attitudeFromEulerDeg(0.0, 0.0, 90.0));
-  const QPointF centre(120.0, 95.0);
+  const QPointF centre(0.5 * view.width(), 0.5 * view.height());
   const QPointF tip = view.pixelOfSensorPoint(Vec3(MedallionView::kLengthXMm / 2, 0, 0));
   QVERIFY(tip.x() < centre.x() - 20.0);  // to the left
   QVERIFY(std::abs(tip.y() - centre.y()) < 1e-9);

@@ -31,7 +31,9 @@ QString unitOfAxisTitle(const QString& title) {
   return trimmed.mid(open + 1, trimmed.size() - open - 2).trimmed();
 }
 
-QString formatReading(double value) { return QLocale().toString(value, 'g', 6); }
+QString formatReading(double value, int digits) {
+  return QLocale().toString(value, 'g', digits);
+}
 
 QString formatTimeS(double t_s) { return QLocale().toString(t_s, 'f', 3); }
 

@@ -49,9 +49,9 @@ std::pair<std::size_t, std::size_t> samplesIn(const TimeBase& time, TimeRange ra
 QString unitOfAxisTitle(const QString& title);
 
 // How the reading tools write numbers, in the user's locale (files use interfaces.md's
-// contracts, never this): a value with six significant digits ("2.50123", "-0.000412"), a
-// time in seconds with millisecond digits ("12.345").
-QString formatReading(double value);
+// contracts, never this): a value with `digits` significant digits ("2.50123", "-0.000412"),
+// a time in seconds with millisecond digits ("12.345").
+QString formatReading(double value, int digits = 6);
 QString formatTimeS(double t_s);
 
 }  // namespace geste::app

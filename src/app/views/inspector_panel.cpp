@@ -9,6 +9,7 @@
 #include <QPushButton>
 #include <QTableWidget>
 #include <QVBoxLayout>
+#include <algorithm>
 #include <cmath>
 
 #include "app/controllers/tools_controller.h"
@@ -25,7 +26,6 @@ QTableWidget* makeTable(const QStringList& headers, const QString& object_name) 
   table->setObjectName(object_name);
   table->setHorizontalHeaderLabels(headers);
   table->verticalHeader()->setVisible(false);
-  table->verticalHeader()->setDefaultSectionSize(table->fontMetrics().height() + 4);
   // The curve's name as wide as it needs, the numbers sharing the rest equally.
   table->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
   table->horizontalHeader()->setSectionResizeMode(0, QHeaderView::ResizeToContents);
@@ -34,8 +34,15 @@ QTableWidget* makeTable(const QStringList& headers, const QString& object_name) 
   table->setSelectionMode(QAbstractItemView::NoSelection);
   table->setFocusPolicy(Qt::NoFocus);
   table->setWordWrap(false);
+  table->setTextElideMode(Qt::ElideNone);
+  // A point smaller than the panel's text: five columns of numbers in the panel's width.
+  QFont small = table->font();
+  small.setPointSizeF(std::max(7.0, small.pointSizeF() - 1.0));
+  table->setFont(small);
+  table->horizontalHeader()->setFont(small);
+  table->verticalHeader()->setDefaultSectionSize(QFontMetrics(small).height() + 4);
   table->setSizeAdjustPolicy(QAbstractScrollArea::AdjustToContents);
-  table->setVerticalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  table->setVerticalScrollBarPolicy(Qt::ScrollBarAsNeeded);
   table->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
   return table;
 }
@@ -49,16 +56,26 @@ QTableWidgetItem* curveItem(const CurveRef& curve) {
   return item;
 }
 
+// Four significant digits fit five columns in the panel's width; the tooltip has ten.
+constexpr int kTableDigits = 4;
+constexpr int kTooltipDigits = 10;
+// Past this many curves a table scrolls, so the medallion and the markers stay in view.
+constexpr int kMaxTableRows = 5;
+
 QTableWidgetItem* numberItem(std::optional<double> value) {
-  auto* item = new QTableWidgetItem(value ? formatReading(*value) : QObject::tr("—"));
+  auto* item =
+      new QTableWidgetItem(value ? formatReading(*value, kTableDigits) : QObject::tr("—"));
+  if (value) item->setToolTip(formatReading(*value, kTooltipDigits));
   item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
   return item;
 }
 
-// Shows every row without an inner scroll bar: the panel scrolls as a whole.
+// As tall as its rows, up to kMaxTableRows; past that the table scrolls.
 void fitHeight(QTableWidget* table) {
   int height = table->horizontalHeader()->height() + 2 * table->frameWidth();
-  for (int r = 0; r < table->rowCount(); ++r) height += table->rowHeight(r);
+  for (int r = 0; r < std::min(table->rowCount(), kMaxTableRows); ++r) {
+    height += table->rowHeight(r);
+  }
   table->setFixedHeight(height);
 }
 
@@ -76,7 +93,8 @@ InspectorPanel::InspectorPanel(ToolsController* tools, QWidget* parent)
   layout->addWidget(buildCursorSection());
   layout->addWidget(buildRangeSection());
   layout->addWidget(buildMedallionSection());
-  layout->addWidget(buildMarkerSection(), 1);
+  layout->addWidget(buildMarkerSection());
+  layout->addStretch(1);
 
   CursorModel* cursors = tools_->cursors();
   connect(cursors, &CursorModel::cursorsChanged, this, &InspectorPanel::refreshCursors);
@@ -168,6 +186,7 @@ QWidget* InspectorPanel::buildMarkerSection() {
   marker_list_->setEditTriggers(QAbstractItemView::DoubleClicked |
                                 QAbstractItemView::EditKeyPressed);
   marker_list_->setMinimumHeight(60);
+  marker_list_->setMaximumHeight(90);  // its buttons stay in view; the list scrolls
   layout->addWidget(marker_list_, 1);
   auto* buttons = new QHBoxLayout;
   auto* add = new QPushButton(tr("Add"));

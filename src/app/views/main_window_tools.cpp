@@ -20,7 +20,7 @@ namespace geste::app {
 namespace {
 
 // Room for a curve name and five numbers of six digits; the plots keep the rest.
-constexpr int kInspectorWidthPx = 400;
+constexpr int kInspectorWidthPx = 420;
 constexpr int kInspectorMinWidthPx = 300;
 
 // The menu of the menu bar with that title (the window's own menus), or null.

@@ -58,7 +58,7 @@ class MedallionView : public QWidget {
   // Widget pixels of a sensor-frame point [mm] as painted now (tests check the axes).
   QPointF pixelOfSensorPoint(const Vec3& sensor_mm) const;
 
-  QSize sizeHint() const override { return {240, 190}; }
+  QSize sizeHint() const override { return {240, 150}; }
   QSize minimumSizeHint() const override { return {160, 130}; }
 
  protected:
