@@ -1,7 +1,11 @@
 #include "core/io/csv_writer.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <memory>
+#include <system_error>
+#include <thread>
 
 #include "core/io/atomic_file.h"
 #include "core/io/cell_parse.h"
@@ -10,13 +14,63 @@
 namespace geste::io {
 namespace {
 
-constexpr std::size_t kFlushBytes = 1 << 20;
+// The longest shortest-round-trip double, "-2.2250738585072014e-308" [chars]: a row's buffer
+// is sized for the worst case, so the hot loop writes through a pointer with no size checks or
+// std::string appends (those were ~15 % of the single-threaded writer's time).
+constexpr std::size_t kMaxNumberChars = 24;
+// One block's buffer, sized for the worst case [bytes]: real rows are 2-3 times shorter. Each
+// thread holds one, so memory stays a few MB per thread whatever the file's size (rejected:
+// formatting the whole file at once, which doubles the output's size in RAM).
+constexpr std::size_t kBlockBytes = std::size_t{4} << 20;
+// With threads = 0, a thread is started only for blocks at least this long [rows]: starting
+// one costs about as much as formatting a few hundred rows.
+constexpr std::size_t kMinAutoBlockRows = 4096;
 
-void appendNumber(std::string& out, double v) {
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);  // shortest round-trip, no locale
-  out.append(buf, r.ptr);
+struct RowSource {
+  const TimeBase* time = nullptr;
+  const double* explicit_times = nullptr;  // null for a uniform time base
+  std::vector<const double*> columns;
+};
+
+struct Block {
+  std::unique_ptr<char[]> bytes;
+  std::size_t capacity = 0;  // [bytes]
+  std::size_t used = 0;      // [bytes]
+};
+
+std::size_t maxRowChars(const RowSource& source) {
+  return (source.columns.size() + 1) * (kMaxNumberChars + 1);  // numbers + ',' or '\n'
 }
+
+// Rows [begin, end) of the CSV body into `block`, exactly as one thread formatting the whole
+// file would: the same std::to_chars calls, the same order.
+void formatRows(const RowSource& source, std::size_t begin, std::size_t end, Block& block) {
+  const std::size_t need = (end - begin) * maxRowChars(source);
+  if (block.capacity < need) {
+    block.bytes = std::make_unique_for_overwrite<char[]>(need);
+    block.capacity = need;
+  }
+  char* p = block.bytes.get();
+  char* const limit = p + block.capacity;
+  for (std::size_t i = begin; i < end; ++i) {
+    const double t = source.explicit_times ? source.explicit_times[i] : source.time->at(i);
+    p = std::to_chars(p, limit, t).ptr;  // shortest round-trip, no locale
+    for (const double* column : source.columns) {
+      *p++ = ',';
+      p = std::to_chars(p, limit, column[i]).ptr;
+    }
+    *p++ = '\n';
+  }
+  block.used = static_cast<std::size_t>(p - block.bytes.get());
+}
+
+int threadCount(int requested) {
+  if (requested > 0) return std::min(requested, kMaxCsvWriteThreads);
+  const unsigned cores = std::thread::hardware_concurrency();  // 0 when unknown
+  return std::clamp(static_cast<int>(cores), 1, kMaxCsvWriteThreads);
+}
+
+std::size_t ceilDiv(std::size_t a, std::size_t b) { return (a + b - 1) / b; }
 
 std::string oneLine(const std::string& s) {
   std::string out = s;
@@ -27,6 +81,14 @@ std::string oneLine(const std::string& s) {
 }
 
 }  // namespace
+
+bool CsvWriteOptions::isValid(std::string* why) const {
+  if (threads < 0) {
+    if (why) *why = "threads must be 0 (one per core) or a positive count";
+    return false;
+  }
+  return true;
+}
 
 std::string csvHeaderCell(const std::string& name) {
   const char* b = name.data();
@@ -50,6 +112,8 @@ std::string csvHeaderCell(const std::string& name) {
 
 Status writeCsv(const std::string& path, const TimeBase& time,
                 const std::vector<CsvColumn>& columns, const CsvWriteOptions& options) {
+  std::string why;
+  if (!options.isValid(&why)) return Error::usage(why);
   const std::size_t rows = time.size();
   // Everything a user could get wrong is checked before the file is created.
   for (const CsvColumn& column : columns) {
@@ -89,35 +153,64 @@ Status writeCsv(const std::string& path, const TimeBase& time,
   auto created = AtomicFile::create(path);
   if (!created) return created.error();
   AtomicFile& file = **created;
-  std::string buffer;
-  buffer.reserve(kFlushBytes + 4096);
+  std::string header;
   for (const auto& [key, value] : options.metadata) {
-    buffer += "# " + oneLine(key) + ": " + oneLine(value) + '\n';
+    header += "# " + oneLine(key) + ": " + oneLine(value) + '\n';
   }
-  buffer += "time_s";
+  header += "time_s";
   for (const CsvColumn& column : columns) {
-    buffer += ',';
-    buffer += csvHeaderCell(oneLine(column.name));
+    header += ',';
+    header += csvHeaderCell(oneLine(column.name));
   }
-  buffer += '\n';
+  header += '\n';
+  if (Status s = file.write(header); !s) return s;
   if (!reportProgress(options.progress, 0.0)) return Error::cancelled();
-  for (std::size_t i = 0; i < rows; ++i) {
-    appendNumber(buffer, explicit_times ? time.explicitTimesS()[i] : time.at(i));
-    for (const CsvColumn& column : columns) {
-      buffer += ',';
-      appendNumber(buffer, column.values[i]);
-    }
-    buffer += '\n';
-    if (buffer.size() >= kFlushBytes) {
-      if (Status s = file.write(buffer); !s) return s;
-      buffer.clear();
-      if (!reportProgress(options.progress,
-                          static_cast<double>(i + 1) / static_cast<double>(rows))) {
-        return Error::cancelled();  // ~AtomicFile removes the temporary
+
+  RowSource source;
+  source.time = &time;
+  if (explicit_times) source.explicit_times = time.explicitTimesS().data();
+  for (const CsvColumn& column : columns) source.columns.push_back(column.values.data());
+  const std::size_t max_block_rows = std::max<std::size_t>(1, kBlockBytes / maxRowChars(source));
+  const std::size_t min_block_rows = options.threads == 0 ? kMinAutoBlockRows : 1;
+  const int threads = threadCount(options.threads);
+  std::vector<Block> blocks(static_cast<std::size_t>(threads));
+  // Rounds of up to `threads` contiguous blocks: this thread formats the first, one started
+  // thread each of the others, then all are written in row order. Rejected: a pool kept across
+  // calls (global state for a few thread starts per MB), and overlapping the writing with the
+  // next round's formatting (writing to the page cache is a small part of the time).
+  std::size_t done = 0;
+  while (done < rows) {
+    const std::size_t remaining = rows - done;
+    const std::size_t block_rows = std::clamp(ceilDiv(remaining, blocks.size()),
+                                              std::min(min_block_rows, max_block_rows),
+                                              max_block_rows);
+    const std::size_t block_count = std::min(blocks.size(), ceilDiv(remaining, block_rows));
+    auto range = [&](std::size_t b) {
+      const std::size_t begin = done + b * block_rows;
+      return std::pair{begin, std::min(rows, begin + block_rows)};
+    };
+    std::vector<std::thread> helpers;
+    helpers.reserve(block_count);
+    for (std::size_t b = 1; b < block_count; ++b) {
+      const auto [begin, end] = range(b);
+      try {
+        helpers.emplace_back(formatRows, std::cref(source), begin, end, std::ref(blocks[b]));
+      } catch (const std::system_error&) {
+        formatRows(source, begin, end, blocks[b]);  // no thread to be had: same bytes, slower
       }
     }
+    const auto [begin0, end0] = range(0);
+    formatRows(source, begin0, end0, blocks[0]);
+    for (std::thread& helper : helpers) helper.join();
+    for (std::size_t b = 0; b < block_count; ++b) {
+      if (Status s = file.write({blocks[b].bytes.get(), blocks[b].used}); !s) return s;
+    }
+    done = range(block_count - 1).second;
+    if (!reportProgress(options.progress,
+                        static_cast<double>(done) / static_cast<double>(rows))) {
+      return Error::cancelled();  // ~AtomicFile removes the temporary
+    }
   }
-  if (Status s = file.write(buffer); !s) return s;
   // The last chance to cancel is before the rename: after it the file is whole and stays.
   if (!reportProgress(options.progress, 1.0)) return Error::cancelled();
   return file.commit();

@@ -27,11 +27,22 @@ struct CsvWriteOptions {
   std::vector<std::pair<std::string, std::string>> metadata;
   // Fraction of the rows written; returning false cancels (nothing is left on disk).
   ProgressCallback progress;
+  // Threads formatting the rows [count]: 0 = one per core (std::thread::hardware_concurrency,
+  // at most kMaxCsvWriteThreads), 1 = the calling thread only. The bytes written do not
+  // depend on it: each thread formats a contiguous block of rows, written in row order.
+  int threads = 0;
+
+  bool isValid(std::string* why) const;
 };
 
-// time_s (from `time`), then `columns`, each as long as `time`. Refuses (kProcessing, nothing
-// written) a column of another length, and a NaN or infinite value, naming column and row:
-// every reader of these files refuses them, so writing one would make a file nobody can read.
+// The most formatting threads writeCsv uses [count], whatever `threads` asks: each holds a
+// block buffer of a few MB.
+inline constexpr int kMaxCsvWriteThreads = 16;
+
+// time_s (from `time`), then `columns`, each as long as `time`. Refuses invalid options
+// (kUsage), and (kProcessing, nothing written) a column of another length and a NaN or infinite
+// value, naming the first such column and, in it, the row: every reader of these files refuses
+// them, so writing one would make a file nobody can read.
 Status writeCsv(const std::string& path, const TimeBase& time,
                 const std::vector<CsvColumn>& columns, const CsvWriteOptions& options = {});
 

@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstring>
 #include <fstream>
@@ -169,18 +171,154 @@ TEST(CsvWriter, ColumnOfTheWrongLengthIsRefused) {
 }
 
 TEST(CsvWriter, CancelLeavesNoFileAndKeepsTheOldOne) {
+  for (const int threads : {1, 2, 3}) {
+    SCOPED_TRACE(std::string("threads ") + std::to_string(threads));
+    text_test::TempDir dir;
+    const std::string path = dir.write("keep.csv", "old contents\n");
+    std::vector<double> v(300000, 1.25);
+    CsvWriteOptions options;
+    options.threads = threads;
+    int calls = 0;
+    options.progress = [&](double) { return ++calls < 2; };
+    const Status s =
+        writeCsv(path, TimeBase::uniform(1000.0, 0.0, v.size()), {{"a", v}, {"b", v}}, options);
+    ASSERT_FALSE(s.ok());
+    EXPECT_EQ(s.error().kind, ErrorKind::kCancelled);
+    EXPECT_EQ(calls, 2);  // cancelled at the first report after 0, not at the end
+    EXPECT_EQ(slurp(path), "old contents\n");
+    EXPECT_EQ(dir.entries(), std::vector<std::string>{"keep.csv"});  // no temporary left
+  }
+}
+
+// The bytes a single thread writing cell after cell gives, built here independently of the
+// writer's blocks: the oracle every thread count must match byte for byte.
+std::string expectedBody(const std::vector<double>& time,
+                         const std::vector<std::vector<double>>& data) {
+  std::string out;
+  char buf[32];
+  for (std::size_t i = 0; i < time.size(); ++i) {
+    out.append(buf, std::to_chars(buf, buf + sizeof buf, time[i]).ptr);
+    for (const std::vector<double>& column : data) {
+      out += ',';
+      out.append(buf, std::to_chars(buf, buf + sizeof buf, column[i]).ptr);
+    }
+    out += '\n';
+  }
+  return out;
+}
+
+TEST(CsvWriter, ThreadCountDoesNotChangeTheBytes) {
+  std::mt19937_64 prng(42);
   text_test::TempDir dir;
-  const std::string path = dir.write("keep.csv", "old contents\n");
-  std::vector<double> v(300000, 1.25);
+  // Row counts 0, 1, fewer than the threads, a few per thread, and (with many columns, whose
+  // blocks are shorter) several rounds of blocks.
+  std::vector<std::size_t> row_counts = {0, 1, 2, 3, 6, 7, 8, 13, 20000, 30011};
+  for (int k = 0; k < 6; ++k) row_counts.push_back(prng() % 5000);
+  for (std::size_t trial = 0; trial < row_counts.size(); ++trial) {
+    const std::size_t rows = row_counts[trial];
+    const std::size_t column_count = rows >= 20000 ? 24 : prng() % 9;
+    const bool uniform = prng() % 2 == 0;
+    SCOPED_TRACE(std::string("rows ") + std::to_string(rows) + ", columns " +
+                 std::to_string(column_count) +
+                 (uniform ? ", uniform" : ", explicit times"));
+    std::vector<double> t;
+    for (std::size_t i = 0; i < rows; ++i) {
+      t.push_back(i == 0 ? -3.5
+                         : t.back() + std::uniform_real_distribution<double>(1e-4, 2e-2)(prng));
+    }
+    const TimeBase time =
+        uniform ? TimeBase::uniform(1000.0, 12.25, rows) : TimeBase::explicitTimes(t);
+    if (uniform) {
+      for (std::size_t i = 0; i < rows; ++i) t[i] = time.at(i);
+    }
+    std::vector<std::vector<double>> data;
+    std::vector<CsvColumn> columns;
+    for (std::size_t k = 0; k < column_count; ++k) data.push_back(awkwardDoubles(prng, rows));
+    for (std::size_t k = 0; k < column_count; ++k) {
+      columns.push_back({std::string("c") + std::to_string(k), data[k]});
+    }
+    std::string header = "# software: geste\ntime_s";
+    for (const CsvColumn& column : columns) header += std::string(",") + column.name;
+    const std::string expected = header + "\n" + expectedBody(t, data);
+    for (const int threads : {1, 2, 3, 7, 0}) {
+      CsvWriteOptions options;
+      options.metadata = {{"software", "geste"}};
+      options.threads = threads;
+      const std::string path = dir.path(std::string("t") + std::to_string(threads) + ".csv");
+      ASSERT_TRUE(writeCsv(path, time, columns, options).ok()) << threads;
+      const std::string written = slurp(path);
+      ASSERT_EQ(written.size(), expected.size()) << "threads " << threads;
+      ASSERT_TRUE(written == expected) << "threads " << threads << ": first difference at byte "
+                                       << std::mismatch(written.begin(), written.end(),
+                                                        expected.begin())
+                                                  .first -
+                                              written.begin();
+    }
+  }
+}
+
+TEST(CsvWriter, ProgressGoesFromZeroToOneWithAnyThreadCount) {
+  // 24 columns: blocks of ~6 700 rows, so 60 000 rows take several rounds even on 7 threads.
+  std::vector<double> v(60000, -0.0625);
+  std::vector<CsvColumn> columns;
+  for (int k = 0; k < 24; ++k) columns.push_back({std::string("c") + std::to_string(k), v});
+  for (const int threads : {1, 2, 3, 7}) {
+    SCOPED_TRACE(std::string("threads ") + std::to_string(threads));
+    text_test::TempDir dir;
+    std::vector<double> seen;
+    CsvWriteOptions options;
+    options.threads = threads;
+    options.progress = [&](double f) {
+      seen.push_back(f);
+      return true;
+    };
+    ASSERT_TRUE(writeCsv(dir.path("p.csv"), TimeBase::uniform(1000.0, 0.0, v.size()), columns,
+                         options)
+                    .ok());
+    ASSERT_GE(seen.size(), 4u);  // 0, at least two rounds, 1
+    EXPECT_EQ(seen.front(), 0.0);
+    EXPECT_EQ(seen.back(), 1.0);
+    for (std::size_t i = 1; i < seen.size(); ++i) {
+      EXPECT_GE(seen[i], seen[i - 1]) << i;
+      EXPECT_LE(seen[i], 1.0) << i;
+    }
+  }
+}
+
+TEST(CsvWriter, NonFiniteErrorNamesTheSameCellWithAnyThreadCount) {
+  // Column order first, then row: "a" row 9 although "b" is bad from row 5.
+  std::vector<double> a(20, 1.0), b(20, 2.0);
+  a[8] = std::numeric_limits<double>::infinity();
+  b[4] = std::nan("");
+  for (const int threads : {1, 2, 3, 7, 0}) {
+    text_test::TempDir dir;
+    CsvWriteOptions options;
+    options.threads = threads;
+    const Status s =
+        writeCsv(dir.path("bad.csv"), TimeBase::uniform(1.0, 0.0, 20), {{"a", a}, {"b", b}},
+                 options);
+    ASSERT_FALSE(s.ok());
+    EXPECT_EQ(s.error().kind, ErrorKind::kProcessing);
+    EXPECT_EQ(s.error().message,
+              "column \"a\", row 9, is infinite; a CSV file holds finite numbers only")
+        << threads;
+    EXPECT_TRUE(dir.entries().empty());
+  }
+}
+
+TEST(CsvWriter, NegativeThreadCountIsAUsageError) {
   CsvWriteOptions options;
-  int calls = 0;
-  options.progress = [&](double) { return ++calls < 2; };
-  const Status s =
-      writeCsv(path, TimeBase::uniform(1000.0, 0.0, v.size()), {{"a", v}, {"b", v}}, options);
+  options.threads = -1;
+  std::string why;
+  EXPECT_FALSE(options.isValid(&why));
+  EXPECT_TRUE(text_test::contains(why, "threads")) << why;
+  EXPECT_TRUE(CsvWriteOptions{}.isValid(nullptr));
+  text_test::TempDir dir;
+  const std::vector<double> v = {1.0};
+  const Status s = writeCsv(dir.path("x.csv"), TimeBase::uniform(1.0, 0.0, 1), {{"a", v}}, options);
   ASSERT_FALSE(s.ok());
-  EXPECT_EQ(s.error().kind, ErrorKind::kCancelled);
-  EXPECT_EQ(slurp(path), "old contents\n");
-  EXPECT_EQ(dir.entries(), std::vector<std::string>{"keep.csv"});  // no temporary left
+  EXPECT_EQ(s.error().kind, ErrorKind::kUsage);
+  EXPECT_TRUE(dir.entries().empty());
 }
 
 TEST(CsvWriter, MissingFolderIsAnIoErrorNamingThePath) {
