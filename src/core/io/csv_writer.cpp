@@ -16,7 +16,8 @@ namespace {
 
 // The longest shortest-round-trip double, "-2.2250738585072014e-308" [chars]: a row's buffer
 // is sized for the worst case, so the hot loop writes through a pointer with no size checks or
-// std::string appends (those were ~15 % of the single-threaded writer's time).
+// std::string appends (measured: 2-5 % of the single-threaded writer's CPU time; the rest is
+// std::to_chars itself).
 constexpr std::size_t kMaxNumberChars = 24;
 // One block's buffer, sized for the worst case [bytes]: real rows are 2-3 times shorter. Each
 // thread holds one, so memory stays a few MB per thread whatever the file's size (rejected:
