@@ -559,7 +559,7 @@ Correct the file, or load, compute or choose another calibration.</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location line="+27" />
+        <location line="+28" />
         <source>This file has no time column and its header gives no sample rate. Give the rate at which it was recorded, check the columns, then open it.</source>
         <translation type="unfinished" />
     </message>
@@ -753,12 +753,12 @@ Correct the file, or load, compute or choose another calibration.</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location line="+3" />
+        <location line="+4" />
         <source>Names:</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location line="+6" />
+        <location line="+7" />
         <source> Hz</source>
         <translation type="unfinished" />
     </message>
@@ -808,7 +808,7 @@ Correct the file, or load, compute or choose another calibration.</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location line="+56" />
+        <location line="+58" />
         <source>The file cannot be read.</source>
         <translation type="unfinished" />
     </message>
@@ -1106,14 +1106,14 @@ Correct the file, or load, compute or choose another calibration.</source>
     <message>
         <location line="+6" />
         <location filename="../../src/app/views/main_window_processing.cpp" line="+112" />
-        <location filename="../../src/app/views/main_window_tools.cpp" line="+125" />
+        <location filename="../../src/app/views/main_window_tools.cpp" line="+139" />
         <source>&amp;File</source>
         <translation type="unfinished" />
     </message>
     <message>
         <location line="+4" />
         <location filename="../../src/app/views/main_window_processing.cpp" line="+12" />
-        <location filename="../../src/app/views/main_window_tools.cpp" line="-19" />
+        <location filename="../../src/app/views/main_window_tools.cpp" line="-20" />
         <source>&amp;View</source>
         <translation type="unfinished" />
     </message>
@@ -1135,12 +1135,17 @@ Correct the file, or load, compute or choose another calibration.</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../../src/app/views/main_window_tools.cpp" line="-44" />
+        <location filename="../../src/app/views/main_window_tools.cpp" line="-56" />
         <source>Inspector</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location line="+9" />
+        <location line="+10" />
+        <source>Overview</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location line="+11" />
         <source>Place cursor &amp;A</source>
         <translation type="unfinished" />
     </message>
@@ -1462,6 +1467,14 @@ Correct the file, or load, compute or choose another calibration.</source>
     <message>
         <location line="+23" />
         <source>no attitude</source>
+        <translation type="unfinished" />
+    </message>
+</context>
+<context>
+    <name>OverviewStrip</name>
+    <message>
+        <location filename="../../src/app/views/overview_strip.cpp" line="+29" />
+        <source>The whole session: drag to move the view, wheel to zoom</source>
         <translation type="unfinished" />
     </message>
 </context>

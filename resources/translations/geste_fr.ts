@@ -560,7 +560,7 @@ Corrigez le fichier, ou chargez, calculez ou choisissez un autre étalonnage.</t
         <translation>Sessions (*.txt *.lvm *.csv *.tsv *.dat);;Tous les fichiers (*)</translation>
     </message>
     <message>
-        <location line="+27" />
+        <location line="+28" />
         <source>This file has no time column and its header gives no sample rate. Give the rate at which it was recorded, check the columns, then open it.</source>
         <translation>Ce fichier n’a pas de colonne de temps et son en-tête ne donne pas de cadence. Indiquez la cadence d’enregistrement, vérifiez les colonnes, puis ouvrez-le.</translation>
     </message>
@@ -754,12 +754,12 @@ Corrigez le fichier, ou chargez, calculez ou choisissez un autre étalonnage.</t
         <translation>Cadence :</translation>
     </message>
     <message>
-        <location line="+3" />
+        <location line="+4" />
         <source>Names:</source>
         <translation>Noms :</translation>
     </message>
     <message>
-        <location line="+6" />
+        <location line="+7" />
         <source> Hz</source>
         <translation> Hz</translation>
     </message>
@@ -809,7 +809,7 @@ Corrigez le fichier, ou chargez, calculez ou choisissez un autre étalonnage.</t
         <translation>Dans le fichier : %1</translation>
     </message>
     <message>
-        <location line="+56" />
+        <location line="+58" />
         <source>The file cannot be read.</source>
         <translation>Le fichier ne peut pas être lu.</translation>
     </message>
@@ -1107,14 +1107,14 @@ Corrigez le fichier, ou chargez, calculez ou choisissez un autre étalonnage.</t
     <message>
         <location line="+6" />
         <location filename="../../src/app/views/main_window_processing.cpp" line="+112" />
-        <location filename="../../src/app/views/main_window_tools.cpp" line="+125" />
+        <location filename="../../src/app/views/main_window_tools.cpp" line="+139" />
         <source>&amp;File</source>
         <translation>&amp;Fichier</translation>
     </message>
     <message>
         <location line="+4" />
         <location filename="../../src/app/views/main_window_processing.cpp" line="+12" />
-        <location filename="../../src/app/views/main_window_tools.cpp" line="-19" />
+        <location filename="../../src/app/views/main_window_tools.cpp" line="-20" />
         <source>&amp;View</source>
         <translation>&amp;Affichage</translation>
     </message>
@@ -1136,12 +1136,17 @@ Corrigez le fichier, ou chargez, calculez ou choisissez un autre étalonnage.</t
         <translation>Ouverture annulée</translation>
     </message>
     <message>
-        <location filename="../../src/app/views/main_window_tools.cpp" line="-44" />
+        <location filename="../../src/app/views/main_window_tools.cpp" line="-56" />
         <source>Inspector</source>
         <translation>Inspecteur</translation>
     </message>
     <message>
-        <location line="+9" />
+        <location line="+10" />
+        <source>Overview</source>
+        <translation>Vue d’ensemble</translation>
+    </message>
+    <message>
+        <location line="+11" />
         <source>Place cursor &amp;A</source>
         <translation>Placer le curseur &amp;A</translation>
     </message>
@@ -1465,6 +1470,14 @@ Corrigez le fichier, ou chargez, calculez ou choisissez un autre étalonnage.</t
         <location line="+23" />
         <source>no attitude</source>
         <translation>pas d’attitude</translation>
+    </message>
+</context>
+<context>
+    <name>OverviewStrip</name>
+    <message>
+        <location filename="../../src/app/views/overview_strip.cpp" line="+29" />
+        <source>The whole session: drag to move the view, wheel to zoom</source>
+        <translation>Toute la session : faites glisser pour déplacer la vue, molette pour zoomer</translation>
     </message>
 </context>
 <context>
