@@ -17,8 +17,10 @@ struct Normaliser {
   std::size_t count = 0;
 };
 
+// A mask of the wrong size gives count 0 without being read: checkInput reports it.
 Normaliser normaliser(std::span<const Vec3> ratios, SampleMask use) {
   Normaliser n;
+  if (!use.empty() && use.size() != ratios.size()) return n;
   for (std::size_t i = 0; i < ratios.size(); ++i) {
     if (!used(use, i)) continue;
     n.centre += ratios[i];
