@@ -87,8 +87,9 @@ void ImportRecentTest::pruneDropsOnlyMissingFiles() {
 }
 
 void ImportRecentTest::loadedSessionsAreAddedAndTheMenuOpensThem() {
-  const QString first = QDir(QStringLiteral(GESTE_SOURCE_DATA_DIR)).filePath(QStringLiteral("static-poses.txt"));
-  const QString second = QDir(QStringLiteral(GESTE_SOURCE_DATA_DIR)).filePath(QStringLiteral("guided-lift.txt"));
+  const QDir data(QStringLiteral(GESTE_SOURCE_DATA_DIR));
+  const QString first = data.filePath(QStringLiteral("static-poses.txt"));
+  const QString second = data.filePath(QStringLiteral("guided-lift.txt"));
   SessionController controller;
   MainWindow window(&controller);
   window.show();
@@ -99,7 +100,8 @@ void ImportRecentTest::loadedSessionsAreAddedAndTheMenuOpensThem() {
   controller.open(second);
   QTRY_COMPARE_WITH_TIMEOUT(loads, 2, kWaitMs);
   const QStringList files = window.imports()->recent()->files();
-  QCOMPARE(files, (QStringList{QFileInfo(second).absoluteFilePath(), QFileInfo(first).absoluteFilePath()}));
+  QCOMPARE(files, (QStringList{QFileInfo(second).absoluteFilePath(),
+                               QFileInfo(first).absoluteFilePath()}));
 
   auto* menu = window.findChild<QMenu*>(QStringLiteral("recentMenu"));
   QVERIFY(menu);

@@ -40,7 +40,8 @@ constexpr MedallionCamera kFromAbove{0.0, 90.0};
 constexpr MedallionCamera kFromSouth{0.0, 0.0};
 
 bool near(const ScreenPoint& p, double x, double y, double depth) {
-  return std::abs(p.x - x) < 1e-12 && std::abs(p.y - y) < 1e-12 && std::abs(p.depth - depth) < 1e-12;
+  return std::abs(p.x - x) < 1e-12 && std::abs(p.y - y) < 1e-12 &&
+         std::abs(p.depth - depth) < 1e-12;
 }
 
 }  // namespace

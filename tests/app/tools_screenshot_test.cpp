@@ -68,7 +68,8 @@ void ToolsScreenshotTest::cursorsRangeAndPanelAreDrawn() {
   window.show();
   bool loaded = false;
   QObject::connect(&controller, &SessionController::loaded, [&loaded] { loaded = true; });
-  controller.open(QDir(QStringLiteral(GESTE_SOURCE_DATA_DIR)).filePath(QStringLiteral("static-poses.txt")));
+  controller.open(
+      QDir(QStringLiteral(GESTE_SOURCE_DATA_DIR)).filePath(QStringLiteral("static-poses.txt")));
   QTRY_VERIFY_WITH_TIMEOUT(loaded, kWaitMs);
   // A bundled sample comes with its calibration: the result (and the attitude) follow.
   if (window.processingState() != nullptr) {

@@ -34,7 +34,8 @@ void ImportController::chooseAndImport() {
                                 tr("Sessions (*.txt *.lvm *.csv *.tsv *.dat);;All files (*)"));
   files->setAttribute(Qt::WA_DeleteOnClose);
   files->setFileMode(QFileDialog::ExistingFile);
-  connect(files, &QFileDialog::fileSelected, this, [this](const QString& p) { showImportDialog(p); });
+  connect(files, &QFileDialog::fileSelected, this,
+          [this](const QString& p) { showImportDialog(p); });
   files->open();
 }
 

@@ -161,7 +161,9 @@ void ImportDialog::buildSummary(QFormLayout* form) {
   add(QStringLiteral("rate"), tr("Rate:"), rate_text);
   QStringList warnings;
   for (const std::string& w : p.naming_warnings) warnings << QString::fromStdString(w);
-  if (!warnings.isEmpty()) add(QStringLiteral("warnings"), tr("Names:"), warnings.join(QLatin1Char('\n')));
+  if (!warnings.isEmpty()) {
+    add(QStringLiteral("warnings"), tr("Names:"), warnings.join(QLatin1Char('\n')));
+  }
 
   rate_ = new QDoubleSpinBox;
   rate_->setObjectName(QStringLiteral("importRate"));
@@ -232,7 +234,9 @@ void ImportDialog::buildTable() {
 
 std::vector<std::string> ImportDialog::roles() const {
   std::vector<std::string> out;
-  for (const QComboBox* box : role_boxes_) out.push_back(box->currentText().trimmed().toStdString());
+  for (const QComboBox* box : role_boxes_) {
+    out.push_back(box->currentText().trimmed().toStdString());
+  }
   return out;
 }
 

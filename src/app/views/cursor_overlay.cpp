@@ -245,7 +245,8 @@ void CursorOverlay::paintValueBox(QPainter& painter, const QRectF& plot, double 
   painter.setBrush(QColor(255, 255, 255, 225));
   painter.drawRect(box);
   for (int i = 0; i < lines.size(); ++i) {
-    const QColor colour = i == 0 ? QColor(Qt::black) : values[static_cast<std::size_t>(i - 1)].curve.colour;
+    const QColor colour =
+        i == 0 ? QColor(Qt::black) : values[static_cast<std::size_t>(i - 1)].curve.colour;
     painter.setPen(colour);
     painter.drawText(QPointF(box.left() + pad, box.top() + pad + metrics.ascent() + i * line_h),
                      lines[i]);

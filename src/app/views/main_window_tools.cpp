@@ -13,6 +13,7 @@
 #include "app/views/cursor_charts.h"
 #include "app/views/inspector_panel.h"
 #include "app/views/main_window.h"
+#include "app/views/overview_strip.h"
 #include "app/views/time_plots_view.h"
 
 namespace geste::app {
@@ -61,6 +62,18 @@ void MainWindow::assembleTools() {
   dock->setWidget(scroll);
   addDockWidget(Qt::RightDockWidgetArea, dock);
   resizeDocks({dock}, {kInspectorWidthPx}, Qt::Horizontal);
+
+  // The overview strip under the plots only: the side panels keep the bottom corners.
+  auto* overview = new OverviewStrip(time_window_, tools_);
+  auto* strip = new QDockWidget(tr("Overview"), this);
+  strip->setObjectName(QStringLiteral("overviewDock"));
+  strip->setFeatures(QDockWidget::NoDockWidgetFeatures);
+  strip->setTitleBarWidget(new QWidget(strip));
+  strip->setWidget(overview);
+  setCorner(Qt::BottomLeftCorner, Qt::LeftDockWidgetArea);
+  setCorner(Qt::BottomRightCorner, Qt::RightDockWidgetArea);
+  addDockWidget(Qt::BottomDockWidgetArea, strip);
+  connect(sessions_, &SessionController::loaded, overview, &OverviewStrip::setSession);
 
   QAction* place_a =
       makeAction(tr("Place cursor &A"), QKeySequence(Qt::Key_A),
@@ -120,7 +133,8 @@ void MainWindow::assembleTools() {
   connect(import, &QAction::triggered, imports_, &ImportController::chooseAndImport);
   auto* recent = new QMenu(tr("Open &Recent"), this);
   recent->setObjectName(QStringLiteral("recentMenu"));
-  connect(recent, &QMenu::aboutToShow, imports_, [this, recent] { imports_->fillRecentMenu(recent); });
+  connect(recent, &QMenu::aboutToShow, imports_,
+          [this, recent] { imports_->fillRecentMenu(recent); });
   imports_->fillRecentMenu(recent);
   if (QMenu* file = menuTitled(menuBar(), tr("&File"))) {
     const QList<QAction*> actions = file->actions();
