@@ -10,9 +10,10 @@
 // The spiral is the equal-area one (cos θ falls linearly with the spiral parameter x while φ
 // turns at a constant rate), so its arms are evenly spread over the sphere's area, 2/turns
 // apart in cos θ; near both poles the linear law is blended into a parabola over a fraction
-// kPoleBlend of x, so θ' stays finite. ψ makes half a turn over the tumble, from α = π (the
-// field's offset points over the north pole while the box starts flat) to α = 0 (over the
-// south pole at the end, upside down), so the field's direction covers both caps as well.
+// kPoleBlend of x, so θ' stays finite. ψ makes half a turn at a steady rate, passing α = π
+// (the field's offset pointing over the north pole) just when θ equals the field's angle from
+// the vertical, and α = 0 (over the south pole) when θ is its supplement, so the field's
+// direction crosses both of the sensor's z poles as well (buildCalibrationTumble).
 // Rejected: θ linear in x (arms equally spaced in θ, but the box spins about its own z near
 // the poles at the full φ rate: 240°/s peaks), a cosine law for θ (rushes through the
 // equator, 18 % of the sphere unvisited), a steadily turning ψ (the field's coverage then
@@ -114,6 +115,17 @@ PolarState spiralPolar(double x, double depth) {
   return p;
 }
 
+// The inverse of spiralPolar: the spiral parameter x at which θ(x) = θ (wander aside).
+double spiralParameterAt(double theta_rad, double depth) {
+  constexpr double e = kPoleBlend;
+  const double scale = 1.0 / (1.0 - e);
+  const double g = std::clamp((1.0 - std::cos(theta_rad)) / depth, 0.0, 1.0);
+  const double g_pole = scale * e / 2.0;  // g where each parabola meets the line
+  if (g < g_pole) return std::sqrt(2.0 * e * g / scale);
+  if (g > 1.0 - g_pole) return 1.0 - std::sqrt(2.0 * e * (1.0 - g) / scale);
+  return g / scale + 0.5 * e;
+}
+
 }  // namespace
 
 Trajectory buildCalibrationTumble(const ScenarioOptions& options, Rng& rng) {
@@ -159,8 +171,26 @@ Trajectory buildCalibrationTumble(const ScenarioOptions& options, Rng& rng) {
   const double turns = c.spiral_turns * depth / 2.0;
   const double phi_rate = 2.0 * kPi * turns / active;  // d φ / d w
   const double field_azimuth = std::atan2(field_ref.y(), field_ref.x());
-  const double psi0 = field_azimuth - kPi + rng.uniform(-15.0, 15.0) * kRadPerDeg;
-  const double psi_rate = (c.hemisphere ? 0.0 : kPi) / active;
+  // The field lies along +z_sensor when θ = θ₊ (the angle of Ht from the vertical) and
+  // ψ = azimuth(Ht) − π, along −z_sensor when θ = π − θ₊ and ψ = azimuth(Ht): ψ turns its
+  // half turn at a steady rate through both of these, at the spiral parameters x₊, x₋ where
+  // θ passes θ₊ and π − θ₊, so the field's direction crosses both of the sensor's z poles.
+  // Rejected: ψ linear from x = 0 to 1 with a random ±15° start — the field then misses
+  // ±z_sensor by about sin 26° × the heading error there (up to 12°, which was the extremum
+  // method's floor on the magnetometer: S off by 1.2 %).
+  // The hemisphere keeps a fixed random heading (it never reaches θ = π − θ₊ anyway).
+  const double heading_jitter = rng.uniform(-15.0, 15.0) * kRadPerDeg;
+  const double theta_plus = std::acos(std::clamp(field_ref.normalized().z(), -1.0, 1.0));
+  const double x_plus = spiralParameterAt(theta_plus, depth);
+  const double x_minus = spiralParameterAt(kPi - theta_plus, depth);
+  double psi0, psi_rate;  // ψ = psi0 + psi_rate · w
+  if (c.hemisphere || std::abs(x_minus - x_plus) < 1e-3) {
+    psi0 = field_azimuth - kPi + heading_jitter;
+    psi_rate = 0.0;
+  } else {
+    psi_rate = kPi / ((x_minus - x_plus) * active);
+    psi0 = field_azimuth - kPi - psi_rate * x_plus * active;
+  }
   const Wander wander_theta = makeWander(rng, wander_rad);
   const Wander wander_phi = makeWander(rng, wander_rad);
   const Wander wander_psi = makeWander(rng, wander_rad);

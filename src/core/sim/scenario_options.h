@@ -65,10 +65,13 @@ struct CalibrationScenario {
   double still_s = 2.0;          // hand-held still time at the start and at the end [s]
   int pauses = 6;                // brief pauses inside the tumble
   double pause_s = 1.0;          // length of each pause [s]
-  double spiral_turns = 10.0;    // turns of the equal-area spiral from pole to pole (arms 2/10
-                                 // apart in cos θ: 11.5° at the equator; the hemisphere keeps
+  double spiral_turns = 16.0;    // turns of the equal-area spiral from pole to pole (arms 2/16
+                                 // apart in cos θ: 7.2° at the equator, so gravity and the
+                                 // field pass within ~5° and ~7° of every ±axis, what the
+                                 // extremum method needs for 1 % / 0.3 %; the hemisphere keeps
                                  // the spacing with fewer turns)
-  double wander_deg = 6.0;       // amplitude of the random wander on the spiral angles [deg]
+  double wander_deg = 1.5;       // amplitude of the random wander on the spiral angles [deg]
+                                 // (6° opened gaps of up to 12° between the arms)
   bool hemisphere = false;       // never upside down: gravity stays in z_sensor ≥ 0
   double tremor_deg = 0.3;       // angular tremor per axis, 8-12 Hz [deg]
   double tremor_acc_mps2 = 0.03; // translational tremor per axis, 8-12 Hz [m/s²]

@@ -104,10 +104,10 @@ TEST_F(RandomDevices, ExtremumAccelerometerWithinTheTargets) {
 }
 
 // The extremum method cannot beat the tumble: its S is 2 / (max − min) of the true unit
-// directions seen along each axis. The simulated tumble brings the field within 0-12.4° of each
-// axis (docs/accuracy.md), so the magnetometer's S is off by up to ~1.2 % whatever the
+// directions seen along each axis. The simulated tumble brings the field within 0-6.7° of each
+// axis (docs/accuracy.md), so the magnetometer's S is off by up to ~0.35 % whatever the
 // estimator; the test checks that the implementation adds nothing to that floor (0.1 %), and
-// the 1.5 % / 0.5 % envelope.
+// the 1 % / 0.3 % targets.
 TEST_F(RandomDevices, ExtremumMagnetometerReachesTheTumblesFloor) {
   for (const Case& c : cases(Method::kExtremum)) {
     Vec3 hi = Vec3::Constant(-2.0), lo = Vec3::Constant(2.0);
@@ -121,8 +121,8 @@ TEST_F(RandomDevices, ExtremumMagnetometerReachesTheTumblesFloor) {
     for (int k = 0; k < 3; ++k) {
       const double floor_S = 2.0 / (hi[k] - lo[k]);  // S / S_true the tumble allows
       EXPECT_NEAR(fit.S[k] / truth.S[k], floor_S, 1e-3) << "S" << k;
-      EXPECT_LT(relErr(fit.S[k], truth.S[k]), 1.5e-2) << "S" << k;
-      EXPECT_LT(relErr(fit.O[k], truth.O[k]), 5e-3) << "O" << k;
+      EXPECT_LT(relErr(fit.S[k], truth.S[k]), 1e-2) << "S" << k;
+      EXPECT_LT(relErr(fit.O[k], truth.O[k]), 3e-3) << "O" << k;
     }
   }
 }

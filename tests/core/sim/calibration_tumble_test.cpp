@@ -64,9 +64,11 @@ TEST(CalibrationTumble, GravityAndFieldVisitTheWholeSphere) {
     auto all = [](const Vec3&) { return true; };
     EXPECT_GE(gravity.coverage(all), 0.97) << seed;
     EXPECT_GE(field.coverage(all), 0.97) << seed;
-    // Each axis comes within 8° (accelerometer) and 13° (magnetometer, whose directions are
-    // the spiral offset by 26°) of the reference direction and its opposite: what the
-    // extremum method needs, up to 1 − cos 8° ≈ 1 % and 1 − cos 13° ≈ 2.6 % on S.
+    // Each axis comes within 5.5° (accelerometer) and 7.5° (magnetometer, whose directions
+    // are the spiral offset by 26°) of the reference direction and its opposite: what the
+    // extremum method needs for its 1 % on S (a 7.5° miss on one side alone costs
+    // (1 − cos 7.5°) / 2 ≈ 0.43 %). Over seeds 1000-1099 the worst are 4.7° and 6.9°; the
+    // tumble of 10 turns with 6° of wander missed the field's ±z by up to 12°.
     for (int k = 0; k < 3; ++k) {
       double hi_g = -1, lo_g = 1, hi_h = -1, lo_h = 1;
       for (const TruthSample& ts : s.truth.series) {
