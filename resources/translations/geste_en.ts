@@ -1982,6 +1982,42 @@ Correct the file, or load, compute or choose another calibration.</source>
         <source>Open a recorded session (NI text .txt, LabVIEW .lvm or CSV) with File &gt; Open (Ctrl+O), or drop the file anywhere on this window.</source>
         <translation type="unfinished" />
     </message>
+    <message>
+        <source>Archery draw</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>The coach's sample: raise, draw, anchor and release on the drawing wrist</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Static poses</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Eight held attitudes: the inclinometer mode of the report</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Guided lift</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Five reps of a 40 kg guided bar: velocity, force and power</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Calibration tumble</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>A 75 s hand tumble to compute a calibration from</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Or try a bundled sample session (simulated, with its calibration):</source>
+        <translation type="unfinished" />
+    </message>
 </context>
 <context>
     <name>geste::app</name>

@@ -1984,6 +1984,42 @@ Corrigez le fichier, ou chargez, calculez ou choisissez un autre étalonnage.</t
         <source>Open a recorded session (NI text .txt, LabVIEW .lvm or CSV) with File &gt; Open (Ctrl+O), or drop the file anywhere on this window.</source>
         <translation>Ouvrez une session enregistrée (texte NI .txt, LabVIEW .lvm ou CSV) avec Fichier &gt; Ouvrir (Ctrl+O), ou déposez le fichier n’importe où sur cette fenêtre.</translation>
     </message>
+    <message>
+        <source>Archery draw</source>
+        <translation>Tir à l’arc</translation>
+    </message>
+    <message>
+        <source>The coach's sample: raise, draw, anchor and release on the drawing wrist</source>
+        <translation>L’exemple de l’entraîneur : lever, armer, ancrer et lâcher, au poignet de la main d’armement</translation>
+    </message>
+    <message>
+        <source>Static poses</source>
+        <translation>Poses statiques</translation>
+    </message>
+    <message>
+        <source>Eight held attitudes: the inclinometer mode of the report</source>
+        <translation>Huit attitudes tenues : le mode inclinomètre du rapport</translation>
+    </message>
+    <message>
+        <source>Guided lift</source>
+        <translation>Barre guidée</translation>
+    </message>
+    <message>
+        <source>Five reps of a 40 kg guided bar: velocity, force and power</source>
+        <translation>Cinq répétitions à la barre guidée de 40 kg : vitesse, force et puissance</translation>
+    </message>
+    <message>
+        <source>Calibration tumble</source>
+        <translation>Rotation d’étalonnage</translation>
+    </message>
+    <message>
+        <source>A 75 s hand tumble to compute a calibration from</source>
+        <translation>Une rotation à la main de 75 s pour calculer un étalonnage</translation>
+    </message>
+    <message>
+        <source>Or try a bundled sample session (simulated, with its calibration):</source>
+        <translation>Ou essayez une session d’exemple fournie (simulée, avec son étalonnage) :</translation>
+    </message>
 </context>
 <context>
     <name>geste::app</name>

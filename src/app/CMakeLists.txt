@@ -46,3 +46,5 @@ set_target_properties(geste-workbench PROPERTIES AUTOMOC ON
                       RUNTIME_OUTPUT_DIRECTORY "${GESTE_TOOL_OUTPUT_DIR}")
 target_link_libraries(geste-workbench PRIVATE geste_app)
 geste_set_warnings(geste-workbench)
+# The start page offers the source tree's data/ samples when the binary runs from elsewhere.
+target_compile_definitions(geste_app PRIVATE GESTE_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data")

@@ -141,6 +141,7 @@ void MainWindow::connectSessions() {
   connect(sessions_, &SessionController::cancelled, statusBar(),
           [this] { statusBar()->showMessage(tr("Opening cancelled"), kStatusMessageMs); });
   connect(start_page_, &StartPage::openRequested, open_action_, &QAction::trigger);
+  connect(start_page_, &StartPage::sampleRequested, sessions_, &SessionController::open);
 }
 
 void MainWindow::dragEnterEvent(QDragEnterEvent* event) {

@@ -3,6 +3,8 @@
 // processing progress in the status bar. In its own file so the three workbench engineers'
 // assemblies do not edit the same lines.
 
+#include <algorithm>
+
 #include <QAction>
 #include <QDockWidget>
 #include <QFileInfo>
@@ -93,7 +95,10 @@ void MainWindow::assembleProcessing() {
   scroll->setWidgetResizable(true);
   scroll->setFrameShape(QFrame::NoFrame);
   scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
-  scroll->setMinimumWidth(300);
+  // Never narrower than the widest row's minimum (a button beside a combo, the site's fields):
+  // without a horizontal scroll bar a narrower dock clips them at its right edge.
+  const int scroll_bar_px = scroll->style()->pixelMetric(QStyle::PM_ScrollBarExtent);
+  scroll->setMinimumWidth(std::max(300, left->minimumSizeHint().width() + scroll_bar_px));
   auto* dock = new QDockWidget(tr("Session, calibration and processing"), this);
   dock->setObjectName(QStringLiteral("processingDock"));
   dock->setFeatures(QDockWidget::DockWidgetClosable | QDockWidget::DockWidgetMovable);
