@@ -6,9 +6,9 @@
 #include <QLocale>
 #include <QtConcurrent/QtConcurrentRun>
 #include <exception>
-#include <new>
 #include <nlohmann/json.hpp>
 
+#include "app/controllers/worker_exception.h"
 #include "app/models/calibration_library.h"
 #include "core/calibration/calibrate.h"
 #include "core/calibration/report_json.h"
@@ -227,12 +227,9 @@ void CalibrationController::runCompute(const std::shared_ptr<Job>& job, SessionR
         }
       }
     }
-  } catch (const std::bad_alloc&) {
-    *outcome = Error::processing("not enough memory to compute the calibration");
-  } catch (const std::exception& e) {
-    *outcome = Error::processing(std::string("the calibration failed: ") + e.what());
   } catch (...) {
-    *outcome = Error::processing("the calibration failed for an unknown reason");
+    *outcome = Error::processing(
+        currentExceptionMessage("compute the calibration", "the calibration failed"));
   }
   QMetaObject::invokeMethod(
       self, [self, job, outcome] { self->finishCompute(job, outcome); }, Qt::QueuedConnection);

@@ -6,9 +6,9 @@
 #include <QtConcurrent/QtConcurrentRun>
 #include <atomic>
 #include <exception>
-#include <new>
 
 #include "app/controllers/session_controller.h"
+#include "app/controllers/worker_exception.h"
 #include "app/dialogs/export_dialog.h"
 #include "app/export/mat_export.h"
 #include "app/export/plot_image_export.h"
@@ -121,12 +121,8 @@ void ExportController::start(CsvExportRequest request, bool with_metadata, Write
     Status status;
     try {
       status = writer(curves, request, report);
-    } catch (const std::bad_alloc&) {
-      status = Error::io(request.path, "not enough memory to export");
-    } catch (const std::exception& e) {
-      status = Error::io(request.path, std::string("export failed: ") + e.what());
     } catch (...) {
-      status = Error::io(request.path, "export failed for an unknown reason");
+      status = Error::io(request.path, currentExceptionMessage("export", "export failed"));
     }
     QMetaObject::invokeMethod(
         self, [self, job, status, path] { self->finish(job, status, path); },

@@ -2,8 +2,8 @@
 
 #include <QtConcurrent/QtConcurrentRun>
 #include <exception>
-#include <new>
 
+#include "app/controllers/worker_exception.h"
 #include "core/analysis/uncertainty.h"
 #include "core/pipeline/process.h"
 
@@ -201,12 +201,9 @@ void ProcessingController::run(const std::shared_ptr<Job>& job, const Processor&
         *outcome = std::shared_ptr<const ProcessedRun>(std::move(done));
       }
     }
-  } catch (const std::bad_alloc&) {
-    *outcome = Error::processing("not enough memory to process this session");
-  } catch (const std::exception& e) {
-    *outcome = Error::processing(std::string("processing failed: ") + e.what());
   } catch (...) {
-    *outcome = Error::processing("processing failed for an unknown reason");
+    *outcome = Error::processing(
+        currentExceptionMessage("process this session", "processing failed"));
   }
   QMetaObject::invokeMethod(
       self, [self, job, outcome] { self->finish(job, outcome); }, Qt::QueuedConnection);

@@ -3,7 +3,8 @@
 #include <QtConcurrent/QtConcurrentRun>
 #include <atomic>
 #include <exception>
-#include <new>
+
+#include "app/controllers/worker_exception.h"
 
 namespace geste::app {
 
@@ -91,12 +92,8 @@ void SessionController::run(const std::shared_ptr<Job>& job, std::string path,
       auto session = std::make_shared<const Session>(std::move(read).value());
       *outcome = prepareForPlotting(std::move(session), subProgress(report, kReadShare, 1.0));
     }
-  } catch (const std::bad_alloc&) {
-    *outcome = Error::io(path, "not enough memory to read this session");
-  } catch (const std::exception& e) {
-    *outcome = Error::io(path, std::string("reading failed: ") + e.what());
   } catch (...) {
-    *outcome = Error::io(path, "reading failed for an unknown reason");
+    *outcome = Error::io(path, currentExceptionMessage("read this session", "reading failed"));
   }
   QMetaObject::invokeMethod(
       self, [self, job, outcome] { self->finish(job, outcome); }, Qt::QueuedConnection);
