@@ -69,6 +69,7 @@ bool ProcessingOptions::isValid(std::string* why) const {
                      "for the declination");
   }
   if (!prefixed(why, "", filter.isValid(&reason), reason)) return false;
+  if (threads < 0) return fail(why, "threads must be 0 (one per core) or a positive count");
   if (mass_kg && (!std::isfinite(*mass_kg) || *mass_kg <= 0.0)) {
     return fail(why, "the mass must be a finite number > 0 kg");
   }

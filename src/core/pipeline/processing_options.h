@@ -113,6 +113,9 @@ struct ProcessingOptions {
 
   // Fraction done (0..1); returning false cancels: process() then fails with kCancelled.
   ProgressCallback progress;
+  // Threads for the per-sample steps [count]: 0 = one per core, 1 = the calling thread only.
+  // The results do not depend on it (each thread computes whole blocks of samples).
+  int threads = 0;
 
   // Every sub-option valid, a calibration for a ratiometric profile, a site for true north.
   bool isValid(std::string* why) const;

@@ -3,9 +3,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <vector>
 
 #include "core/attitude/static_batch.h"
+#include "core/common/parallel.h"
 #include "core/pipeline/series_ops.h"
 #include "core/pipeline/steps.h"
 
@@ -20,6 +22,22 @@ constexpr std::size_t kBlock = 1 << 16;
 constexpr double kAttitudeShare = 0.7;  // of this step's progress
 constexpr double kFilterShare = 0.2;
 
+// One worker's scratch: a block's per-sample records and, without a whole-session series,
+// its calibrated readings (≈ 7 MB, allocated when the worker takes its first block).
+struct BlockScratch {
+  std::vector<attitude::EulerZyxDeg> euler;
+  std::vector<attitude::SampleQuality> quality;
+  std::vector<attitude::PairStatus> status;
+  std::vector<Vec3> acc, field;
+};
+
+// What one block found: its first sample without an attitude (n = none), and its error.
+struct BlockOutcome {
+  std::size_t first_unusable = static_cast<std::size_t>(-1);
+  attitude::PairStatus first_status = attitude::PairStatus::kOk;
+  std::optional<Error> error;
+};
+
 Status attitudeBlocks(const CalibratedBlocks& blocks, const analysis::CalibratedSeries* series,
                       const ProcessingOptions& o, ProcessingResult& r,
                       std::size_t* first_unusable, attitude::PairStatus* first_status,
@@ -29,60 +47,94 @@ Status attitudeBlocks(const CalibratedBlocks& blocks, const analysis::Calibrated
   batch.method = o.method;
   batch.noise = o.noise;
   batch.confidence = o.confidence;
-  std::vector<attitude::EulerZyxDeg> euler(std::min(n, kBlock));
-  std::vector<attitude::SampleQuality> quality(euler.size());
-  std::vector<attitude::PairStatus> status(euler.size());
-  std::vector<Vec3> acc_block(series ? 0 : euler.size()), field_block(acc_block.size());
   const bool keep_quality = o.contents.quality;
   if (keep_quality) {
     allocateCurve(r.gravity_norm_error_mps2, n);
     allocateCurve(r.field_norm_error, n);
     allocateCurve(r.dip_error_deg, n);
   }
-  for (std::size_t begin = 0; begin < n; begin += kBlock) {
-    if (!reportProgress(progress, static_cast<double>(begin) / static_cast<double>(n))) {
-      return Error::cancelled();
-    }
+  // The blocks are independent (each sample's attitude is its own), so they are shared out
+  // over the cores; each writes its own range of the curves, and the first failure in sample
+  // order is the one reported, as with one thread.
+  const std::size_t block_count = (n + kBlock - 1) / kBlock;
+  const int workers = parallelWorkerCount(o.threads, block_count);
+  std::vector<BlockScratch> scratch(static_cast<std::size_t>(workers));
+  std::vector<BlockOutcome> outcomes(block_count);
+  auto run_block = [&](std::size_t b, int worker) {
+    BlockOutcome& outcome = outcomes[b];
+    outcome.first_unusable = n;
+    const std::size_t begin = b * kBlock;
     const std::size_t m = std::min(kBlock, n - begin);
-    const attitude::StaticBatchOutputs out{std::span(euler).first(m), {},
-                                           std::span(quality).first(m),
-                                           std::span(status).first(m)};
+    BlockScratch& s = scratch[static_cast<std::size_t>(worker)];
+    if (s.euler.size() < m) {
+      const std::size_t size = std::min(n, kBlock);
+      s.euler.resize(size);
+      s.quality.resize(size);
+      s.status.resize(size);
+      if (series == nullptr) {
+        s.acc.resize(size);
+        s.field.resize(size);
+      }
+    }
+    const attitude::StaticBatchOutputs out{std::span(s.euler).first(m), {},
+                                           std::span(s.quality).first(m),
+                                           std::span(s.status).first(m)};
     std::span<const Vec3> acc, field;
     if (series != nullptr) {
       acc = std::span(series->acc_sensor_mps2).subspan(begin, m);
       field = std::span(series->field_sensor_unit).subspan(begin, m);
     } else {
-      const auto a = std::span(acc_block).first(m), h = std::span(field_block).first(m);
-      if (Status s = blocks.convert(begin, a, h); !s) return s;
+      const auto a = std::span(s.acc).first(m), h = std::span(s.field).first(m);
+      if (Status converted = blocks.convert(begin, a, h); !converted) {
+        outcome.error = std::move(converted.error());
+        return false;
+      }
       acc = a;
       field = h;
     }
     auto summary =
         attitude::computeStaticAttitudeInto(acc, field, r.attitude_references, batch, out);
-    if (!summary) return summary.error();
+    if (!summary) {
+      outcome.error = std::move(summary.error());
+      return false;
+    }
     for (std::size_t j = 0; j < m; ++j) {
       const std::size_t i = begin + j;
-      r.roll_deg[i] = euler[j].roll_deg;
-      r.pitch_deg[i] = euler[j].pitch_deg;
-      r.yaw_deg[i] = euler[j].yaw_deg;
+      r.roll_deg[i] = s.euler[j].roll_deg;
+      r.pitch_deg[i] = s.euler[j].pitch_deg;
+      r.yaw_deg[i] = s.euler[j].yaw_deg;
       std::uint8_t f = 0;
-      if (quality[j].moving) f |= kFlagMoving;
-      if (quality[j].disturbed) f |= kFlagDisturbed;
-      if (status[j] != attitude::PairStatus::kOk) {
+      if (s.quality[j].moving) f |= kFlagMoving;
+      if (s.quality[j].disturbed) f |= kFlagDisturbed;
+      if (s.status[j] != attitude::PairStatus::kOk) {
         f |= kFlagNoAttitude;
-        if (*first_unusable == n) {
-          *first_unusable = i;
-          *first_status = status[j];
+        if (outcome.first_unusable == n) {
+          outcome.first_unusable = i;
+          outcome.first_status = s.status[j];
         }
       }
       r.flags[i] = f;
     }
     if (keep_quality) {
       for (std::size_t j = 0; j < m; ++j) {
-        r.gravity_norm_error_mps2[begin + j] = quality[j].gravity_norm_error_mps2;
-        r.field_norm_error[begin + j] = quality[j].field_norm_error;
-        r.dip_error_deg[begin + j] = quality[j].dip_error_deg;
+        r.gravity_norm_error_mps2[begin + j] = s.quality[j].gravity_norm_error_mps2;
+        r.field_norm_error[begin + j] = s.quality[j].field_norm_error;
+        r.dip_error_deg[begin + j] = s.quality[j].dip_error_deg;
       }
+    }
+    return true;
+  };
+  if (!reportProgress(progress, 0.0)) return Error::cancelled();
+  const bool all = parallelFor(block_count, workers, run_block, progress);
+  for (const BlockOutcome& outcome : outcomes) {
+    if (outcome.error) return *outcome.error;
+  }
+  if (!all) return Error::cancelled();
+  for (const BlockOutcome& outcome : outcomes) {
+    if (outcome.first_unusable < n) {
+      *first_unusable = outcome.first_unusable;
+      *first_status = outcome.first_status;
+      break;
     }
   }
   return {};

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cstring>
+
 #include <random>
 
 #include "core/earth/site.h"
@@ -224,6 +226,74 @@ TEST(ProcessStatic, IrregularTimesUseTheMeanRateAndSayIt) {
   EXPECT_NEAR(r->sample_rate_hz, 100.0, 0.1);
   ASSERT_FALSE(r->warnings.empty());
   EXPECT_NE(r->warnings[0].find("not uniform"), std::string::npos);
+}
+
+// The attitude blocks (65 536 samples) are shared out over threads: the thread count changes
+// neither a bit of the result, nor which gap the warning names, nor which bad row the error
+// names (the first in the session, as one thread meets it).
+TEST(ProcessStatic, TheThreadCountChangesNoBitNoWarningAndNoError) {
+  sim::SimulatedSession s = testing::simulateScenario(sim::Scenario::kCalibration, 5, 2007,
+                                                      4000.0);  // 300 000 samples, 5 blocks
+  const std::size_t n = s.session.rows();
+  ASSERT_GT(n, 4u * 65536u);
+  // No field reading in blocks 2 and 4 (a NaN: what a dropped sample becomes in memory).
+  s.session.find("hx")->values[270000] = std::nan("");
+  s.session.find("hy")->values[70000] = std::nan("");
+  for (const auto& contents : {ResultContents{}, ResultContents{false, false, false, false}}) {
+    ProcessingOptions o;
+    o.calibration = sim::trueCalibration(s.truth.device, s.truth.gravity_mps2);
+    o.filter.lowpass_hz = 2.0;
+    o.contents = contents;
+    o.threads = 1;
+    auto one = process(s.session, o);
+    ASSERT_TRUE(one.ok()) << one.error().toString();
+    ASSERT_EQ(one->warnings.size(), 1u);
+    EXPECT_NE(one->warnings[0].find("2 of " + std::to_string(n)), std::string::npos);
+    for (const int threads : {0, 2, 3, 7}) {
+      SCOPED_TRACE("threads " + std::to_string(threads));
+      o.threads = threads;
+      auto many = process(s.session, o);
+      ASSERT_TRUE(many.ok()) << many.error().toString();
+      EXPECT_EQ(many->roll_deg, one->roll_deg);
+      EXPECT_EQ(many->pitch_deg, one->pitch_deg);
+      EXPECT_EQ(many->yaw_deg, one->yaw_deg);
+      // The quality curves hold NaN where there is no reading: compared bit for bit.
+      for (const auto curve : {&ProcessingResult::gravity_norm_error_mps2,
+                               &ProcessingResult::field_norm_error,
+                               &ProcessingResult::dip_error_deg}) {
+        const std::vector<double>& a = (*many).*curve;
+        const std::vector<double>& b = (*one).*curve;
+        ASSERT_EQ(a.size(), b.size());
+        EXPECT_TRUE(a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0);
+      }
+      EXPECT_EQ(many->flags, one->flags);
+      EXPECT_EQ(many->warnings, one->warnings);
+    }
+  }
+
+  // Two unusable supplies, in blocks 3 and 5: the error names the first whatever the threads.
+  Channel* vcc = s.session.find("vcc");
+  ASSERT_NE(vcc, nullptr);
+  vcc->values[290000] = 0.0;
+  vcc->values[140000] = 0.0;
+  ProcessingOptions o;
+  o.calibration = sim::trueCalibration(s.truth.device, s.truth.gravity_mps2);
+  o.contents = {false, false, false, false};  // streamed blocks: the check is per block
+  o.threads = 1;
+  auto one = process(s.session, o);
+  ASSERT_FALSE(one.ok());
+  for (const int threads : {0, 2, 5}) {
+    o.threads = threads;
+    auto many = process(s.session, o);
+    ASSERT_FALSE(many.ok());
+    EXPECT_EQ(many.error().toString(), one.error().toString()) << threads << " threads";
+  }
+  EXPECT_NE(one.error().toString().find("140001"), std::string::npos) << one.error().toString();
+
+  o.threads = -1;
+  auto refused = process(s.session, o);
+  ASSERT_FALSE(refused.ok());
+  EXPECT_EQ(refused.error().kind, ErrorKind::kUsage);
 }
 
 }  // namespace
