@@ -29,6 +29,7 @@ find_package(Ceres REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(FastFloat REQUIRED)
+find_package(dragonbox REQUIRED)
 find_package(GeographicLib REQUIRED)
 
 # Executables land at the top of the build tree, so `./build/geste` and

@@ -10,7 +10,7 @@ packages=(
   # toolchain
   cmake ninja-build g++ ccache pkg-config
   # core: linear algebra, least squares, parsing, JSON, geodesy
-  libeigen3-dev libceres-dev libcli11-dev nlohmann-json3-dev libfast-float-dev
+  libeigen3-dev libceres-dev libcli11-dev nlohmann-json3-dev libfast-float-dev libdragonbox-dev
   libgeographiclib-dev libmatio-dev libusb-1.0-0-dev
   nettle-dev  # SHA-256 of a calibration's source session (src/core/calibration/source_checksum.h)
   # workbench: Qt 6 Widgets, Charts, SerialPort, Multimedia, SVG, translations

@@ -1,1 +1,1 @@
-geste_add_core_module(io DEPENDS geste_model FastFloat::fast_float)
+geste_add_core_module(io DEPENDS geste_model FastFloat::fast_float dragonbox::dragonbox)
