@@ -1,5 +1,6 @@
 #include "core/io/atomic_file.h"
 
+#include <fcntl.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -64,6 +65,17 @@ Status AtomicFile::write(std::string_view bytes) {
     discard();
     return Error::io(path_, std::string("cannot write: ") + std::strerror(e));
   }
+  written_ += bytes.size();
+#if defined(__linux__)
+  // Write-behind: the disk starts on what is written while the rest is being formatted, so
+  // the fsync of commit() waits for the last few MB instead of the whole file (80 MB: 50 ms of
+  // fsync at the end otherwise). Only a hint: a failure here is reported by that fsync.
+  if (written_ - started_ >= kWriteBehindBytes && std::fflush(file_) == 0) {
+    ::sync_file_range(::fileno(file_), static_cast<off_t>(started_),
+                      static_cast<off_t>(written_ - started_), SYNC_FILE_RANGE_WRITE);
+    started_ = written_;
+  }
+#endif
   return {};
 }
 

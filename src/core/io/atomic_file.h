@@ -41,6 +41,10 @@ class AtomicFile {
   std::string temporary_;
   std::FILE* file_ = nullptr;
   bool committed_ = false;
+  // Bytes written, and those whose write-back to the disk has been started [bytes].
+  std::size_t written_ = 0;
+  std::size_t started_ = 0;
+  static constexpr std::size_t kWriteBehindBytes = std::size_t{8} << 20;
 };
 
 }  // namespace geste::io

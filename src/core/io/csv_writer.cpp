@@ -10,6 +10,7 @@
 #include "core/io/atomic_file.h"
 #include "core/io/cell_parse.h"
 #include "core/io/datetime_parse.h"
+#include "core/io/shortest_double.h"
 
 namespace geste::io {
 namespace {
@@ -17,8 +18,8 @@ namespace {
 // The longest shortest-round-trip double, "-2.2250738585072014e-308" [chars]: a row's buffer
 // is sized for the worst case, so the hot loop writes through a pointer with no size checks or
 // std::string appends (measured: 2-5 % of the single-threaded writer's CPU time; the rest is
-// std::to_chars itself).
-constexpr std::size_t kMaxNumberChars = 24;
+// the number formatting, shortest_double.h).
+constexpr std::size_t kMaxNumberChars = kMaxShortestDoubleChars;
 // One block's buffer, sized for the worst case [bytes]: real rows are 2-3 times shorter. Each
 // thread holds one, so memory stays a few MB per thread whatever the file's size (rejected:
 // formatting the whole file at once, which doubles the output's size in RAM).
@@ -44,21 +45,21 @@ std::size_t maxRowChars(const RowSource& source) {
 }
 
 // Rows [begin, end) of the CSV body into `block`, exactly as one thread formatting the whole
-// file would: the same std::to_chars calls, the same order.
+// file would: the same numbers, the same order.
 void formatRows(const RowSource& source, std::size_t begin, std::size_t end, Block& block) {
-  const std::size_t need = (end - begin) * maxRowChars(source);
+  // The last number may write scratch bytes past its end (shortest_double.h).
+  const std::size_t need = (end - begin) * maxRowChars(source) + kShortestDoubleWriteBytes;
   if (block.capacity < need) {
     block.bytes = std::make_unique_for_overwrite<char[]>(need);
     block.capacity = need;
   }
   char* p = block.bytes.get();
-  char* const limit = p + block.capacity;
   for (std::size_t i = begin; i < end; ++i) {
     const double t = source.explicit_times ? source.explicit_times[i] : source.time->at(i);
-    p = std::to_chars(p, limit, t).ptr;  // shortest round-trip, no locale
+    p = writeShortestDouble(p, t);  // std::to_chars' characters: shortest round trip
     for (const double* column : source.columns) {
       *p++ = ',';
-      p = std::to_chars(p, limit, column[i]).ptr;
+      p = writeShortestDouble(p, column[i]);
     }
     *p++ = '\n';
   }
@@ -174,13 +175,25 @@ Status writeCsv(const std::string& path, const TimeBase& time,
   const std::size_t max_block_rows = std::max<std::size_t>(1, kBlockBytes / maxRowChars(source));
   const std::size_t min_block_rows = options.threads == 0 ? kMinAutoBlockRows : 1;
   const int threads = threadCount(options.threads);
-  std::vector<Block> blocks(static_cast<std::size_t>(threads));
   // Rounds of up to `threads` contiguous blocks: this thread formats the first, one started
-  // thread each of the others, then all are written in row order. Rejected: a pool kept across
-  // calls (global state for a few thread starts per MB), and overlapping the writing with the
-  // next round's formatting (writing to the page cache is a small part of the time).
+  // thread each of the others; then a writer thread writes them in row order while the next
+  // round is formatted into the other set of blocks (with the fast formatter the writing is a
+  // third of the time: measured 47 ms of 150 for an 80 MB file). Rejected: a pool kept across
+  // calls (global state for a few thread starts per MB).
+  std::vector<Block> sets[2] = {std::vector<Block>(static_cast<std::size_t>(threads)),
+                                std::vector<Block>(static_cast<std::size_t>(threads))};
+  std::thread writer;  // writing the previous round, if any
+  Status written;      // its outcome, read once it has joined
+  struct JoinOnExit {  // before ~AtomicFile (declared after it): the writer uses the file
+    std::thread& thread;
+    ~JoinOnExit() {
+      if (thread.joinable()) thread.join();
+    }
+  } join_on_exit{writer};
   std::size_t done = 0;
+  int set = 0;
   while (done < rows) {
+    std::vector<Block>& blocks = sets[set];
     const std::size_t remaining = rows - done;
     const std::size_t block_rows = std::clamp(ceilDiv(remaining, blocks.size()),
                                               std::min(min_block_rows, max_block_rows),
@@ -203,15 +216,27 @@ Status writeCsv(const std::string& path, const TimeBase& time,
     const auto [begin0, end0] = range(0);
     formatRows(source, begin0, end0, blocks[0]);
     for (std::thread& helper : helpers) helper.join();
-    for (std::size_t b = 0; b < block_count; ++b) {
-      if (Status s = file.write({blocks[b].bytes.get(), blocks[b].used}); !s) return s;
+    if (writer.joinable()) writer.join();
+    if (!written) return written;
+    auto write_round = [&file, &blocks, block_count, &written] {
+      for (std::size_t b = 0; b < block_count && written; ++b) {
+        written = file.write({blocks[b].bytes.get(), blocks[b].used});
+      }
+    };
+    try {
+      writer = std::thread(write_round);
+    } catch (const std::system_error&) {
+      write_round();
     }
     done = range(block_count - 1).second;
     if (!reportProgress(options.progress,
                         static_cast<double>(done) / static_cast<double>(rows))) {
-      return Error::cancelled();  // ~AtomicFile removes the temporary
+      return Error::cancelled();  // ~AtomicFile removes the temporary, once the writer is done
     }
+    set ^= 1;
   }
+  if (writer.joinable()) writer.join();
+  if (!written) return written;
   // The last chance to cancel is before the rename: after it the file is whole and stays.
   if (!reportProgress(options.progress, 1.0)) return Error::cancelled();
   return file.commit();
