@@ -195,6 +195,10 @@ class PrintResolution {
     ++rows_;
   }
   bool fixedDecimals() const { return trailing_zero_ || same_fraction_digits_; }
+  // The two facts fixedDecimals() stands on, for the parallel reader's check that a part of
+  // the file read from the window's state gives each row the quantum a single pass would.
+  bool sawTrailingZero() const { return trailing_zero_; }
+  bool sameFractionDigits() const { return same_fraction_digits_; }
   double quantum(const NumberShape& shape) const {
     if (fixedDecimals()) return pow10i(shape.exponent - shape.fraction_digits);
     if (shape.zero) return pow10i(-max_fraction_);

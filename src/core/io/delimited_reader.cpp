@@ -120,7 +120,11 @@ Result<Session> readDelimitedText(const std::string& path, const ReadOptions& op
   if (!plan) return plan.error();
 
   RowStreamer streamer(path, *layout, *plan);
-  if (Status s = streamer.run(options.progress, tuning.lines); !s) return s.error();
+  if (Status s = streamer.run(options.progress, tuning.lines,
+                              ParallelReadOptions{options.threads, tuning.parallel_min_bytes});
+      !s) {
+    return s.error();
+  }
 
   Session session;
   session.source_path = path;

@@ -9,6 +9,7 @@
 
 #include "core/common/result.h"
 #include "core/io/line_reader.h"
+#include "core/io/row_streamer.h"
 #include "core/io/session_reader.h"
 #include "core/io/text_sniffer.h"
 #include "core/model/session.h"
@@ -20,6 +21,9 @@ namespace geste::io {
 struct DelimitedReadTuning {
   LineReaderOptions lines;  // read chunk and longest accepted line [bytes]
   SniffOptions sniff;       // how many lines decide the layout
+  // Smaller data than this is read in a single pass whatever ReadOptions::threads says
+  // [bytes] (the tests set 0 to read small files in parts).
+  std::size_t parallel_min_bytes = ParallelReadOptions{}.min_bytes;
 };
 
 // `format` names the result ("ni-text" or "csv"); empty = decide from the file: "csv" for a

@@ -1,5 +1,6 @@
 #include "core/io/line_reader.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <sys/stat.h>
@@ -20,6 +21,16 @@ Result<std::unique_ptr<LineReader>> LineReader::open(const std::string& path,
   reader->file_ = f;
   reader->options_ = options;
   reader->file_size_ = static_cast<std::size_t>(st.st_size);
+  const std::size_t begin = std::min(options.begin_offset, reader->file_size_);
+  // Without an end, to the end of the file however long it has become since stat().
+  constexpr std::size_t kToTheEnd = static_cast<std::size_t>(-1);
+  reader->unread_ = options.end_offset == kToTheEnd
+                        ? kToTheEnd
+                        : std::min(options.end_offset, reader->file_size_) -
+                              std::min(begin, options.end_offset);
+  if (begin > 0 && ::fseeko(f, static_cast<off_t>(begin), SEEK_SET) != 0) {
+    return Error::io(path, std::string("cannot seek: ") + std::strerror(errno));
+  }
   reader->buffer_.resize(options.chunk_bytes + options.max_line_bytes + 1);
   return reader;
 }
@@ -36,8 +47,10 @@ bool LineReader::refill() {
     begin_ = 0;
   }
   if (eof_ || end_ >= buffer_.size()) return false;
-  const std::size_t want = std::min(options_.chunk_bytes, buffer_.size() - end_);
-  const std::size_t got = std::fread(buffer_.data() + end_, 1, want, file_);
+  const std::size_t want = std::min({options_.chunk_bytes, buffer_.size() - end_, unread_});
+  const std::size_t got = want == 0 ? 0 : std::fread(buffer_.data() + end_, 1, want, file_);
+  unread_ -= got;
+  if (unread_ == 0) eof_ = true;
   if (got < want) {
     if (std::ferror(file_)) {
       error_ = Error::io(path_, std::string("read failed: ") + std::strerror(errno));

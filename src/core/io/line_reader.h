@@ -19,6 +19,11 @@ namespace geste::io {
 struct LineReaderOptions {
   std::size_t chunk_bytes = 1 << 20;        // read size [bytes]
   std::size_t max_line_bytes = 1 << 20;     // longest accepted line [bytes]
+  // The byte range of the file read, [begin_offset, end_offset) [bytes]: a part of the file
+  // read on its own thread (the parallel reader). Line numbers then count from the range's
+  // start, and the range's end is the end of the file as far as the reader knows.
+  std::size_t begin_offset = 0;
+  std::size_t end_offset = static_cast<std::size_t>(-1);
 };
 
 class LineReader {
@@ -59,6 +64,7 @@ class LineReader {
   std::size_t line_number_ = 0;
   std::size_t consumed_ = 0;
   std::size_t file_size_ = 0;
+  std::size_t unread_ = 0;  // bytes of the range not yet read
   bool last_unterminated_ = false;
   std::optional<Error> error_;
 };

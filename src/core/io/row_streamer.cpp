@@ -93,7 +93,9 @@ RowStreamer::RowStreamer(std::string path, const TextLayout& layout, ColumnPlan&
   }
 }
 
-Status RowStreamer::run(const ProgressCallback& progress, const LineReaderOptions& line_options) {
+Status RowStreamer::run(const ProgressCallback& progress, const LineReaderOptions& line_options,
+                        const ParallelReadOptions& parallel) {
+  if (std::optional<Status> done = tryParallel(progress, line_options, parallel)) return *done;
   auto opened = LineReader::open(path_, line_options);
   if (!opened) return opened.error();
   LineReader& reader = **opened;
@@ -224,6 +226,7 @@ bool RowStreamer::parseFast(std::string_view line) {
         const NumberShape shape = numberShape(p, q, decimal_);
         time_resolution_.observe(shape);
         row_quantum_ = time_resolution_.quantum(shape);
+        row_quantum_exponent_ = shape.exponent - shape.fraction_digits;
         time_offset_ = static_cast<std::size_t>(p - begin);
       }
     }

@@ -24,12 +24,26 @@
 
 namespace geste::io {
 
+// The parallel read: the file cut at line ends into one part per thread, each part read by
+// the fast path straight into its rows of the channels. It gives the single pass's session
+// bit for bit or steps aside: a part that meets anything the fast path does not take (a blank
+// or quoted line, a bad cell, an unterminated last line, a time that does not increase, a
+// time column printed with varying decimals) makes the whole file go through the single pass,
+// which says what and where.
+struct ParallelReadOptions {
+  int threads = 0;                           // 0 = one per core, 1 = the single pass only
+  std::size_t min_bytes = std::size_t{16} << 20;  // smaller files: the single pass [bytes]
+};
+
 class RowStreamer {
  public:
   RowStreamer(std::string path, const TextLayout& layout, ColumnPlan& plan);
 
   // Reads every data row. The plan's channels receive the values; the tracker the times.
-  Status run(const ProgressCallback& progress, const LineReaderOptions& line_options = {});
+  Status run(const ProgressCallback& progress, const LineReaderOptions& line_options = {},
+             const ParallelReadOptions& parallel = {});
+  // How many parts the last run() read in parallel (0 = the single pass).
+  std::size_t parallelParts() const { return parallel_parts_; }
 
   std::size_t rows() const { return rows_; }
   TimeTracker& tracker() { return tracker_; }
@@ -41,6 +55,16 @@ class RowStreamer {
 
  private:
   enum class RowOutcome { kRow, kBlank, kTruncated };
+  enum class PartOutcome { kDone, kDeclined, kCancelled };
+  struct Part;
+
+  // row_streamer_parallel.cpp. nullopt: the file is for the single pass (the channels are
+  // left empty for it); otherwise the outcome of the whole read.
+  std::optional<Status> tryParallel(const ProgressCallback& progress,
+                                    const LineReaderOptions& line_options,
+                                    const ParallelReadOptions& parallel);
+  PartOutcome readPart(Part& part, const LineReaderOptions& line_options,
+                       const ProgressCallback& progress);
 
   bool parseFast(std::string_view line);
   Result<RowOutcome> parseSlow(std::string_view line, bool unterminated);
@@ -66,6 +90,7 @@ class RowStreamer {
   std::vector<std::vector<double>*> sinks_;  // per column: its channel's values, or nullptr
   std::vector<double> row_;                  // the row being parsed
   double row_quantum_ = 1.0;                 // printed resolution of its time cell [file unit]
+  int row_quantum_exponent_ = 0;             // the same as a power of ten when fixed-decimal
   PrintResolution time_resolution_;          // of the time column, from the window on
   std::size_t time_offset_ = 0;              // byte offset of its time cell in the line
   int row_last_fraction_ = -1;        // fraction digits of its last cell (-1 = exponent form)
@@ -82,6 +107,7 @@ class RowStreamer {
   std::size_t blank_line_ = 0;  // first blank line after the data began; 0 = none
   std::size_t rows_ = 0;
   std::size_t reserved_rows_ = 0;
+  std::size_t parallel_parts_ = 0;
   TimeTracker tracker_;
   std::optional<Error> truncation_;  // the last line, cut short by the end of the file
   std::vector<std::string> warnings_;

@@ -43,6 +43,10 @@ bool ReadOptions::isValid(std::string* why) const {
     if (why) *why = "--rate must be between 1e-6 and 1e9 Hz";
     return false;
   }
+  if (threads < 0) {
+    if (why) *why = "threads must be 0 (one per core) or a positive count";
+    return false;
+  }
   if (!(format.empty() || format == "ni-text" || format == "csv" || format == "lvm")) {
     if (why) *why = "unknown format '" + format + "' (expected ni-text, lvm or csv)";
     return false;

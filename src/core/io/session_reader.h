@@ -23,6 +23,9 @@ struct ReadOptions {
   // Fraction of the file's bytes read; return false to cancel (the read then fails with
   // ErrorKind::kCancelled and returns no partial session).
   ProgressCallback progress;
+  // Threads reading a large delimited text file [count]: 0 = one per core, 1 = a single pass.
+  // The session does not depend on it (row_streamer.h, ParallelReadOptions).
+  int threads = 0;
 
   // False (with the reason in *why) for a rate that is not a positive finite number or an
   // unknown format name.
