@@ -2,10 +2,15 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cstdlib>
+#include <new>
 #include <cmath>
 #include <memory>
 #include <system_error>
 #include <thread>
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
 
 #include "core/io/atomic_file.h"
 #include "core/io/cell_parse.h"
@@ -34,8 +39,25 @@ struct RowSource {
   std::vector<const double*> columns;
 };
 
+struct FreeBytes {
+  void operator()(char* p) const { std::free(p); }
+};
+
+// A block buffer on whole transparent huge pages where the system has them: four 4 MB
+// buffers in 4 KiB pages are 4 096 first-touch page faults, ≈ 12 ms on a virtual machine.
+std::unique_ptr<char[], FreeBytes> allocateBlockBytes(std::size_t bytes) {
+  constexpr std::size_t kHuge = std::size_t{2} << 20;
+  const std::size_t rounded = (bytes + kHuge - 1) / kHuge * kHuge;
+  char* p = static_cast<char*>(std::aligned_alloc(kHuge, rounded));
+  if (p == nullptr) throw std::bad_alloc();
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+  ::madvise(p, rounded, MADV_HUGEPAGE);
+#endif
+  return std::unique_ptr<char[], FreeBytes>(p);
+}
+
 struct Block {
-  std::unique_ptr<char[]> bytes;
+  std::unique_ptr<char[], FreeBytes> bytes;
   std::size_t capacity = 0;  // [bytes]
   std::size_t used = 0;      // [bytes]
 };
@@ -50,7 +72,7 @@ void formatRows(const RowSource& source, std::size_t begin, std::size_t end, Blo
   // The last number may write scratch bytes past its end (shortest_double.h).
   const std::size_t need = (end - begin) * maxRowChars(source) + kShortestDoubleWriteBytes;
   if (block.capacity < need) {
-    block.bytes = std::make_unique_for_overwrite<char[]>(need);
+    block.bytes = allocateBlockBytes(need);
     block.capacity = need;
   }
   char* p = block.bytes.get();

@@ -86,6 +86,23 @@ std::optional<std::size_t> lineStartAfter(const ReadOnlyFile& file, std::size_t 
   return std::nullopt;
 }
 
+// '\n' in p[0, n). Byte counters per lane over runs of 255 blocks of 16 bytes, which the
+// compiler turns into vector compares and subtractions (std::count's one-byte-at-a-time loop
+// ran at 3 GB/s, a fifth of the parallel read's time).
+std::size_t countNewlines(const char* p, std::size_t n) {
+  constexpr std::size_t kLanes = 16, kRun = 255 * kLanes;
+  std::size_t count = 0, i = 0;
+  for (; i + kRun <= n; i += kRun) {
+    unsigned char lanes[kLanes] = {};
+    for (std::size_t b = 0; b < kRun; b += kLanes) {
+      for (std::size_t k = 0; k < kLanes; ++k) lanes[k] += p[i + b + k] == '\n' ? 1 : 0;
+    }
+    for (const unsigned char lane : lanes) count += lane;
+  }
+  for (; i < n; ++i) count += p[i] == '\n' ? 1 : 0;
+  return count;
+}
+
 // '\n' in bytes [begin, end); nullopt on a read error.
 std::optional<std::size_t> countLineEnds(const ReadOnlyFile& file, std::size_t begin,
                                          std::size_t end) {
@@ -95,7 +112,7 @@ std::optional<std::size_t> countLineEnds(const ReadOnlyFile& file, std::size_t b
     const long got = file.read(at, buffer.data(), std::min(buffer.size(), end - at));
     if (got <= 0) return std::nullopt;
     const auto n = static_cast<std::size_t>(got);
-    count += static_cast<std::size_t>(std::count(buffer.data(), buffer.data() + n, '\n'));
+    count += countNewlines(buffer.data(), n);
     at += n;
   }
   return count;

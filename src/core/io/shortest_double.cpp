@@ -78,7 +78,8 @@ char* writeShortestDouble(char* out, double value) {
   // Written with fixed-size copies (inlined, unlike copies of n bytes), some of which run
   // past the number's end: kShortestDoubleWriteBytes.
   char* p = out;
-  if (decimal.is_negative) *p++ = '-';
+  *p = '-';  // kept by the step below only for a negative value: no branch on the sign
+  p += decimal.is_negative ? 1 : 0;
   if (fixed_length <= sci_length) {
     if (e >= 0) {  // ddd000: n + e <= 16, the value being below 2^53
       std::memcpy(p, digits, 17);

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <optional>
 #include <vector>
 
@@ -146,10 +147,18 @@ Status runStatic(const Session& session, const CalibratedBlocks& blocks,
                  const analysis::CalibratedSeries* series, const ProcessingOptions& o,
                  ProcessingResult& r, const ProgressCallback& progress) {
   const std::size_t n = blocks.size();
-  allocateCurve(r.roll_deg, n);
-  allocateCurve(r.pitch_deg, n);
-  allocateCurve(r.yaw_deg, n);
-  r.flags.assign(n, 0);
+  // The curves' first touch (page faults: 20-40 ms for 1.2 M samples on a virtual machine)
+  // shared out too, one curve per task.
+  std::vector<double>* const curves[] = {&r.roll_deg, &r.pitch_deg, &r.yaw_deg};
+  parallelFor(std::size(curves) + 1, parallelWorkerCount(o.threads, std::size(curves) + 1),
+              [&](std::size_t k, int) {
+                if (k < std::size(curves)) {
+                  allocateCurve(*curves[k], n);
+                } else {
+                  r.flags.assign(n, 0);
+                }
+                return true;
+              });
   std::size_t first_unusable = n;
   attitude::PairStatus first_status = attitude::PairStatus::kOk;
   if (Status s = attitudeBlocks(blocks, series, o, r, &first_unusable, &first_status,
