@@ -17,11 +17,18 @@ void addSessionInputOptions(CLI::App* command, SessionInput& input) {
   command->add_option("--profile", input.profile, "sensor profile")
       ->check(CLI::IsMember({"medallion", "generic"}))
       ->capture_default_str();
+  command
+      ->add_option("--threads", input.threads,
+                   "threads reading, processing and writing (0 = one per core; 1 when many "
+                   "files run side by side, e.g. xargs -P); the results do not depend on it")
+      ->check(CLI::Range(0, 1024))
+      ->capture_default_str();
 }
 
 Result<Session> loadSession(const SessionInput& input) {
   io::ReadOptions options;
   options.rate_hz = input.rate_hz;
+  options.threads = input.threads;
   if (!input.columns.empty()) {
     auto spec = parseColumnSpec(input.columns);
     if (!spec) return spec.error();

@@ -24,9 +24,10 @@ struct SessionInput {
   std::optional<double> rate_hz;
   std::string columns;                 // --columns spec, "" = none
   std::string profile = "medallion";   // --profile medallion|generic
+  int threads = 0;                     // --threads: 0 = one per core
 };
 
-// Adds FILE (positional, required), --rate, --columns and --profile to `command`.
+// Adds FILE (positional, required), --rate, --columns, --profile and --threads to `command`.
 void addSessionInputOptions(CLI::App* command, SessionInput& input);
 
 // Reads the session the options name (through io::readSession).

@@ -80,6 +80,7 @@ int runFilter(const FilterCommandOptions& o, const CLI::App& command) {
   auto filtered = dsp::filterSession(*session, *options);
   if (!filtered) return reportError(filtered.error());
   io::CsvWriteOptions write;
+  write.threads = o.input.threads;
   if (o.with_metadata) {
     write.metadata = {{"software", std::string("geste ") + kVersion},
                       {"source", session->source_path},

@@ -146,6 +146,7 @@ Status fillProcessingOptions(const PipelineCommandOptions& o, pipeline::Processi
                         "--profile generic reads physical units)");
   }
   p.contents = pipeline::contentsFor(o.export_options);
+  p.threads = o.input.threads;
   return {};
 }
 
@@ -166,7 +167,9 @@ int runPipelineCommand(const char* command_name, const PipelineCommandOptions& o
   const auto metadata = o.with_metadata
                             ? pipeline::describeRun(*session, p, *result, o.calibration)
                             : std::vector<std::pair<std::string, std::string>>{};
-  if (Status s = pipeline::writeResultCsv(o.output, *result, *table, metadata); !s) {
+  if (Status s = pipeline::writeResultCsv(o.output, *result, *table, metadata, {},
+                                          o.input.threads);
+      !s) {
     return reportError(s.error());
   }
   for (const std::string& w : result->warnings) std::cerr << "geste: warning: " << w << '\n';

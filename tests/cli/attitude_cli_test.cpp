@@ -169,5 +169,33 @@ TEST_F(AttitudeCli, GenericProfileReadsPhysicalUnitsWithoutCalibration) {
   EXPECT_EQ(parseJsonOut(r)["disturbed"], 200);
 }
 
+// --threads changes the speed only: a session large enough to be read in parts (> 16 MB),
+// processed and written with 1, 3 and all threads, gives the same bytes; a negative count is
+// wrong usage.
+TEST_F(AttitudeCli, TheThreadCountChangesNoByteOfTheOutput) {
+  const Outcome simulated =
+      geste({"simulate", "calibration", "--rate", "1000", "--duration", "240", "--seed", "3",
+             "-o", path("long.txt"), "--truth-calibration", path("long.json")});
+  ASSERT_EQ(simulated.status, 0) << simulated.err;
+  ASSERT_GT(read(path("long.txt")).size(), std::size_t{16} << 20);
+  std::string first;
+  for (const char* threads : {"1", "3", "0"}) {
+    const std::string out = path(std::string("t") + threads + ".csv");
+    const Outcome r = geste({"attitude", path("long.txt"), "--calibration", path("long.json"),
+                             "--lowpass", "2", "--threads", threads, "-o", out});
+    ASSERT_EQ(r.status, 0) << r.err;
+    const std::string text = read(out);
+    EXPECT_EQ(lines(text).size(), 240001u);
+    if (first.empty()) {
+      first = text;
+    } else {
+      EXPECT_TRUE(text == first) << threads << " threads";
+    }
+  }
+  const Outcome refused = geste({"attitude", path("long.txt"), "--calibration",
+                                 path("long.json"), "--threads", "-1", "-o", path("x.csv")});
+  EXPECT_EQ(refused.status, 2);
+}
+
 }  // namespace
 }  // namespace geste::cli::testing

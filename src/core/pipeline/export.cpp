@@ -174,10 +174,11 @@ std::vector<std::pair<std::string, std::string>> describeRun(const Session& sess
 Status writeResultCsv(const std::string& path, const ProcessingResult& result,
                       const ExportTable& table,
                       const std::vector<std::pair<std::string, std::string>>& metadata,
-                      const ProgressCallback& progress) {
+                      const ProgressCallback& progress, int threads) {
   io::CsvWriteOptions options;
   options.metadata = metadata;
   options.progress = progress;
+  options.threads = threads;
   return io::writeCsv(path, result.time, table.columns(), options);
 }
 

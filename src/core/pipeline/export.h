@@ -69,6 +69,6 @@ std::vector<std::pair<std::string, std::string>> describeRun(const Session& sess
 Status writeResultCsv(const std::string& path, const ProcessingResult& result,
                       const ExportTable& table,
                       const std::vector<std::pair<std::string, std::string>>& metadata = {},
-                      const ProgressCallback& progress = {});
+                      const ProgressCallback& progress = {}, int threads = 0);
 
 }  // namespace geste::pipeline
