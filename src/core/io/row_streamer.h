@@ -56,15 +56,18 @@ class RowStreamer {
  private:
   enum class RowOutcome { kRow, kBlank, kTruncated };
   enum class PartOutcome { kDone, kDeclined, kCancelled };
-  struct Part;
+  struct PartRows;
 
   // row_streamer_parallel.cpp. nullopt: the file is for the single pass (the channels are
   // left empty for it); otherwise the outcome of the whole read.
   std::optional<Status> tryParallel(const ProgressCallback& progress,
                                     const LineReaderOptions& line_options,
                                     const ParallelReadOptions& parallel);
-  PartOutcome readPart(Part& part, const LineReaderOptions& line_options,
-                       const ProgressCallback& progress);
+  // Bytes [begin, end) of the file (whole lines) by the fast path into `rows`.
+  PartOutcome readPart(std::size_t begin, std::size_t end, const LineReaderOptions& line_options,
+                       PartRows& rows);
+  // Appends a part's rows to the channels and its times to the tracker, in file order.
+  bool commitPart(const PartRows& rows);
 
   bool parseFast(std::string_view line);
   Result<RowOutcome> parseSlow(std::string_view line, bool unterminated);

@@ -1,13 +1,14 @@
-// The parallel read of RowStreamer (row_streamer.h): one part of the file per thread, each
-// read by the fast path straight into its rows of the channels, or the single pass for all.
-//
-// Three steps, each on every thread: count the line ends of each part (so each part knows
-// its first row before it reads a number), size the channels (one vector per task: the page
-// faults of a fresh 70 MB are a tenth of the read on a virtual machine, shared out too), read
-// the parts. The times are then fed to the TimeTracker in row order on this thread: it decides
-// uniformity by intersecting every row's interval, which needs them in order, and costs a few
-// ns per row. Rejected: parts read into their own vectors and then appended (a copy of the
-// whole session, and its peak memory doubled while it lasts).
+// The parallel read of RowStreamer (row_streamer.h): the file cut into parts of a few MB at
+// line ends; every thread takes the next part, reads it by the fast path into a buffer of its
+// own, and the part that completes the file's order is appended to the channels (and its
+// times given to the TimeTracker) by whichever thread finished it. So the channels grow in
+// file order exactly as in the single pass, the tracker sees every time in row order (it
+// decides uniformity by intersecting every row's interval), and only a few parts' buffers
+// exist at a time (at most 2 per thread ahead of the append; memory stays the single pass's
+// plus ≈ 4 MB per buffer). Rejected, measured: counting the line ends first to read every part
+// straight into its place (a second read of the file plus a zero-fill of the channels before
+// they are written: 20 % slower here), and parts read whole into their own vectors then
+// appended (the session's memory doubled while it lasts).
 
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -15,12 +16,14 @@
 
 #include <algorithm>
 #include <atomic>
+#include <condition_variable>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <functional>
 #include <limits>
 #include <memory>
+#include <mutex>
 #include <vector>
 #if defined(__linux__)
 #include <sys/mman.h>
@@ -86,38 +89,6 @@ std::optional<std::size_t> lineStartAfter(const ReadOnlyFile& file, std::size_t 
   return std::nullopt;
 }
 
-// '\n' in p[0, n). Byte counters per lane over runs of 255 blocks of 16 bytes, which the
-// compiler turns into vector compares and subtractions (std::count's one-byte-at-a-time loop
-// ran at 3 GB/s, a fifth of the parallel read's time).
-std::size_t countNewlines(const char* p, std::size_t n) {
-  constexpr std::size_t kLanes = 16, kRun = 255 * kLanes;
-  std::size_t count = 0, i = 0;
-  for (; i + kRun <= n; i += kRun) {
-    unsigned char lanes[kLanes] = {};
-    for (std::size_t b = 0; b < kRun; b += kLanes) {
-      for (std::size_t k = 0; k < kLanes; ++k) lanes[k] += p[i + b + k] == '\n' ? 1 : 0;
-    }
-    for (const unsigned char lane : lanes) count += lane;
-  }
-  for (; i < n; ++i) count += p[i] == '\n' ? 1 : 0;
-  return count;
-}
-
-// '\n' in bytes [begin, end); nullopt on a read error.
-std::optional<std::size_t> countLineEnds(const ReadOnlyFile& file, std::size_t begin,
-                                         std::size_t end) {
-  std::vector<char> buffer(kScanBytes);
-  std::size_t count = 0;
-  for (std::size_t at = begin; at < end;) {
-    const long got = file.read(at, buffer.data(), std::min(buffer.size(), end - at));
-    if (got <= 0) return std::nullopt;
-    const auto n = static_cast<std::size_t>(got);
-    count += countNewlines(buffer.data(), n);
-    at += n;
-  }
-  return count;
-}
-
 // As the single pass asks of its column vectors (row_streamer.cpp): whole 2 MiB pages.
 void adviseHugePages(void* data, std::size_t bytes) {
 #if defined(__linux__) && defined(MADV_HUGEPAGE)
@@ -131,90 +102,92 @@ void adviseHugePages(void* data, std::size_t bytes) {
 #endif
 }
 
-template <typename T>
-void sizeColumn(std::vector<T>& v, std::size_t rows) {
-  v.clear();
-  v.reserve(rows);
-  adviseHugePages(v.data(), v.capacity() * sizeof(T));
-  v.resize(rows);
-}
-
-// Rows between two looks at the cancel flag and the progress [rows].
+// Rows between two looks at the stop flag [rows].
 constexpr std::size_t kCheckEveryRows = std::size_t{1} << 14;
+// The bytes of a part: big enough that handing parts out costs nothing, small enough that the
+// buffers of the parts read ahead stay a few MB [bytes].
+constexpr std::size_t kPartBytes = std::size_t{4} << 20;
 
 }  // namespace
 
-struct RowStreamer::Part {
-  std::size_t begin = 0;         // bytes [begin, end) of the file: whole lines
-  std::size_t end = 0;
-  std::size_t header_lines = 0;  // lines before the data (the first part only)
-  std::size_t first_row = 0;     // its first row in the session
-  std::size_t rows = 0;          // rows it holds: its line ends, minus the header lines
-  std::unique_ptr<RowStreamer> parser;  // its own row buffer and print resolutions
-  // Where its rows go, shared by every part: per file column the channel's values (nullptr
-  // for the others), the time column [s] and the power of ten of each time's last decimal.
-  const std::vector<double*>* values = nullptr;
-  double* times = nullptr;
-  std::int8_t* time_quantum_exponents = nullptr;
+// One part's rows, as readPart leaves them for commitPart: per file column its values (empty
+// for a column that is not a channel), and the time column's times [s] with the power of ten
+// of each one's last printed decimal.
+struct RowStreamer::PartRows {
+  std::vector<std::vector<double>> values;
+  std::vector<double> times;
+  std::vector<std::int8_t> time_quantum_exponents;
+  std::size_t rows = 0;
+  std::size_t first_line = 0;  // header lines to skip (the first part only)
   std::atomic<bool>* stop = nullptr;
+
+  void clear() {
+    for (std::vector<double>& v : values) v.clear();
+    times.clear();
+    time_quantum_exponents.clear();
+    rows = 0;
+  }
 };
 
-RowStreamer::PartOutcome RowStreamer::readPart(Part& part, const LineReaderOptions& line_options,
-                                               const ProgressCallback& progress) {
+RowStreamer::PartOutcome RowStreamer::readPart(std::size_t begin, std::size_t end,
+                                               const LineReaderOptions& line_options,
+                                               PartRows& out) {
   LineReaderOptions options = line_options;
-  options.begin_offset = part.begin;
-  options.end_offset = part.end;
+  options.begin_offset = begin;
+  options.end_offset = end;
   auto opened = LineReader::open(path_, options);
   if (!opened) return PartOutcome::kDeclined;  // the single pass says why
   LineReader& reader = **opened;
-  RowStreamer& p = *part.parser;
-  const std::vector<double*>& values = *part.values;
-  std::size_t row = part.first_row;
-  const std::size_t end_row = part.first_row + part.rows;
-  const double part_bytes = static_cast<double>(std::max<std::size_t>(1, part.end - part.begin));
+  out.clear();
   std::string_view line;
   while (reader.next(line)) {
-    if (reader.lineNumber() <= part.header_lines) continue;
-    if (part.begin == 0 && reader.lineNumber() == 1 && layout_.bom &&
-        line.substr(0, 3) == kUtf8Bom) {
+    if (reader.lineNumber() <= out.first_line) continue;
+    if (begin == 0 && reader.lineNumber() == 1 && layout_.bom && line.substr(0, 3) == kUtf8Bom) {
       line.remove_prefix(3);
     }
-    // More lines than '\n' (a lone CR ending), an unterminated last line, or a line the fast
-    // path does not take: the single pass's business.
-    if (row == end_row || reader.lastLineUnterminated() || !p.parseFast(line)) {
-      return PartOutcome::kDeclined;
-    }
+    // An unterminated last line or a line the fast path does not take: the single pass's.
+    if (reader.lastLineUnterminated() || !parseFast(line)) return PartOutcome::kDeclined;
     for (std::size_t c = 0; c < n_; ++c) {
-      if (double* column = values[c]) {
-        column[row] = p.row_[c];
+      if (sinks_[c] != nullptr) {
+        out.values[c].push_back(row_[c]);
         continue;
       }
       const ColumnRole role = plan_.roles[c];
       if (role == ColumnRole::kTime) {
-        if (p.row_quantum_exponent_ < std::numeric_limits<std::int8_t>::min() ||
-            p.row_quantum_exponent_ > std::numeric_limits<std::int8_t>::max()) {
+        if (row_quantum_exponent_ < std::numeric_limits<std::int8_t>::min() ||
+            row_quantum_exponent_ > std::numeric_limits<std::int8_t>::max()) {
           return PartOutcome::kDeclined;
         }
-        part.times[row] = p.row_[c] * time_unit_s_;  // as commit() gives it to the tracker
-        part.time_quantum_exponents[row] = static_cast<std::int8_t>(p.row_quantum_exponent_);
+        out.times.push_back(row_[c] * time_unit_s_);  // as commit() gives it to the tracker
+        out.time_quantum_exponents.push_back(static_cast<std::int8_t>(row_quantum_exponent_));
       } else if (role == ColumnRole::kPairTime) {
-        const double t = p.row_[time_column_];
-        if (std::abs(p.row_[c] - t) > std::max(p.row_quantum_, 1e-9 * std::max(1.0, std::abs(t)))) {
+        const double t = row_[time_column_];
+        if (std::abs(row_[c] - t) > std::max(row_quantum_, 1e-9 * std::max(1.0, std::abs(t)))) {
           return PartOutcome::kDeclined;
         }
       }
     }
-    ++row;
-    if ((row - part.first_row) % kCheckEveryRows == 0) {
-      if (part.stop->load(std::memory_order_relaxed)) return PartOutcome::kCancelled;
-      if (progress && !progress(static_cast<double>(reader.bytesConsumed()) / part_bytes)) {
-        part.stop->store(true);
-        return PartOutcome::kCancelled;
-      }
+    if (++out.rows % kCheckEveryRows == 0 && out.stop->load(std::memory_order_relaxed)) {
+      return PartOutcome::kCancelled;
     }
   }
-  if (reader.hasError() || row != end_row) return PartOutcome::kDeclined;
-  return PartOutcome::kDone;
+  return reader.hasError() ? PartOutcome::kDeclined : PartOutcome::kDone;
+}
+
+bool RowStreamer::commitPart(const PartRows& part) {
+  for (std::size_t c = 0; c < n_; ++c) {
+    if (std::vector<double>* sink = sinks_[c]) {
+      sink->insert(sink->end(), part.values[c].begin(), part.values[c].end());
+    }
+  }
+  for (std::size_t i = 0; i < part.times.size(); ++i) {
+    if (tracker_.add(part.times[i], pow10i(part.time_quantum_exponents[i]) * time_unit_s_) !=
+        TimeTracker::Verdict::kOk) {
+      return false;  // the single pass names the row
+    }
+  }
+  rows_ += part.rows;
+  return true;
 }
 
 std::optional<Status> RowStreamer::tryParallel(const ProgressCallback& progress,
@@ -228,127 +201,139 @@ std::optional<Status> RowStreamer::tryParallel(const ProgressCallback& progress,
   const std::size_t size = file.size();
   const std::size_t data_begin = std::min(layout_.header_bytes, size);
   if (size - data_begin < parallel.min_bytes) return std::nullopt;
-  const int workers = parallelWorkerCount(
-      parallel.threads, std::max<std::size_t>(1, (size - data_begin) / std::max<std::size_t>(1, parallel.min_bytes / 2)));
-  if (workers < 2) return std::nullopt;
   // An unterminated last line is the single pass's (is it cut short?): known before reading.
   if (char last = 0; file.read(size - 1, &last, 1) != 1 || last != '\n') return std::nullopt;
 
-  // The parts: equal shares of the data, each edge moved to the next line start.
-  std::vector<Part> parts(static_cast<std::size_t>(workers));
+  // The parts: edges every kPartBytes (at least 4 parts per thread), moved to line starts.
+  const int wanted = parallelWorkerCount(parallel.threads, 64);
+  if (wanted < 2) return std::nullopt;
+  const std::size_t part_bytes = std::clamp<std::size_t>(
+      (size - data_begin) / (4 * static_cast<std::size_t>(wanted)), 1, kPartBytes);
+  std::vector<std::size_t> edges{0};
   {
     std::vector<char> buffer(std::size_t{64} << 10);
-    std::size_t begin = 0;
-    for (std::size_t j = 0; j < parts.size(); ++j) {
-      parts[j].begin = begin;
-      std::size_t end = size;
-      if (j + 1 < parts.size()) {
-        const std::size_t guess = data_begin + (size - data_begin) / parts.size() * (j + 1);
-        const auto edge = lineStartAfter(file, std::max(guess, begin), line_options.max_line_bytes + 1,
-                                         buffer);
-        if (!edge || *edge >= size) return std::nullopt;
-        end = *edge;
-      }
-      parts[j].end = end;
-      begin = end;
+    for (std::size_t guess = data_begin + part_bytes; guess < size; guess += part_bytes) {
+      const auto edge = lineStartAfter(file, std::max(guess, edges.back()),
+                                       line_options.max_line_bytes + 1, buffer);
+      if (!edge) return std::nullopt;  // a line longer than the longest accepted
+      if (*edge >= size) break;
+      if (*edge > edges.back()) edges.push_back(*edge);
+      guess = std::max(guess, *edge);
     }
+    edges.push_back(size);
   }
-  parts[0].header_lines = layout_.first_data_line > 0 ? layout_.first_data_line - 1 : 0;
+  const std::size_t parts = edges.size() - 1;
+  if (parts < 2) return std::nullopt;
+  const int workers = parallelWorkerCount(parallel.threads, parts);
 
-  // Step 1: the rows of each part, from its line ends.
-  std::vector<std::optional<std::size_t>> line_ends(parts.size());
-  parallelFor(parts.size(), workers, [&](std::size_t j, int) {
-    line_ends[j] = countLineEnds(file, parts[j].begin, parts[j].end);
-    return true;
-  });
-  std::size_t total = 0;
-  for (std::size_t j = 0; j < parts.size(); ++j) {
-    if (!line_ends[j] || *line_ends[j] < parts[j].header_lines) return std::nullopt;
-    parts[j].first_row = total;
-    parts[j].rows = *line_ends[j] - parts[j].header_lines;
-    total += parts[j].rows;
-  }
   if (!reportProgress(progress, 0.0)) return Status(Error::cancelled());
+  // The channels as the single pass reserves them: growing in place, never reallocated.
+  const double bytes_per_row = layout_.bytes_per_row > 1.0 ? layout_.bytes_per_row : 2.0;
+  reserved_rows_ = static_cast<std::size_t>(static_cast<double>(size - data_begin) /
+                                            bytes_per_row * 1.25) + 1024;
+  reserved_rows_ = std::min(reserved_rows_, size / 2 + 16);
+  for (std::vector<double>* sink : sinks_) {
+    if (sink != nullptr) {
+      sink->clear();
+      sink->reserve(reserved_rows_);
+      adviseHugePages(sink->data(), sink->capacity() * sizeof(double));
+    }
+  }
+  tracker_ = TimeTracker(reserved_rows_);
+  rows_ = 0;
 
-  // Step 2: the channels (and the time column, until the tracker has seen it) sized.
-  std::vector<double*> values(n_, nullptr);
-  std::vector<double> times;
-  std::vector<std::int8_t> exponents;
-  std::vector<std::function<void()>> sizing;
-  for (std::size_t c = 0; c < n_; ++c) {
-    if (std::vector<double>* sink = sinks_[c]) sizing.emplace_back([sink, total] { sizeColumn(*sink, total); });
-  }
-  if (plan_.time_column) {
-    sizing.emplace_back([&] { sizeColumn(times, total); });
-    sizing.emplace_back([&] { sizeColumn(exponents, total); });
-  }
-  parallelFor(sizing.size(), workers, [&](std::size_t k, int) {
-    sizing[k]();
-    return true;
-  });
-  for (std::size_t c = 0; c < n_; ++c) {
-    if (sinks_[c] != nullptr) values[c] = sinks_[c]->data();
-  }
-
-  // Step 3: the parts, each with its own parser; progress from the part on this thread.
+  // Parts in flight: part j uses slot j % slots, taken only once part j - slots is appended.
+  const std::size_t slots = 2 * static_cast<std::size_t>(workers) + 1;
   std::atomic<bool> stop{false};
-  std::vector<PartOutcome> outcomes(parts.size(), PartOutcome::kDeclined);
-  for (Part& part : parts) {
-    part.parser = std::make_unique<RowStreamer>(path_, layout_, plan_);
-    part.values = &values;
-    part.times = times.data();
-    part.time_quantum_exponents = exponents.data();
-    part.stop = &stop;
+  std::vector<PartRows> rows(slots);
+  std::vector<std::size_t> ready(slots, static_cast<std::size_t>(-1));  // part read in a slot
+  for (PartRows& r : rows) {
+    r.values.resize(n_);
+    r.stop = &stop;
   }
-  parallelFor(parts.size(), workers, [&](std::size_t j, int worker) {
-    ProgressCallback mine;
-    if (worker == 0 && progress) {
-      const double share = 1.0 / static_cast<double>(parts.size());
-      const double done_before = static_cast<double>(j) * share;
-      mine = [&progress, share, done_before](double f) { return progress(done_before + share * f); };
+  std::vector<std::unique_ptr<RowStreamer>> parsers;  // one per worker: row buffer, resolution
+  for (int w = 0; w < workers; ++w) {
+    parsers.push_back(std::make_unique<RowStreamer>(path_, layout_, plan_));
+  }
+  std::mutex mutex;  // guards next_part, appended, appending, ready, outcome
+  std::condition_variable changed;
+  std::size_t next_part = 0, appended = 0;
+  bool appending = false;
+  PartOutcome outcome = PartOutcome::kDone;
+
+  const auto finish = [&](PartOutcome o, std::unique_lock<std::mutex>&) {
+    if (outcome == PartOutcome::kDone) outcome = o;
+    stop.store(true);
+    changed.notify_all();
+  };
+  parallelFor(static_cast<std::size_t>(workers), workers, [&](std::size_t, int worker) {
+    RowStreamer& parser = *parsers[static_cast<std::size_t>(worker)];
+    std::unique_lock lock(mutex);
+    while (true) {
+      changed.wait(lock, [&] {
+        return stop.load() || next_part >= parts || next_part < appended + slots;
+      });
+      if (stop.load() || next_part >= parts) return true;
+      const std::size_t j = next_part++;
+      PartRows& mine = rows[j % slots];
+      lock.unlock();
+      mine.first_line = j == 0 && layout_.first_data_line > 0 ? layout_.first_data_line - 1 : 0;
+      const PartOutcome read = parser.readPart(edges[j], edges[j + 1], line_options, mine);
+      lock.lock();
+      if (read != PartOutcome::kDone) {
+        finish(read, lock);
+        return true;
+      }
+      ready[j % slots] = j;
+      // Append every part that is next in file order, one appender at a time.
+      while (!appending && !stop.load() && appended < parts &&
+             ready[appended % slots] == appended) {
+        appending = true;
+        PartRows& next = rows[appended % slots];
+        lock.unlock();
+        const bool ok = commitPart(next);
+        lock.lock();
+        appending = false;
+        if (!ok) {
+          finish(PartOutcome::kDeclined, lock);
+          return true;
+        }
+        ++appended;
+        changed.notify_all();
+      }
+      if (worker == 0 && progress) {
+        const double fraction = static_cast<double>(appended) / static_cast<double>(parts);
+        lock.unlock();
+        const bool go_on = progress(fraction);
+        lock.lock();
+        if (!go_on) finish(PartOutcome::kCancelled, lock);
+      }
     }
-    outcomes[j] = readPart(parts[j], line_options, mine);
-    if (outcomes[j] != PartOutcome::kDone) stop.store(true);
-    return outcomes[j] == PartOutcome::kDone;
   });
 
-  bool declined = false;
-  for (const PartOutcome outcome : outcomes) {
-    if (outcome == PartOutcome::kCancelled && !declined) {
-      for (std::vector<double>* sink : sinks_) {
-        if (sink != nullptr) sink->clear();
-      }
-      return Status(Error::cancelled());
-    }
-    if (outcome != PartOutcome::kDone) declined = true;
-  }
   // The quanta the parts gave their times are the single pass's when its state was fixed-
   // decimal on every row: trailing zeros seen in the window, or one count of decimals all
   // through the file (row_streamer.h, PrintResolution).
-  if (!declined && plan_.time_column && time_column_ < layout_.resolutions.size()) {
+  bool declined = outcome == PartOutcome::kDeclined ||
+                  (outcome == PartOutcome::kDone && appended != parts);
+  if (outcome == PartOutcome::kDone && !declined && plan_.time_column &&
+      time_column_ < layout_.resolutions.size()) {
     const bool window_trailing_zero = layout_.resolutions[time_column_].sawTrailingZero();
-    const bool same_decimals = std::all_of(parts.begin(), parts.end(), [&](const Part& part) {
-      return part.parser->time_resolution_.sameFractionDigits();
+    const bool same_decimals = std::all_of(parsers.begin(), parsers.end(), [](const auto& p) {
+      return p->time_resolution_.sameFractionDigits();
     });
     declined = !window_trailing_zero && !same_decimals;
   }
-  if (!declined && plan_.time_column) {
-    tracker_ = TimeTracker(total);
-    for (std::size_t i = 0; i < total && !declined; ++i) {
-      declined = tracker_.add(times[i], pow10i(exponents[i]) * time_unit_s_) !=
-                 TimeTracker::Verdict::kOk;
-    }
-  }
-  if (declined) {
+  if (outcome == PartOutcome::kCancelled || declined) {
     for (std::vector<double>* sink : sinks_) {
       if (sink != nullptr) sink->clear();
     }
     tracker_ = TimeTracker();
+    rows_ = 0;
+    if (outcome == PartOutcome::kCancelled) return Status(Error::cancelled());
     return std::nullopt;
   }
-  rows_ = total;
-  reserved_rows_ = total;
-  parallel_parts_ = parts.size();
+  parallel_parts_ = parts;
   if (!reportProgress(progress, 1.0)) return Status(Error::cancelled());
   return Status();
 }

@@ -193,7 +193,7 @@ TEST(ParallelRead, WellFormedFilesAreReadInPartsWithTheSinglePassBits) {
   for (const Case& c : cases) {
     SCOPED_TRACE(c.name);
     const std::string path = dir.write(c.name, fileOf(c.style, rowsOf(c.style, 5000, 7)));
-    EXPECT_EQ(partsUsed(path, 3), 3u);
+    EXPECT_GT(partsUsed(path, 3), 3u);  // parts of a few rows each, handed to 3 threads
     EXPECT_EQ(partsUsed(path, 1), 0u);
     expectSameOutcome(path);
     auto read = readWith(path, 3);
