@@ -62,7 +62,10 @@ char* writeShortestDouble(char* out, double value) {
   const auto decimal = jkj::dragonbox::to_decimal(value);
   const std::uint64_t significand = decimal.significand;
   // Its 17 digits, zero-padded, at fixed places: no loop and no branch on the digit count.
-  char padded[20];
+  // The copies below read up to 34 bytes from it (digits past the number are scratch): the
+  // tail is defined so that nothing reads outside the array or uninitialised bytes.
+  char padded[40];
+  std::memset(padded + 17, '0', sizeof padded - 17);
   const std::uint64_t high = significand / 100000000;  // < 10^9
   padded[0] = static_cast<char>('0' + high / 100000000);
   writeEightDigits(padded + 1, static_cast<std::uint32_t>(high % 100000000));
