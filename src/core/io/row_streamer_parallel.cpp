@@ -1,11 +1,11 @@
-// The parallel read of RowStreamer (row_streamer.h): the file cut into parts of a few MB at
-// line ends; every thread takes the next part, reads it by the fast path into a buffer of its
+// The parallel read of RowStreamer (row_streamer.h): the file cut into parts of 1 MB at line
+// ends; every thread takes the next part, reads it by the fast path into a buffer of its
 // own, and the part that completes the file's order is appended to the channels (and its
 // times given to the TimeTracker) by whichever thread finished it. So the channels grow in
 // file order exactly as in the single pass, the tracker sees every time in row order (it
 // decides uniformity by intersecting every row's interval), and only a few parts' buffers
 // exist at a time (at most 2 per thread ahead of the append; memory stays the single pass's
-// plus ≈ 4 MB per buffer). Rejected, measured: counting the line ends first to read every part
+// plus ≈ 1 MB per buffer). Rejected, measured: counting the line ends first to read every part
 // straight into its place (a second read of the file plus a zero-fill of the channels before
 // they are written: 20 % slower here), and parts read whole into their own vectors then
 // appended (the session's memory doubled while it lasts).
@@ -104,9 +104,10 @@ void adviseHugePages(void* data, std::size_t bytes) {
 
 // Rows between two looks at the stop flag [rows].
 constexpr std::size_t kCheckEveryRows = std::size_t{1} << 14;
-// The bytes of a part: big enough that handing parts out costs nothing, small enough that the
-// buffers of the parts read ahead stay a few MB [bytes].
-constexpr std::size_t kPartBytes = std::size_t{4} << 20;
+// The bytes of a part: big enough that handing parts out costs nothing, small enough that a
+// part's rows stay in the cache until they are appended (measured on the 20-minute bench
+// session: 150-156 ms with 1 MB parts, 168-198 ms with 4 MB, 150-164 ms with 512 KB) [bytes].
+constexpr std::size_t kPartBytes = std::size_t{1} << 20;
 
 }  // namespace
 
