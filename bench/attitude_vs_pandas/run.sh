@@ -28,7 +28,9 @@ trap 'rm -rf "$tmp"' EXIT INT TERM
 # Before the export below: GNU nproc honours OMP_NUM_THREADS.
 echo "machine: $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //')," \
      "$(nproc) cores, load average $(cut -d' ' -f1-3 /proc/loadavg)"
-# One thread for numpy's BLAS: geste is single-threaded too, and the machine is shared.
+# One thread for numpy's BLAS (the script's steps are not BLAS work; extra threads only add
+# noise). pandas and numpy run on one core; geste uses every core by default, and is timed a
+# second time with --threads 1 for the one-core comparison.
 export OPENBLAS_NUM_THREADS=1 OMP_NUM_THREADS=1
 echo "versions: $("$geste" --version), $("$python" -c 'import sys, pandas, numpy, scipy;
 print("python %s, pandas %s, numpy %s, scipy %s" % (sys.version.split()[0], pandas.__version__,
@@ -45,18 +47,24 @@ calibration="$tmp/calibration.json"
 hyperfine --warmup 1 --runs "$runs" --export-json "$tmp/times.json" \
   -n geste "$geste attitude $session --calibration $calibration --lowpass 2 --order 5 \
             -o $tmp/geste.csv" \
+  -n geste-1-thread "$geste attitude $session --calibration $calibration --lowpass 2 \
+                     --order 5 --threads 1 -o $tmp/geste1.csv" \
   -n pandas "$python $here/attitude_pandas.py $session $calibration $tmp/pandas.csv \
              --lowpass 2 --order 5"
 
 "$python" "$here/compare.py" "$tmp/geste.csv" "$tmp/pandas.csv" 0.01
+cmp -s "$tmp/geste.csv" "$tmp/geste1.csv" ||
+  { echo "attitude_vs_pandas: --threads 1 wrote other bytes than the default" >&2; exit 1; }
+echo "geste --threads 1: the same bytes as the default"
 "$python" - "$tmp/times.json" <<'PY'
 import json, sys
 r = {x["command"]: x for x in json.load(open(sys.argv[1]))["results"]}
-g, p = r["geste"], r["pandas"]
-for name, x in (("geste", g), ("pandas", p)):
-    print(f"{name:6s}: wall mean {x['mean']:.3f} s, median {x['median']:.3f} s, "
+g, g1, p = r["geste"], r["geste-1-thread"], r["pandas"]
+for name, x in (("geste", g), ("geste-1-thread", g1), ("pandas", p)):
+    print(f"{name:14s}: wall mean {x['mean']:.3f} s, median {x['median']:.3f} s, "
           f"min {x['min']:.3f} s; cpu user {x['user']:.3f} s + system {x['system']:.3f} s")
 cpu = lambda x: x["user"] + x["system"]
-print(f"ratio pandas / geste: {p['median'] / g['median']:.1f}x wall median, "
-      f"{p['min'] / g['min']:.1f}x wall min, {cpu(p) / cpu(g):.1f}x cpu (user + system)")
+for name, x in (("geste", g), ("geste --threads 1", g1)):
+    print(f"ratio pandas / {name}: {p['median'] / x['median']:.1f}x wall median, "
+          f"{p['min'] / x['min']:.1f}x wall min, {cpu(p) / cpu(x):.1f}x cpu (user + system)")
 PY
