@@ -8,10 +8,8 @@
 #include <memory>
 #include <system_error>
 #include <thread>
-#if defined(__linux__)
-#include <sys/mman.h>
-#endif
 
+#include "core/common/huge_pages.h"
 #include "core/io/atomic_file.h"
 #include "core/io/cell_parse.h"
 #include "core/io/datetime_parse.h"
@@ -50,9 +48,7 @@ std::unique_ptr<char[], FreeBytes> allocateBlockBytes(std::size_t bytes) {
   const std::size_t rounded = (bytes + kHuge - 1) / kHuge * kHuge;
   char* p = static_cast<char*>(std::aligned_alloc(kHuge, rounded));
   if (p == nullptr) throw std::bad_alloc();
-#if defined(__linux__) && defined(MADV_HUGEPAGE)
-  ::madvise(p, rounded, MADV_HUGEPAGE);
-#endif
+  adviseHugePages(p, rounded);
   return std::unique_ptr<char[], FreeBytes>(p);
 }
 

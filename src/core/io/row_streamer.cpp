@@ -4,10 +4,8 @@
 #include <charconv>
 #include <cmath>
 #include <cstdint>
-#if defined(__linux__)
-#include <sys/mman.h>
-#endif
 
+#include "core/common/huge_pages.h"
 #include "core/io/cell_parse.h"
 #include "core/io/header_metadata.h"
 #include "core/io/line_reader.h"
@@ -44,21 +42,6 @@ std::string delimiterName(char d) {
   }
 }
 
-// Filling 200 MB of fresh column memory costs one page fault per 4 KiB page — a third of the
-// read time on a virtual machine. Transparent huge pages (2 MiB) make that 512 times fewer;
-// with THP in its usual "madvise" mode they must be asked for. Only whole 2 MiB pages inside
-// the buffer are advised, so the untouched tail of a reservation stays free.
-void adviseHugePages(void* data, std::size_t bytes) {
-#if defined(__linux__) && defined(MADV_HUGEPAGE)
-  constexpr std::uintptr_t kHuge = std::uintptr_t{2} << 20;
-  const auto begin = (reinterpret_cast<std::uintptr_t>(data) + kHuge - 1) & ~(kHuge - 1);
-  const auto end = (reinterpret_cast<std::uintptr_t>(data) + bytes) & ~(kHuge - 1);
-  if (end > begin) ::madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
-#else
-  (void)data;
-  (void)bytes;
-#endif
-}
 
 std::string shortNumber(double v) {
   char buf[32];

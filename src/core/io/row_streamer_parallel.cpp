@@ -25,10 +25,8 @@
 #include <memory>
 #include <mutex>
 #include <vector>
-#if defined(__linux__)
-#include <sys/mman.h>
-#endif
 
+#include "core/common/huge_pages.h"
 #include "core/common/parallel.h"
 #include "core/io/cell_parse.h"
 #include "core/io/row_streamer.h"
@@ -89,18 +87,6 @@ std::optional<std::size_t> lineStartAfter(const ReadOnlyFile& file, std::size_t 
   return std::nullopt;
 }
 
-// As the single pass asks of its column vectors (row_streamer.cpp): whole 2 MiB pages.
-void adviseHugePages(void* data, std::size_t bytes) {
-#if defined(__linux__) && defined(MADV_HUGEPAGE)
-  constexpr std::uintptr_t kHuge = std::uintptr_t{2} << 20;
-  const auto begin = (reinterpret_cast<std::uintptr_t>(data) + kHuge - 1) & ~(kHuge - 1);
-  const auto end = (reinterpret_cast<std::uintptr_t>(data) + bytes) & ~(kHuge - 1);
-  if (end > begin) ::madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
-#else
-  (void)data;
-  (void)bytes;
-#endif
-}
 
 // Rows between two looks at the stop flag [rows].
 constexpr std::size_t kCheckEveryRows = std::size_t{1} << 14;

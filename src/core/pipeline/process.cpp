@@ -4,10 +4,7 @@
 #include <cstdio>
 #include <vector>
 
-#if defined(__linux__)
-#include <sys/mman.h>
-#endif
-
+#include "core/common/huge_pages.h"
 #include "core/pipeline/calibrated_blocks.h"
 #include "core/pipeline/series_ops.h"
 #include "core/pipeline/steps.h"
@@ -26,13 +23,7 @@ Error sessionError(const Session& session, ErrorKind kind, std::string message) 
 void allocateCurve(std::vector<double>& curve, std::size_t n) {
   curve.clear();
   curve.reserve(n);
-#if defined(__linux__) && defined(MADV_HUGEPAGE)
-  constexpr std::uintptr_t kHuge = std::uintptr_t{2} << 20;
-  const auto data = reinterpret_cast<std::uintptr_t>(curve.data());
-  const std::uintptr_t begin = (data + kHuge - 1) & ~(kHuge - 1);
-  const std::uintptr_t end = (data + n * sizeof(double)) & ~(kHuge - 1);
-  if (end > begin) ::madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
-#endif
+  adviseHugePages(curve.data(), n * sizeof(double));
   curve.resize(n);
 }
 
