@@ -24,8 +24,9 @@
 
 namespace geste::io {
 
-// The parallel read: the file cut at line ends into one part per thread, each part read by
-// the fast path straight into its rows of the channels. It gives the single pass's session
+// The parallel read: the file cut at line ends into parts of 1 MB, each read by the fast path
+// on the next free thread and appended to the channels in file order (row_streamer_parallel.cpp).
+// It gives the single pass's session
 // bit for bit or steps aside: a part that meets anything the fast path does not take (a blank
 // or quoted line, a bad cell, an unterminated last line, a time that does not increase, a
 // time column printed with varying decimals) makes the whole file go through the single pass,

@@ -20,7 +20,6 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
-#include <functional>
 #include <limits>
 #include <memory>
 #include <mutex>
@@ -34,8 +33,8 @@
 namespace geste::io {
 namespace {
 
-// A read-only descriptor for pread() (line ends counted, part edges found), closed on scope
-// exit.
+// A read-only descriptor for pread() (the part edges found, the last byte checked), closed
+// on scope exit.
 class ReadOnlyFile {
  public:
   explicit ReadOnlyFile(const std::string& path) : fd_(::open(path.c_str(), O_RDONLY)) {}
@@ -67,8 +66,6 @@ class ReadOnlyFile {
   int fd_ = -1;
 };
 
-constexpr std::size_t kScanBytes = std::size_t{1} << 20;
-
 // The offset just after the first '\n' at or after `from`, looking at most `limit` bytes;
 // nullopt when there is none (a line longer than the limit, or the end of the file).
 std::optional<std::size_t> lineStartAfter(const ReadOnlyFile& file, std::size_t from,
@@ -80,13 +77,13 @@ std::optional<std::size_t> lineStartAfter(const ReadOnlyFile& file, std::size_t 
     if (got <= 0) return std::nullopt;
     const auto n = static_cast<std::size_t>(got);
     if (const void* nl = std::memchr(buffer.data(), '\n', n)) {
-      return from + looked + static_cast<std::size_t>(static_cast<const char*>(nl) - buffer.data()) + 1;
+      const auto at = static_cast<std::size_t>(static_cast<const char*>(nl) - buffer.data());
+      return from + looked + at + 1;
     }
     looked += n;
   }
   return std::nullopt;
 }
-
 
 // Rows between two looks at the stop flag [rows].
 constexpr std::size_t kCheckEveryRows = std::size_t{1} << 14;
