@@ -76,6 +76,25 @@ RowStreamer::RowStreamer(std::string path, const TextLayout& layout, ColumnPlan&
   }
 }
 
+void RowStreamer::reserveChannels(std::size_t file_bytes) {
+  // Reserve from the window's bytes per row, with a margin: pages of a reservation that are
+  // never written cost no memory, while a vector that outgrows its capacity copies itself
+  // (briefly doubling the peak) — the one thing to avoid on a 1-hour file.
+  const double bytes_per_row = layout_.bytes_per_row > 1.0 ? layout_.bytes_per_row : 2.0;
+  const double data_bytes =
+      static_cast<double>(file_bytes - std::min(file_bytes, layout_.header_bytes));
+  reserved_rows_ = static_cast<std::size_t>(data_bytes / bytes_per_row * 1.25) + 1024;
+  reserved_rows_ = std::min(reserved_rows_, file_bytes / 2 + 16);
+  for (std::vector<double>* sink : sinks_) {
+    if (sink != nullptr) {
+      sink->clear();
+      sink->reserve(reserved_rows_);
+      adviseHugePages(sink->data(), sink->capacity() * sizeof(double));
+    }
+  }
+  tracker_ = TimeTracker(reserved_rows_);
+}
+
 Status RowStreamer::run(const ProgressCallback& progress, const LineReaderOptions& line_options,
                         const ParallelReadOptions& parallel) {
   if (std::optional<Status> done = tryParallel(progress, line_options, parallel)) return *done;
@@ -84,20 +103,7 @@ Status RowStreamer::run(const ProgressCallback& progress, const LineReaderOption
   LineReader& reader = **opened;
   const std::size_t size = reader.fileSize();
 
-  // Reserve from the window's bytes per row, with a margin: pages of a reservation that are
-  // never written cost no memory, while a vector that outgrows its capacity copies itself
-  // (briefly doubling the peak) — the one thing to avoid on a 1-hour file.
-  const double bytes_per_row = layout_.bytes_per_row > 1.0 ? layout_.bytes_per_row : 2.0;
-  const double data_bytes = static_cast<double>(size - std::min(size, layout_.header_bytes));
-  reserved_rows_ = static_cast<std::size_t>(data_bytes / bytes_per_row * 1.25) + 1024;
-  reserved_rows_ = std::min(reserved_rows_, size / 2 + 16);
-  for (std::vector<double>* sink : sinks_) {
-    if (sink != nullptr) {
-      sink->reserve(reserved_rows_);
-      adviseHugePages(sink->data(), sink->capacity() * sizeof(double));
-    }
-  }
-  tracker_ = TimeTracker(reserved_rows_);
+  reserveChannels(size);
 
   const std::size_t step = std::clamp<std::size_t>(size / 100, 4096, 1u << 20);
   std::size_t next_report = step;

@@ -69,6 +69,8 @@ class RowStreamer {
                        PartRows& rows);
   // Appends a part's rows to the channels and its times to the tracker, in file order.
   bool commitPart(const PartRows& rows);
+  // The channels reserved for the rows a file of this size holds, and the tracker reset.
+  void reserveChannels(std::size_t file_bytes);
 
   bool parseFast(std::string_view line);
   Result<RowOutcome> parseSlow(std::string_view line, bool unterminated);

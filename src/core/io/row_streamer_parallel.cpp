@@ -211,19 +211,7 @@ std::optional<Status> RowStreamer::tryParallel(const ProgressCallback& progress,
   const int workers = parallelWorkerCount(parallel.threads, parts);
 
   if (!reportProgress(progress, 0.0)) return Status(Error::cancelled());
-  // The channels as the single pass reserves them: growing in place, never reallocated.
-  const double bytes_per_row = layout_.bytes_per_row > 1.0 ? layout_.bytes_per_row : 2.0;
-  reserved_rows_ = static_cast<std::size_t>(static_cast<double>(size - data_begin) /
-                                            bytes_per_row * 1.25) + 1024;
-  reserved_rows_ = std::min(reserved_rows_, size / 2 + 16);
-  for (std::vector<double>* sink : sinks_) {
-    if (sink != nullptr) {
-      sink->clear();
-      sink->reserve(reserved_rows_);
-      adviseHugePages(sink->data(), sink->capacity() * sizeof(double));
-    }
-  }
-  tracker_ = TimeTracker(reserved_rows_);
+  reserveChannels(size);  // as the single pass: growing in place, never reallocated
   rows_ = 0;
 
   // Parts in flight: part j uses slot j % slots, taken only once part j - slots is appended.
