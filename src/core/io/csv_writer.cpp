@@ -2,14 +2,15 @@
 
 #include <algorithm>
 #include <charconv>
-#include <cstdlib>
-#include <new>
 #include <cmath>
+#include <cstdlib>
 #include <memory>
+#include <new>
 #include <system_error>
 #include <thread>
 
 #include "core/common/huge_pages.h"
+#include "core/common/parallel.h"
 #include "core/io/atomic_file.h"
 #include "core/io/cell_parse.h"
 #include "core/io/datetime_parse.h"
@@ -82,12 +83,6 @@ void formatRows(const RowSource& source, std::size_t begin, std::size_t end, Blo
     *p++ = '\n';
   }
   block.used = static_cast<std::size_t>(p - block.bytes.get());
-}
-
-int threadCount(int requested) {
-  if (requested > 0) return std::min(requested, kMaxCsvWriteThreads);
-  const unsigned cores = std::thread::hardware_concurrency();  // 0 when unknown
-  return std::clamp(static_cast<int>(cores), 1, kMaxCsvWriteThreads);
 }
 
 std::size_t ceilDiv(std::size_t a, std::size_t b) { return (a + b - 1) / b; }
@@ -192,7 +187,7 @@ Status writeCsv(const std::string& path, const TimeBase& time,
   for (const CsvColumn& column : columns) source.columns.push_back(column.values.data());
   const std::size_t max_block_rows = std::max<std::size_t>(1, kBlockBytes / maxRowChars(source));
   const std::size_t min_block_rows = options.threads == 0 ? kMinAutoBlockRows : 1;
-  const int threads = threadCount(options.threads);
+  const int threads = parallelWorkerCount(options.threads, kMaxCsvWriteThreads);
   // Rounds of up to `threads` contiguous blocks: this thread formats the first, one started
   // thread each of the others; then a writer thread writes them in row order while the next
   // round is formatted into the other set of blocks (with the fast formatter the writing is a

@@ -10,6 +10,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/common/parallel.h"
 #include "core/common/progress.h"
 #include "core/common/result.h"
 #include "core/model/session.h"
@@ -37,7 +38,7 @@ struct CsvWriteOptions {
 
 // The most formatting threads writeCsv uses [count], whatever `threads` asks: each holds a
 // block buffer of a few MB.
-inline constexpr int kMaxCsvWriteThreads = 16;
+inline constexpr int kMaxCsvWriteThreads = kMaxParallelThreads;
 
 // time_s (from `time`), then `columns`, each as long as `time`. Refuses invalid options
 // (kUsage), and (kProcessing, nothing written) a column of another length and a NaN or infinite
