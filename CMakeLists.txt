@@ -48,6 +48,10 @@ endif()
 set(GESTE_CORE_MODULES common model io dsp earth attitude sim calibration analysis pipeline)
 
 add_subdirectory(src)
+# The Qt workbench wraps the core: geste_app (ui/) and geste-workbench.
+if(GESTE_BUILD_APP)
+  add_subdirectory(ui)
+endif()
 
 if(GESTE_BUILD_TESTS)
   add_subdirectory(tests)

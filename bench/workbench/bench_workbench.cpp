@@ -22,15 +22,15 @@
 #include <memory>
 #include <random>
 
-#include "app/controllers/session_controller.h"
-#include "app/export/csv_export.h"
-#include "app/export/export_curves.h"
-#include "app/models/loaded_session.h"
-#include "app/models/time_window.h"
-#include "app/plot/decimation.h"
-#include "app/views/channel_chart_view.h"
-#include "app/views/main_window.h"
-#include "app/views/time_plots_view.h"
+#include "ui/controllers/session_controller.h"
+#include "ui/export/csv_export.h"
+#include "ui/export/export_curves.h"
+#include "ui/models/loaded_session.h"
+#include "ui/models/time_window.h"
+#include "ui/plot/decimation.h"
+#include "ui/views/channel_chart_view.h"
+#include "ui/views/main_window.h"
+#include "ui/views/time_plots_view.h"
 
 namespace {
 

@@ -4,7 +4,7 @@
 <context>
     <name>CalibrationController</name>
     <message>
-        <location filename="../../src/app/controllers/calibration_controller.cpp" line="+42" />
+        <location filename="../../ui/controllers/calibration_controller.cpp" line="+42" />
         <source>Good</source>
         <translation type="unfinished" />
     </message>
@@ -62,7 +62,7 @@
 <context>
     <name>CalibrationLibrary</name>
     <message>
-        <location filename="../../src/app/models/calibration_library.cpp" line="+45" />
+        <location filename="../../ui/models/calibration_library.cpp" line="+45" />
         <source>Good</source>
         <translation type="unfinished" />
     </message>
@@ -105,7 +105,7 @@
 <context>
     <name>CalibrationPanel</name>
     <message>
-        <location filename="../../src/app/views/calibration_panel.cpp" line="+57" />
+        <location filename="../../ui/views/calibration_panel.cpp" line="+57" />
         <source>file</source>
         <translation type="unfinished" />
     </message>
@@ -309,7 +309,7 @@ Correct the file, or load, compute or choose another calibration.</source>
 <context>
     <name>ChannelChartView</name>
     <message>
-        <location filename="../../src/app/views/channel_chart_view.cpp" line="+54" />
+        <location filename="../../ui/views/channel_chart_view.cpp" line="+54" />
         <source>Time (s)</source>
         <translation type="unfinished" />
     </message>
@@ -317,7 +317,7 @@ Correct the file, or load, compute or choose another calibration.</source>
 <context>
     <name>ChannelGroups</name>
     <message>
-        <location filename="../../src/app/plot/channel_groups.cpp" line="+20" />
+        <location filename="../../ui/plot/channel_groups.cpp" line="+20" />
         <source>Accelerometer</source>
         <translation type="unfinished" />
     </message>
@@ -335,7 +335,7 @@ Correct the file, or load, compute or choose another calibration.</source>
 <context>
     <name>CursorOverlay</name>
     <message>
-        <location filename="../../src/app/views/cursor_overlay.cpp" line="+210" />
+        <location filename="../../ui/views/cursor_overlay.cpp" line="+210" />
         <source>A</source>
         <translation type="unfinished" />
     </message>
@@ -363,7 +363,7 @@ Correct the file, or load, compute or choose another calibration.</source>
 <context>
     <name>ExportController</name>
     <message>
-        <location filename="../../src/app/controllers/export_controller.cpp" line="+139" />
+        <location filename="../../ui/controllers/export_controller.cpp" line="+139" />
         <source>Geste workbench</source>
         <translation type="unfinished" />
     </message>
@@ -426,7 +426,7 @@ Correct the file, or load, compute or choose another calibration.</source>
 <context>
     <name>ExportDialog</name>
     <message>
-        <location filename="../../src/app/dialogs/export_dialog.cpp" line="+32" />
+        <location filename="../../ui/dialogs/export_dialog.cpp" line="+32" />
         <source>&amp;Whole session</source>
         <translation type="unfinished" />
     </message>
@@ -549,7 +549,7 @@ Correct the file, or load, compute or choose another calibration.</source>
 <context>
     <name>ImportController</name>
     <message>
-        <location filename="../../src/app/controllers/import_controller.cpp" line="+33" />
+        <location filename="../../ui/controllers/import_controller.cpp" line="+33" />
         <source>Import a session</source>
         <translation type="unfinished" />
     </message>
@@ -587,7 +587,7 @@ Correct the file, or load, compute or choose another calibration.</source>
 <context>
     <name>ImportDialog</name>
     <message>
-        <location filename="../../src/app/dialogs/import_dialog.cpp" line="+26" />
+        <location filename="../../ui/dialogs/import_dialog.cpp" line="+26" />
         <source>NI text</source>
         <translation type="unfinished" />
     </message>
@@ -826,7 +826,7 @@ Correct the file, or load, compute or choose another calibration.</source>
 <context>
     <name>InspectorPanel</name>
     <message>
-        <location filename="../../src/app/views/inspector_panel.cpp" line="+114" />
+        <location filename="../../ui/views/inspector_panel.cpp" line="+114" />
         <source>Cursors A / B</source>
         <translation type="unfinished" />
     </message>
@@ -1028,7 +1028,7 @@ Correct the file, or load, compute or choose another calibration.</source>
 <context>
     <name>LanguageController</name>
     <message>
-        <location filename="../../src/app/controllers/language_controller.cpp" line="+97" />
+        <location filename="../../ui/controllers/language_controller.cpp" line="+97" />
         <source>&amp;Language</source>
         <translation type="unfinished" />
     </message>
@@ -1041,7 +1041,7 @@ Correct the file, or load, compute or choose another calibration.</source>
 <context>
     <name>LoadProgressWidget</name>
     <message>
-        <location filename="../../src/app/views/load_progress_widget.cpp" line="+20" />
+        <location filename="../../ui/views/load_progress_widget.cpp" line="+20" />
         <source>Cancel</source>
         <translation type="unfinished" />
     </message>
@@ -1059,7 +1059,7 @@ Correct the file, or load, compute or choose another calibration.</source>
 <context>
     <name>MainWindow</name>
     <message>
-        <location filename="../../src/app/views/main_window.cpp" line="+46" />
+        <location filename="../../ui/views/main_window.cpp" line="+46" />
         <source>Geste workbench</source>
         <translation type="unfinished" />
     </message>
@@ -1105,27 +1105,27 @@ Correct the file, or load, compute or choose another calibration.</source>
     </message>
     <message>
         <location line="+6" />
-        <location filename="../../src/app/views/main_window_processing.cpp" line="+112" />
-        <location filename="../../src/app/views/main_window_tools.cpp" line="+139" />
+        <location filename="../../ui/views/main_window_processing.cpp" line="+112" />
+        <location filename="../../ui/views/main_window_tools.cpp" line="+139" />
         <source>&amp;File</source>
         <translation type="unfinished" />
     </message>
     <message>
         <location line="+4" />
-        <location filename="../../src/app/views/main_window_processing.cpp" line="+12" />
-        <location filename="../../src/app/views/main_window_tools.cpp" line="-20" />
+        <location filename="../../ui/views/main_window_processing.cpp" line="+12" />
+        <location filename="../../ui/views/main_window_tools.cpp" line="-20" />
         <source>&amp;View</source>
         <translation type="unfinished" />
     </message>
     <message>
         <location line="+4" />
-        <location filename="../../src/app/views/main_window_tools.cpp" line="-5" />
+        <location filename="../../ui/views/main_window_tools.cpp" line="-5" />
         <source>&amp;Help</source>
         <translation type="unfinished" />
     </message>
     <message>
         <location line="+3" />
-        <location filename="../../src/app/views/main_window_processing.cpp" line="-49" />
+        <location filename="../../ui/views/main_window_processing.cpp" line="-49" />
         <source>Session</source>
         <translation type="unfinished" />
     </message>
@@ -1135,7 +1135,7 @@ Correct the file, or load, compute or choose another calibration.</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../../src/app/views/main_window_tools.cpp" line="-56" />
+        <location filename="../../ui/views/main_window_tools.cpp" line="-56" />
         <source>Inspector</source>
         <translation type="unfinished" />
     </message>
@@ -1240,7 +1240,7 @@ Correct the file, or load, compute or choose another calibration.</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../../src/app/views/main_window_export.cpp" line="+61" />
+        <location filename="../../ui/views/main_window_export.cpp" line="+61" />
         <source>Open &amp;Project…</source>
         <translation type="unfinished" />
     </message>
@@ -1351,7 +1351,7 @@ Correct the file, or load, compute or choose another calibration.</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../../src/app/views/main_window_processing.cpp" line="-27" />
+        <location filename="../../ui/views/main_window_processing.cpp" line="-27" />
         <source>%1
 %2</source>
         <translation type="unfinished" />
@@ -1416,7 +1416,7 @@ Correct the file, or load, compute or choose another calibration.</source>
 <context>
     <name>MarkerModel</name>
     <message>
-        <location filename="../../src/app/models/markers.cpp" line="+28" />
+        <location filename="../../ui/models/markers.cpp" line="+28" />
         <location line="+47" />
         <source>Marker %1</source>
         <translation type="unfinished" />
@@ -1435,7 +1435,7 @@ Correct the file, or load, compute or choose another calibration.</source>
 <context>
     <name>MedallionView</name>
     <message>
-        <location filename="../../src/app/views/medallion_view.cpp" line="+65" />
+        <location filename="../../ui/views/medallion_view.cpp" line="+65" />
         <source>The medallion in the computed attitude: x red, y green, z blue; the grey disc is the ground, N north and W west</source>
         <translation type="unfinished" />
     </message>
@@ -1473,7 +1473,7 @@ Correct the file, or load, compute or choose another calibration.</source>
 <context>
     <name>OverviewStrip</name>
     <message>
-        <location filename="../../src/app/views/overview_strip.cpp" line="+29" />
+        <location filename="../../ui/views/overview_strip.cpp" line="+29" />
         <source>The whole session: drag to move the view, wheel to zoom</source>
         <translation type="unfinished" />
     </message>
@@ -1481,7 +1481,7 @@ Correct the file, or load, compute or choose another calibration.</source>
 <context>
     <name>PanelSection</name>
     <message>
-        <location filename="../../src/app/views/processing_panel_section.cpp" line="+22" />
+        <location filename="../../ui/views/processing_panel_section.cpp" line="+22" />
         <source>Click to fold or unfold this section</source>
         <translation type="unfinished" />
     </message>
@@ -1489,7 +1489,7 @@ Correct the file, or load, compute or choose another calibration.</source>
 <context>
     <name>ProcessingController</name>
     <message>
-        <location filename="../../src/app/controllers/processing_controller.cpp" line="+88" />
+        <location filename="../../ui/controllers/processing_controller.cpp" line="+88" />
         <source>Open a session to process it.</source>
         <translation type="unfinished" />
     </message>
@@ -1502,7 +1502,7 @@ Correct the file, or load, compute or choose another calibration.</source>
 <context>
     <name>ProcessingPanel</name>
     <message>
-        <location filename="../../src/app/views/processing_panel.cpp" line="+51" />
+        <location filename="../../ui/views/processing_panel.cpp" line="+51" />
         <source>Automatic (first still period)</source>
         <translation type="unfinished" />
     </message>
@@ -1717,7 +1717,7 @@ Correct the file, or load, compute or choose another calibration.</source>
 <context>
     <name>ProcessingProgressWidget</name>
     <message>
-        <location filename="../../src/app/views/processing_panel_progress.cpp" line="+18" />
+        <location filename="../../ui/views/processing_panel_progress.cpp" line="+18" />
         <source>Processing…</source>
         <translation type="unfinished" />
     </message>
@@ -1735,7 +1735,7 @@ Correct the file, or load, compute or choose another calibration.</source>
 <context>
     <name>ProjectController</name>
     <message>
-        <location filename="../../src/app/controllers/project_controller.cpp" line="+16" />
+        <location filename="../../ui/controllers/project_controller.cpp" line="+16" />
         <source>Geste projects (*.geste);;All files (*)</source>
         <translation type="unfinished" />
     </message>
@@ -1773,7 +1773,7 @@ Correct the file, or load, compute or choose another calibration.</source>
 <context>
     <name>QObject</name>
     <message>
-        <location filename="../../src/app/views/inspector_panel.cpp" line="-254" />
+        <location filename="../../ui/views/inspector_panel.cpp" line="-254" />
         <source>%1 (%2)</source>
         <translation type="unfinished" />
     </message>
@@ -1786,7 +1786,7 @@ Correct the file, or load, compute or choose another calibration.</source>
 <context>
     <name>ResultChartView</name>
     <message>
-        <location filename="../../src/app/views/result_plots_chart.cpp" line="+46" />
+        <location filename="../../ui/views/result_plots_chart.cpp" line="+46" />
         <source>still</source>
         <translation type="unfinished" />
     </message>
@@ -1819,7 +1819,7 @@ Correct the file, or load, compute or choose another calibration.</source>
 <context>
     <name>ResultPlots</name>
     <message>
-        <location filename="../../src/app/views/result_plots.cpp" line="+24" />
+        <location filename="../../ui/views/result_plots.cpp" line="+24" />
         <source>&amp;Uncertainty bands (Eq. 9)</source>
         <translation type="unfinished" />
     </message>
@@ -1832,7 +1832,7 @@ Correct the file, or load, compute or choose another calibration.</source>
 <context>
     <name>SessionSummary</name>
     <message>
-        <location filename="../../src/app/models/session_summary.cpp" line="+60" />
+        <location filename="../../ui/models/session_summary.cpp" line="+60" />
         <source>1 channel</source>
         <translation type="unfinished" />
     </message>
@@ -1855,7 +1855,7 @@ Correct the file, or load, compute or choose another calibration.</source>
 <context>
     <name>SiteEditor</name>
     <message>
-        <location filename="../../src/app/views/processing_panel_site.cpp" line="+47" />
+        <location filename="../../ui/views/processing_panel_site.cpp" line="+47" />
         <source>g %1 m/s² · inclination %2°</source>
         <translation type="unfinished" />
     </message>
@@ -1968,7 +1968,7 @@ Correct the file, or load, compute or choose another calibration.</source>
 <context>
     <name>StartPage</name>
     <message>
-        <location filename="../../src/app/views/start_page.cpp" line="+10" />
+        <location filename="../../ui/views/start_page.cpp" line="+10" />
         <source>Open a session…</source>
         <translation type="unfinished" />
     </message>
@@ -2022,8 +2022,8 @@ Correct the file, or load, compute or choose another calibration.</source>
 <context>
     <name>geste::app</name>
     <message>
-        <location filename="../../src/app/dialogs/about_dialog.cpp" line="+62" />
-        <location filename="../../src/app/dialogs/session_dialogs.cpp" line="+70" />
+        <location filename="../../ui/dialogs/about_dialog.cpp" line="+62" />
+        <location filename="../../ui/dialogs/session_dialogs.cpp" line="+70" />
         <source>About Geste workbench</source>
         <translation type="unfinished" />
     </message>
@@ -2038,7 +2038,7 @@ Correct the file, or load, compute or choose another calibration.</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../../src/app/dialogs/session_dialogs.cpp" line="-51" />
+        <location filename="../../ui/dialogs/session_dialogs.cpp" line="-51" />
         <source>Sessions (*.txt *.lvm *.csv *.tsv *.dat);;All files (*)</source>
         <translation type="unfinished" />
     </message>
@@ -2083,7 +2083,7 @@ Correct the file, or load, compute or choose another calibration.</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../../src/app/models/session_summary.cpp" line="-37" />
+        <location filename="../../ui/models/session_summary.cpp" line="-37" />
         <source>NI text</source>
         <translation type="unfinished" />
     </message>
@@ -2148,7 +2148,7 @@ Correct the file, or load, compute or choose another calibration.</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../../src/app/plot/channel_groups.cpp" line="+55" />
+        <location filename="../../ui/plot/channel_groups.cpp" line="+55" />
         <location line="+4" />
         <source>Value</source>
         <translation type="unfinished" />
@@ -2174,7 +2174,7 @@ Correct the file, or load, compute or choose another calibration.</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../../src/app/plot/result_groups.cpp" line="+19" />
+        <location filename="../../ui/plot/result_groups.cpp" line="+19" />
         <source>Raw voltages</source>
         <translation type="unfinished" />
     </message>
@@ -2358,7 +2358,7 @@ Correct the file, or load, compute or choose another calibration.</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../../src/app/workbench_options.cpp" line="+26" />
+        <location filename="../../ui/workbench_options.cpp" line="+26" />
         <source>Geste workbench: open a recorded session and look at it.</source>
         <translation type="unfinished" />
     </message>
@@ -2416,7 +2416,7 @@ Correct the file, or load, compute or choose another calibration.</source>
 <context>
     <name>geste::app::About</name>
     <message>
-        <location filename="../../src/app/dialogs/about_dialog.cpp" line="-38" />
+        <location filename="../../ui/dialogs/about_dialog.cpp" line="-38" />
         <source>%1 (built with %2)</source>
         <translation type="unfinished" />
     </message>
@@ -2424,7 +2424,7 @@ Correct the file, or load, compute or choose another calibration.</source>
 <context>
     <name>geste::app::ExportCurves</name>
     <message>
-        <location filename="../../src/app/export/export_curves.cpp" line="+116" />
+        <location filename="../../ui/export/export_curves.cpp" line="+116" />
         <source>Roll</source>
         <translation type="unfinished" />
     </message>

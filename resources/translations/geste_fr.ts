@@ -4,7 +4,7 @@
 <context>
     <name>CalibrationController</name>
     <message>
-        <location filename="../../src/app/controllers/calibration_controller.cpp" line="+42" />
+        <location filename="../../ui/controllers/calibration_controller.cpp" line="+42" />
         <source>Good</source>
         <translation>Bonne</translation>
     </message>
@@ -62,7 +62,7 @@
 <context>
     <name>CalibrationLibrary</name>
     <message>
-        <location filename="../../src/app/models/calibration_library.cpp" line="+45" />
+        <location filename="../../ui/models/calibration_library.cpp" line="+45" />
         <source>Good</source>
         <translation>Bonne</translation>
     </message>
@@ -105,7 +105,7 @@
 <context>
     <name>CalibrationPanel</name>
     <message>
-        <location filename="../../src/app/views/calibration_panel.cpp" line="+57" />
+        <location filename="../../ui/views/calibration_panel.cpp" line="+57" />
         <source>file</source>
         <translation>fichier</translation>
     </message>
@@ -310,7 +310,7 @@ Corrigez le fichier, ou chargez, calculez ou choisissez un autre étalonnage.</t
 <context>
     <name>ChannelChartView</name>
     <message>
-        <location filename="../../src/app/views/channel_chart_view.cpp" line="+54" />
+        <location filename="../../ui/views/channel_chart_view.cpp" line="+54" />
         <source>Time (s)</source>
         <translation>Temps (s)</translation>
     </message>
@@ -318,7 +318,7 @@ Corrigez le fichier, ou chargez, calculez ou choisissez un autre étalonnage.</t
 <context>
     <name>ChannelGroups</name>
     <message>
-        <location filename="../../src/app/plot/channel_groups.cpp" line="+20" />
+        <location filename="../../ui/plot/channel_groups.cpp" line="+20" />
         <source>Accelerometer</source>
         <translation>Accéléromètre</translation>
     </message>
@@ -336,7 +336,7 @@ Corrigez le fichier, ou chargez, calculez ou choisissez un autre étalonnage.</t
 <context>
     <name>CursorOverlay</name>
     <message>
-        <location filename="../../src/app/views/cursor_overlay.cpp" line="+210" />
+        <location filename="../../ui/views/cursor_overlay.cpp" line="+210" />
         <source>A</source>
         <translation>A</translation>
     </message>
@@ -364,7 +364,7 @@ Corrigez le fichier, ou chargez, calculez ou choisissez un autre étalonnage.</t
 <context>
     <name>ExportController</name>
     <message>
-        <location filename="../../src/app/controllers/export_controller.cpp" line="+139" />
+        <location filename="../../ui/controllers/export_controller.cpp" line="+139" />
         <source>Geste workbench</source>
         <translation>Atelier Geste</translation>
     </message>
@@ -427,7 +427,7 @@ Corrigez le fichier, ou chargez, calculez ou choisissez un autre étalonnage.</t
 <context>
     <name>ExportDialog</name>
     <message>
-        <location filename="../../src/app/dialogs/export_dialog.cpp" line="+32" />
+        <location filename="../../ui/dialogs/export_dialog.cpp" line="+32" />
         <source>&amp;Whole session</source>
         <translation>&amp;Toute la session</translation>
     </message>
@@ -550,7 +550,7 @@ Corrigez le fichier, ou chargez, calculez ou choisissez un autre étalonnage.</t
 <context>
     <name>ImportController</name>
     <message>
-        <location filename="../../src/app/controllers/import_controller.cpp" line="+33" />
+        <location filename="../../ui/controllers/import_controller.cpp" line="+33" />
         <source>Import a session</source>
         <translation>Importer une session</translation>
     </message>
@@ -588,7 +588,7 @@ Corrigez le fichier, ou chargez, calculez ou choisissez un autre étalonnage.</t
 <context>
     <name>ImportDialog</name>
     <message>
-        <location filename="../../src/app/dialogs/import_dialog.cpp" line="+26" />
+        <location filename="../../ui/dialogs/import_dialog.cpp" line="+26" />
         <source>NI text</source>
         <translation>Texte NI</translation>
     </message>
@@ -827,7 +827,7 @@ Corrigez le fichier, ou chargez, calculez ou choisissez un autre étalonnage.</t
 <context>
     <name>InspectorPanel</name>
     <message>
-        <location filename="../../src/app/views/inspector_panel.cpp" line="+114" />
+        <location filename="../../ui/views/inspector_panel.cpp" line="+114" />
         <source>Cursors A / B</source>
         <translation>Curseurs A / B</translation>
     </message>
@@ -1029,7 +1029,7 @@ Corrigez le fichier, ou chargez, calculez ou choisissez un autre étalonnage.</t
 <context>
     <name>LanguageController</name>
     <message>
-        <location filename="../../src/app/controllers/language_controller.cpp" line="+97" />
+        <location filename="../../ui/controllers/language_controller.cpp" line="+97" />
         <source>&amp;Language</source>
         <translation>&amp;Langue</translation>
     </message>
@@ -1042,7 +1042,7 @@ Corrigez le fichier, ou chargez, calculez ou choisissez un autre étalonnage.</t
 <context>
     <name>LoadProgressWidget</name>
     <message>
-        <location filename="../../src/app/views/load_progress_widget.cpp" line="+20" />
+        <location filename="../../ui/views/load_progress_widget.cpp" line="+20" />
         <source>Cancel</source>
         <translation>Annuler</translation>
     </message>
@@ -1060,7 +1060,7 @@ Corrigez le fichier, ou chargez, calculez ou choisissez un autre étalonnage.</t
 <context>
     <name>MainWindow</name>
     <message>
-        <location filename="../../src/app/views/main_window.cpp" line="+46" />
+        <location filename="../../ui/views/main_window.cpp" line="+46" />
         <source>Geste workbench</source>
         <translation>Atelier Geste</translation>
     </message>
@@ -1106,27 +1106,27 @@ Corrigez le fichier, ou chargez, calculez ou choisissez un autre étalonnage.</t
     </message>
     <message>
         <location line="+6" />
-        <location filename="../../src/app/views/main_window_processing.cpp" line="+112" />
-        <location filename="../../src/app/views/main_window_tools.cpp" line="+139" />
+        <location filename="../../ui/views/main_window_processing.cpp" line="+112" />
+        <location filename="../../ui/views/main_window_tools.cpp" line="+139" />
         <source>&amp;File</source>
         <translation>&amp;Fichier</translation>
     </message>
     <message>
         <location line="+4" />
-        <location filename="../../src/app/views/main_window_processing.cpp" line="+12" />
-        <location filename="../../src/app/views/main_window_tools.cpp" line="-20" />
+        <location filename="../../ui/views/main_window_processing.cpp" line="+12" />
+        <location filename="../../ui/views/main_window_tools.cpp" line="-20" />
         <source>&amp;View</source>
         <translation>&amp;Affichage</translation>
     </message>
     <message>
         <location line="+4" />
-        <location filename="../../src/app/views/main_window_tools.cpp" line="-5" />
+        <location filename="../../ui/views/main_window_tools.cpp" line="-5" />
         <source>&amp;Help</source>
         <translation>Ai&amp;de</translation>
     </message>
     <message>
         <location line="+3" />
-        <location filename="../../src/app/views/main_window_processing.cpp" line="-49" />
+        <location filename="../../ui/views/main_window_processing.cpp" line="-49" />
         <source>Session</source>
         <translation>Session</translation>
     </message>
@@ -1136,7 +1136,7 @@ Corrigez le fichier, ou chargez, calculez ou choisissez un autre étalonnage.</t
         <translation>Ouverture annulée</translation>
     </message>
     <message>
-        <location filename="../../src/app/views/main_window_tools.cpp" line="-56" />
+        <location filename="../../ui/views/main_window_tools.cpp" line="-56" />
         <source>Inspector</source>
         <translation>Inspecteur</translation>
     </message>
@@ -1241,7 +1241,7 @@ Corrigez le fichier, ou chargez, calculez ou choisissez un autre étalonnage.</t
         <translation>Ouvrir un fichier &amp;récent</translation>
     </message>
     <message>
-        <location filename="../../src/app/views/main_window_export.cpp" line="+61" />
+        <location filename="../../ui/views/main_window_export.cpp" line="+61" />
         <source>Open &amp;Project…</source>
         <translation>Ouvrir un &amp;projet…</translation>
     </message>
@@ -1352,7 +1352,7 @@ Corrigez le fichier, ou chargez, calculez ou choisissez un autre étalonnage.</t
         <translation>Ouvrir &amp;quand même</translation>
     </message>
     <message>
-        <location filename="../../src/app/views/main_window_processing.cpp" line="-27" />
+        <location filename="../../ui/views/main_window_processing.cpp" line="-27" />
         <source>%1
 %2</source>
         <translation>%1
@@ -1418,7 +1418,7 @@ Corrigez le fichier, ou chargez, calculez ou choisissez un autre étalonnage.</t
 <context>
     <name>MarkerModel</name>
     <message>
-        <location filename="../../src/app/models/markers.cpp" line="+28" />
+        <location filename="../../ui/models/markers.cpp" line="+28" />
         <location line="+47" />
         <source>Marker %1</source>
         <translation>Repère %1</translation>
@@ -1437,7 +1437,7 @@ Corrigez le fichier, ou chargez, calculez ou choisissez un autre étalonnage.</t
 <context>
     <name>MedallionView</name>
     <message>
-        <location filename="../../src/app/views/medallion_view.cpp" line="+65" />
+        <location filename="../../ui/views/medallion_view.cpp" line="+65" />
         <source>The medallion in the computed attitude: x red, y green, z blue; the grey disc is the ground, N north and W west</source>
         <translation>Le médaillon dans l’attitude calculée : x rouge, y vert, z bleu ; le disque gris est le sol, N le nord et W l’ouest</translation>
     </message>
@@ -1475,7 +1475,7 @@ Corrigez le fichier, ou chargez, calculez ou choisissez un autre étalonnage.</t
 <context>
     <name>OverviewStrip</name>
     <message>
-        <location filename="../../src/app/views/overview_strip.cpp" line="+29" />
+        <location filename="../../ui/views/overview_strip.cpp" line="+29" />
         <source>The whole session: drag to move the view, wheel to zoom</source>
         <translation>Toute la session : faites glisser pour déplacer la vue, molette pour zoomer</translation>
     </message>
@@ -1483,7 +1483,7 @@ Corrigez le fichier, ou chargez, calculez ou choisissez un autre étalonnage.</t
 <context>
     <name>PanelSection</name>
     <message>
-        <location filename="../../src/app/views/processing_panel_section.cpp" line="+22" />
+        <location filename="../../ui/views/processing_panel_section.cpp" line="+22" />
         <source>Click to fold or unfold this section</source>
         <translation>Cliquez pour replier ou déplier cette section</translation>
     </message>
@@ -1491,7 +1491,7 @@ Corrigez le fichier, ou chargez, calculez ou choisissez un autre étalonnage.</t
 <context>
     <name>ProcessingController</name>
     <message>
-        <location filename="../../src/app/controllers/processing_controller.cpp" line="+88" />
+        <location filename="../../ui/controllers/processing_controller.cpp" line="+88" />
         <source>Open a session to process it.</source>
         <translation>Ouvrez une session pour la calculer.</translation>
     </message>
@@ -1504,7 +1504,7 @@ Corrigez le fichier, ou chargez, calculez ou choisissez un autre étalonnage.</t
 <context>
     <name>ProcessingPanel</name>
     <message>
-        <location filename="../../src/app/views/processing_panel.cpp" line="+51" />
+        <location filename="../../ui/views/processing_panel.cpp" line="+51" />
         <source>Automatic (first still period)</source>
         <translation>Automatique (première période immobile)</translation>
     </message>
@@ -1719,7 +1719,7 @@ Corrigez le fichier, ou chargez, calculez ou choisissez un autre étalonnage.</t
 <context>
     <name>ProcessingProgressWidget</name>
     <message>
-        <location filename="../../src/app/views/processing_panel_progress.cpp" line="+18" />
+        <location filename="../../ui/views/processing_panel_progress.cpp" line="+18" />
         <source>Processing…</source>
         <translation>Calcul…</translation>
     </message>
@@ -1737,7 +1737,7 @@ Corrigez le fichier, ou chargez, calculez ou choisissez un autre étalonnage.</t
 <context>
     <name>ProjectController</name>
     <message>
-        <location filename="../../src/app/controllers/project_controller.cpp" line="+16" />
+        <location filename="../../ui/controllers/project_controller.cpp" line="+16" />
         <source>Geste projects (*.geste);;All files (*)</source>
         <translation>Projets Geste (*.geste);;Tous les fichiers (*)</translation>
     </message>
@@ -1775,7 +1775,7 @@ Corrigez le fichier, ou chargez, calculez ou choisissez un autre étalonnage.</t
 <context>
     <name>QObject</name>
     <message>
-        <location filename="../../src/app/views/inspector_panel.cpp" line="-254" />
+        <location filename="../../ui/views/inspector_panel.cpp" line="-254" />
         <source>%1 (%2)</source>
         <translation>%1 (%2)</translation>
     </message>
@@ -1788,7 +1788,7 @@ Corrigez le fichier, ou chargez, calculez ou choisissez un autre étalonnage.</t
 <context>
     <name>ResultChartView</name>
     <message>
-        <location filename="../../src/app/views/result_plots_chart.cpp" line="+46" />
+        <location filename="../../ui/views/result_plots_chart.cpp" line="+46" />
         <source>still</source>
         <translation>immobile</translation>
     </message>
@@ -1821,7 +1821,7 @@ Corrigez le fichier, ou chargez, calculez ou choisissez un autre étalonnage.</t
 <context>
     <name>ResultPlots</name>
     <message>
-        <location filename="../../src/app/views/result_plots.cpp" line="+24" />
+        <location filename="../../ui/views/result_plots.cpp" line="+24" />
         <source>&amp;Uncertainty bands (Eq. 9)</source>
         <translation>Bandes d’&amp;incertitude (éq. 9)</translation>
     </message>
@@ -1834,7 +1834,7 @@ Corrigez le fichier, ou chargez, calculez ou choisissez un autre étalonnage.</t
 <context>
     <name>SessionSummary</name>
     <message>
-        <location filename="../../src/app/models/session_summary.cpp" line="+60" />
+        <location filename="../../ui/models/session_summary.cpp" line="+60" />
         <source>1 channel</source>
         <translation>1 voie</translation>
     </message>
@@ -1857,7 +1857,7 @@ Corrigez le fichier, ou chargez, calculez ou choisissez un autre étalonnage.</t
 <context>
     <name>SiteEditor</name>
     <message>
-        <location filename="../../src/app/views/processing_panel_site.cpp" line="+47" />
+        <location filename="../../ui/views/processing_panel_site.cpp" line="+47" />
         <source>g %1 m/s² · inclination %2°</source>
         <translation>g %1 m/s² · inclinaison %2°</translation>
     </message>
@@ -1970,7 +1970,7 @@ Corrigez le fichier, ou chargez, calculez ou choisissez un autre étalonnage.</t
 <context>
     <name>StartPage</name>
     <message>
-        <location filename="../../src/app/views/start_page.cpp" line="+10" />
+        <location filename="../../ui/views/start_page.cpp" line="+10" />
         <source>Open a session…</source>
         <translation>Ouvrir une session…</translation>
     </message>
@@ -2024,8 +2024,8 @@ Corrigez le fichier, ou chargez, calculez ou choisissez un autre étalonnage.</t
 <context>
     <name>geste::app</name>
     <message>
-        <location filename="../../src/app/dialogs/about_dialog.cpp" line="+62" />
-        <location filename="../../src/app/dialogs/session_dialogs.cpp" line="+70" />
+        <location filename="../../ui/dialogs/about_dialog.cpp" line="+62" />
+        <location filename="../../ui/dialogs/session_dialogs.cpp" line="+70" />
         <source>About Geste workbench</source>
         <translation>À propos de l’atelier Geste</translation>
     </message>
@@ -2040,7 +2040,7 @@ Corrigez le fichier, ou chargez, calculez ou choisissez un autre étalonnage.</t
         <translation>Construit sur :</translation>
     </message>
     <message>
-        <location filename="../../src/app/dialogs/session_dialogs.cpp" line="-51" />
+        <location filename="../../ui/dialogs/session_dialogs.cpp" line="-51" />
         <source>Sessions (*.txt *.lvm *.csv *.tsv *.dat);;All files (*)</source>
         <translation>Sessions (*.txt *.lvm *.csv *.tsv *.dat);;Tous les fichiers (*)</translation>
     </message>
@@ -2085,7 +2085,7 @@ Corrigez le fichier, ou chargez, calculez ou choisissez un autre étalonnage.</t
         <translation>&lt;b&gt;Atelier Geste %1&lt;/b&gt;&lt;br&gt;Analyse du mouvement pour capteurs d’attitude portés.&lt;br&gt;&lt;br&gt;Construit avec Qt %2, exécuté sur Qt %3.</translation>
     </message>
     <message>
-        <location filename="../../src/app/models/session_summary.cpp" line="-37" />
+        <location filename="../../ui/models/session_summary.cpp" line="-37" />
         <source>NI text</source>
         <translation>Texte NI</translation>
     </message>
@@ -2150,7 +2150,7 @@ Corrigez le fichier, ou chargez, calculez ou choisissez un autre étalonnage.</t
         <translation>%1 — Atelier Geste</translation>
     </message>
     <message>
-        <location filename="../../src/app/plot/channel_groups.cpp" line="+55" />
+        <location filename="../../ui/plot/channel_groups.cpp" line="+55" />
         <location line="+4" />
         <source>Value</source>
         <translation>Valeur</translation>
@@ -2176,7 +2176,7 @@ Corrigez le fichier, ou chargez, calculez ou choisissez un autre étalonnage.</t
         <translation>Angle</translation>
     </message>
     <message>
-        <location filename="../../src/app/plot/result_groups.cpp" line="+19" />
+        <location filename="../../ui/plot/result_groups.cpp" line="+19" />
         <source>Raw voltages</source>
         <translation>Tensions brutes</translation>
     </message>
@@ -2360,7 +2360,7 @@ Corrigez le fichier, ou chargez, calculez ou choisissez un autre étalonnage.</t
         <translation>|H| de référence = %1</translation>
     </message>
     <message>
-        <location filename="../../src/app/workbench_options.cpp" line="+26" />
+        <location filename="../../ui/workbench_options.cpp" line="+26" />
         <source>Geste workbench: open a recorded session and look at it.</source>
         <translation>Atelier Geste : ouvrir une session enregistrée et l’examiner.</translation>
     </message>
@@ -2418,7 +2418,7 @@ Corrigez le fichier, ou chargez, calculez ou choisissez un autre étalonnage.</t
 <context>
     <name>geste::app::About</name>
     <message>
-        <location filename="../../src/app/dialogs/about_dialog.cpp" line="-38" />
+        <location filename="../../ui/dialogs/about_dialog.cpp" line="-38" />
         <source>%1 (built with %2)</source>
         <translation>%1 (construit avec %2)</translation>
     </message>
@@ -2426,7 +2426,7 @@ Corrigez le fichier, ou chargez, calculez ou choisissez un autre étalonnage.</t
 <context>
     <name>geste::app::ExportCurves</name>
     <message>
-        <location filename="../../src/app/export/export_curves.cpp" line="+116" />
+        <location filename="../../ui/export/export_curves.cpp" line="+116" />
         <source>Roll</source>
         <translation>Roulis</translation>
     </message>

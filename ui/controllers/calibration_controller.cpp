@@ -1,0 +1,350 @@
+#include "ui/controllers/calibration_controller.h"
+
+#include <QDateTime>
+#include <QDir>
+#include <QFileInfo>
+#include <QLocale>
+#include <QtConcurrent/QtConcurrentRun>
+#include <exception>
+#include <nlohmann/json.hpp>
+
+#include "ui/controllers/worker_exception.h"
+#include "ui/models/calibration_library.h"
+#include "core/calibration/calibrate.h"
+#include "core/calibration/report_json.h"
+#include "core/calibration/source_checksum.h"
+#include "core/model/calibration_json.h"
+
+namespace geste::app {
+
+namespace {
+constexpr double kReadShare = 0.35;     // reading the calibration session
+constexpr double kFitShare = 0.95;      // then the fits; the checksum takes the rest
+constexpr double kProgressStep = 0.005;
+
+const QString kSampleCalibrationName = QStringLiteral("calibration-tumble.truth-calibration.json");
+
+// The session's start as ISO 8601 (the reader's start_datetime), else the file's time (UTC).
+std::string sessionDate(const Session& session, const QString& path) {
+  for (const auto& [key, value] : session.metadata) {
+    if (key == "start_datetime" && !value.empty()) return value;
+  }
+  return QFileInfo(path).lastModified().toUTC().toString(Qt::ISODate).toStdString();
+}
+
+QString percent(double value) { return QLocale().toString(value, 'f', 2); }
+
+}  // namespace
+
+QString verdictWord(calib::Verdict verdict) {
+  switch (verdict) {
+    case calib::Verdict::kGood:
+      return CalibrationController::tr("Good");
+    case calib::Verdict::kUsable:
+      return CalibrationController::tr("Usable");
+    case calib::Verdict::kRefuse:
+      return CalibrationController::tr("Refused");
+  }
+  return QString();
+}
+
+QString reportText(const calib::CalibrationReport& report) {
+  QStringList lines;
+  for (const std::string& reason : report.reasons) lines << QString::fromStdString(reason);
+  for (const auto* sensor : {&report.accelerometer, &report.magnetometer}) {
+    if (!*sensor) continue;
+    const calib::SensorReport& s = **sensor;
+    const QString name = s.kind == calib::SensorKind::kAccelerometer
+                             ? CalibrationController::tr("Accelerometer")
+                             : CalibrationController::tr("Magnetometer");
+    lines << CalibrationController::tr("%1 (%2): %3")
+                 .arg(name, QString::fromStdString(std::string(calib::toString(s.method))),
+                      verdictWord(s.verdict));
+    lines << CalibrationController::tr("  norm residual %1 % before, %2 % after")
+                 .arg(percent(s.residuals.before_percent), percent(s.residuals.after_percent));
+    lines << CalibrationController::tr("  %1 % of the directions seen, %2 of %3 samples used")
+                 .arg(QLocale().toString(100.0 * s.coverage.fraction, 'f', 0))
+                 .arg(s.counts.used)
+                 .arg(s.counts.total);
+    for (const calib::MissingRegion& missing : s.coverage.missing) {
+      lines << CalibrationController::tr("  not seen: %1 — %2")
+                   .arg(QString::fromStdString(missing.axes),
+                        QString::fromStdString(missing.advice));
+    }
+  }
+  return lines.join(QLatin1Char('\n'));
+}
+
+struct CalibrationController::Job {
+  std::atomic<bool> cancel{false};
+};
+
+CalibrationController::CalibrationController(ProcessingState* state, CalibrationLibrary* library,
+                                             QObject* parent)
+    : QObject(parent),
+      state_(state),
+      library_(library),
+      reader_([](const std::string& path, const io::ReadOptions& options) {
+        return io::readSession(path, options);
+      }),
+      calibrator_([](const Session& session, const calib::CalibrationOptions& options) {
+        return calib::calibrateSession(session, options);
+      }) {
+  qRegisterMetaType<Error>();
+  qRegisterMetaType<std::shared_ptr<const ComputedCalibration>>();
+  pool_.setMaxThreadCount(2);
+}
+
+CalibrationController::~CalibrationController() {
+  if (job_) job_->cancel = true;
+  pool_.waitForDone();
+}
+
+Status CalibrationController::loadFile(const QString& path) {
+  auto calibration = readCalibrationFile(QDir::toNativeSeparators(path).toStdString());
+  if (!calibration) {
+    emit loadFailed(calibration.error());
+    return calibration.error();
+  }
+  setNote(QString());
+  const bool in_library = library_ != nullptr && library_->rowOf(path) >= 0;
+  CalibrationSource source;
+  source.kind = in_library ? CalibrationSource::Kind::kLibrary : CalibrationSource::Kind::kFile;
+  source.path = QFileInfo(path).absoluteFilePath();
+  state_->setCalibration(std::move(*calibration), source);
+  return {};
+}
+
+Status CalibrationController::useLibraryEntry(int row) {
+  if (library_ == nullptr || row < 0 || row >= library_->rowCount()) {
+    Error e = Error::usage("no calibration chosen in the library");
+    emit loadFailed(e);
+    return e;
+  }
+  return loadFile(library_->entries()[static_cast<std::size_t>(row)].path);
+}
+
+Result<calib::CalibrationOptions> CalibrationController::computeOptions(
+    calib::Method method) const {
+  calib::CalibrationOptions options;
+  options.method = method;
+  options.profile = state_->options().profile;
+  if (!options.profile.ratiometric) options.nominal_field_S.reset();
+  auto references = state_->resolvedReferences();
+  if (!references) return references.error();
+  options.gravity_mps2 = references->gravity_mps2;
+  options.inclination_deg = references->inclination_deg;
+  std::string why;
+  if (!options.isValid(&why)) return Error::usage(why);
+  return options;
+}
+
+void CalibrationController::compute(const QString& session_path, calib::Method method) {
+  if (job_) job_->cancel = true;
+  job_.reset();
+  auto options = computeOptions(method);
+  if (!options) {
+    emit computeFailed(options.error());
+    return;
+  }
+  const earth::EarthReferenceOptions& earth = state_->options().earth;
+  nlohmann::ordered_json refs;
+  refs["gravity_mps2"] = options->gravity_mps2;
+  refs["inclination_deg"] = options->inclination_deg;
+  refs["field_norm"] = options->field_norm;
+  refs["from_site"] = earth.site.has_value();
+  auto job = std::make_shared<Job>();
+  job_ = job;
+  last_progress_ = 0.0;
+  emit computeStarted(session_path);
+  (void)QtConcurrent::run(&pool_, [this, job, reader = reader_, calibrator = calibrator_,
+                                   session_path, options = std::move(*options),
+                                   references = refs.dump()]() mutable {
+    runCompute(job, std::move(reader), std::move(calibrator), std::move(session_path),
+               std::move(options), std::move(references));
+  });
+}
+
+void CalibrationController::cancelCompute() {
+  if (!job_) return;
+  job_->cancel = true;
+  job_.reset();
+  emit computeCancelled();
+}
+
+// Worker thread: only its own copies and queued calls back.
+void CalibrationController::runCompute(const std::shared_ptr<Job>& job, SessionReader reader,
+                                       Calibrator calibrator, QString session_path,
+                                       calib::CalibrationOptions options,
+                                       std::string references) {
+  CalibrationController* self = this;
+  double posted = 0.0;
+  const ProgressCallback report = [self, job, &posted](double fraction) {
+    if (fraction >= posted + kProgressStep || (fraction >= 1.0 && posted < 1.0)) {
+      posted = fraction;
+      QMetaObject::invokeMethod(
+          self, [self, job, fraction] { self->relayProgress(job, fraction); },
+          Qt::QueuedConnection);
+    }
+    return !job->cancel.load();
+  };
+  auto outcome = std::make_shared<Outcome>(Error::cancelled());
+  try {
+    const std::string path = session_path.toStdString();
+    io::ReadOptions read;
+    read.progress = subProgress(report, 0.0, kReadShare);
+    Result<Session> session = reader(path, read);
+    if (!session) {
+      *outcome = session.error();
+    } else {
+      options.progress = subProgress(report, kReadShare, kFitShare);
+      Result<calib::CalibrationReport> fitted = calibrator(*session, options);
+      if (!fitted) {
+        *outcome = fitted.error();
+      } else {
+        calib::ReportContext context;
+        context.source_file = path;
+        // A session that was not read from a file (tests) has no checksum to record.
+        if (QFileInfo::exists(session_path)) {
+          auto digest = calib::fileSha256Hex(path, subProgress(report, kFitShare, 1.0));
+          if (!digest) {
+            *outcome = digest.error();
+            fitted = digest.error();
+          } else {
+            context.source_sha256 = *digest;
+          }
+        }
+        if (fitted) {
+          context.session_date = sessionDate(*session, session_path);
+          context.created_utc = calib::utcNowIso8601();
+          context.additional.emplace_back("references", references);
+          calib::attachExtras(*fitted, context);
+          auto computed = std::make_shared<ComputedCalibration>();
+          computed->report = std::move(*fitted);
+          computed->method = options.method;
+          computed->session_path = session_path;
+          *outcome = std::shared_ptr<const ComputedCalibration>(std::move(computed));
+        }
+      }
+    }
+  } catch (...) {
+    *outcome = Error::processing(
+        currentExceptionMessage("compute the calibration", "the calibration failed"));
+  }
+  QMetaObject::invokeMethod(
+      self, [self, job, outcome] { self->finishCompute(job, outcome); }, Qt::QueuedConnection);
+}
+
+void CalibrationController::relayProgress(const std::shared_ptr<Job>& job, double fraction) {
+  if (job != job_ || fraction <= last_progress_) return;
+  last_progress_ = std::min(fraction, 1.0);
+  emit computeProgress(last_progress_);
+}
+
+void CalibrationController::finishCompute(const std::shared_ptr<Job>& job,
+                                          const std::shared_ptr<Outcome>& outcome) {
+  if (job != job_) return;
+  job_.reset();
+  if (!outcome->ok()) {
+    if (outcome->error().kind == ErrorKind::kCancelled) {
+      emit computeCancelled();
+    } else {
+      emit computeFailed(outcome->error());
+    }
+    return;
+  }
+  computed_ = outcome->value();
+  emit computeFinished(computed_);
+  if (computed_->report.verdict != calib::Verdict::kRefuse) useComputed();
+}
+
+void CalibrationController::useComputed() { useComputedFrom(computed_ ? computed_->saved_path : QString()); }
+
+void CalibrationController::useComputedFrom(const QString& path) {
+  if (!computed_) return;
+  setNote(QString());
+  CalibrationSource source;
+  source.kind = CalibrationSource::Kind::kComputed;
+  source.path = path;
+  source.session_path = computed_->session_path;
+  state_->setCalibration(computed_->report.calibration, source);
+}
+
+Result<QString> CalibrationController::saveComputedToLibrary() {
+  if (!computed_) return Error::usage("no calibration has been computed");
+  if (library_ == nullptr) return Error::usage("there is no calibration library");
+  auto path = library_->add(
+      computed_->report.calibration,
+      CalibrationLibrary::suggestedFileName(computed_->report.calibration,
+                                            QDateTime::currentDateTime()));
+  if (!path) return path.error();
+  auto updated = std::make_shared<ComputedCalibration>(*computed_);
+  updated->saved_path = *path;
+  computed_ = updated;
+  useComputedFrom(*path);
+  emit saved(*path);
+  return path;
+}
+
+Result<QString> CalibrationController::saveComputedAs(const QString& path) {
+  if (!computed_) return Error::usage("no calibration has been computed");
+  if (Status s = writeCalibrationFile(path.toStdString(), computed_->report.calibration); !s) {
+    return s.error();
+  }
+  auto updated = std::make_shared<ComputedCalibration>(*computed_);
+  updated->saved_path = QFileInfo(path).absoluteFilePath();
+  computed_ = updated;
+  if (library_ != nullptr && QFileInfo(path).absolutePath() == QDir(library_->folder()).absolutePath()) {
+    library_->refresh();
+  }
+  useComputedFrom(updated->saved_path);
+  emit saved(updated->saved_path);
+  return updated->saved_path;
+}
+
+QString CalibrationController::sampleCalibrationFor(const QString& session_path) {
+  const QFileInfo session(session_path);
+  const QDir dir = session.absoluteDir();
+  const QString calibration = dir.filePath(kSampleCalibrationName);
+  const QString truth = dir.filePath(session.completeBaseName() + QStringLiteral(".truth.json"));
+  if (!QFileInfo::exists(calibration) || !QFileInfo::exists(truth)) return QString();
+  return calibration;
+}
+
+void CalibrationController::sessionOpened(const std::shared_ptr<const LoadedSession>& session) {
+  const QString path = QString::fromStdString(session->session->source_path);
+  const QString sample = sampleCalibrationFor(path);
+  const CalibrationSource::Kind kind = state_->calibrationSource().kind;
+  if (sample.isEmpty()) {
+    if (kind == CalibrationSource::Kind::kSample) {
+      state_->clearCalibration();
+      setNote(tr("The sample calibration was removed: it is the simulated device's, not the "
+                 "one of %1. Choose this session's calibration.")
+                  .arg(QFileInfo(path).fileName()));
+    }
+    return;
+  }
+  if (kind != CalibrationSource::Kind::kNone && kind != CalibrationSource::Kind::kSample) return;
+  auto calibration = readCalibrationFile(sample.toStdString());
+  if (!calibration) {
+    emit loadFailed(calibration.error());
+    return;
+  }
+  CalibrationSource source;
+  source.kind = CalibrationSource::Kind::kSample;
+  source.path = sample;
+  if (kind != CalibrationSource::Kind::kSample || state_->calibrationSource().path != sample) {
+    state_->setCalibration(std::move(*calibration), source);
+  }
+  setNote(tr("%1 is a bundled sample session, so the sample device's true calibration is used. "
+             "Load, compute or choose your own calibration to replace it.")
+              .arg(QFileInfo(path).fileName()));
+}
+
+void CalibrationController::setNote(const QString& note) {
+  if (note == note_) return;
+  note_ = note;
+  emit noteChanged(note_);
+}
+
+}  // namespace geste::app

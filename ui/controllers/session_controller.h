@@ -1,0 +1,80 @@
+#pragma once
+// SessionController owns the loading of sessions: it reads the file on a worker thread
+// (io::readSession, or an injected loader in tests), builds the plot pyramids there too, and
+// reports progress, the loaded session, a failure or a cancellation back on the GUI thread.
+//
+// Threading: each open() is a Job with an atomic cancel flag that the reader's
+// ProgressCallback consults. The worker only posts queued calls to this object; the GUI
+// thread decides whether a result is still wanted (a newer open() or cancel() makes the old
+// job stale, and its result is dropped). The destructor cancels and waits for the workers,
+// so no posted call can outlive the controller. QFutureWatcher was the rejected alternative:
+// its progress is an int and its cancellation does not reach a ProgressCallback by itself.
+
+#include <QMetaType>
+#include <QObject>
+#include <QString>
+#include <QThreadPool>
+#include <functional>
+#include <memory>
+#include <string>
+
+#include "ui/models/loaded_session.h"
+#include "core/common/error.h"
+#include "core/common/result.h"
+#include "core/io/session_reader.h"
+
+namespace geste::app {
+
+class SessionController : public QObject {
+  Q_OBJECT
+
+ public:
+  // Reads a session; called on a worker thread with options.progress set to a callback that
+  // returns false once the load is cancelled. Must be safe to call from any thread.
+  using Loader =
+      std::function<Result<Session>(const std::string& path, const io::ReadOptions& options)>;
+
+  explicit SessionController(QObject* parent = nullptr);  // reads with io::readSession
+  explicit SessionController(Loader loader, QObject* parent = nullptr);
+  ~SessionController() override;
+
+  bool isLoading() const { return job_ != nullptr; }
+  // The last session loaded successfully (null before the first).
+  std::shared_ptr<const LoadedSession> current() const { return current_; }
+  // The options current() was read with (--rate, --columns, format; no progress callback):
+  // the project file records them.
+  const io::ReadOptions& currentReadOptions() const { return current_options_; }
+
+  // Starts reading `path`; a load already running is abandoned silently (the new file wins).
+  void open(const QString& path);
+  void openWith(const QString& path, io::ReadOptions options);
+  // Stops the running load: cancelled() at once, and its result, if it comes, is dropped.
+  void cancel();
+
+ signals:
+  void loadingStarted(const QString& path);
+  void progress(double fraction);  // 0..1, never decreasing within one load
+  void loaded(std::shared_ptr<const geste::app::LoadedSession> session);
+  void failed(const geste::Error& error);
+  void cancelled();
+
+ private:
+  struct Job;
+  using Outcome = Result<std::shared_ptr<const LoadedSession>>;
+
+  void run(const std::shared_ptr<Job>& job, std::string path, io::ReadOptions options);
+  void relayProgress(const std::shared_ptr<Job>& job, double fraction);
+  void finish(const std::shared_ptr<Job>& job, const std::shared_ptr<Outcome>& outcome);
+
+  Loader loader_;
+  std::shared_ptr<Job> job_;  // the load whose results are wanted; null when idle
+  std::shared_ptr<const LoadedSession> current_;
+  io::ReadOptions pending_options_;  // of job_
+  io::ReadOptions current_options_;  // of current_
+  double last_progress_ = 0.0;
+  QThreadPool pool_;  // ours, so the destructor can wait for exactly our workers
+};
+
+}  // namespace geste::app
+
+Q_DECLARE_METATYPE(geste::Error)

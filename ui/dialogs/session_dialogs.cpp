@@ -1,0 +1,82 @@
+#include "ui/dialogs/session_dialogs.h"
+
+#include <QCoreApplication>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QMessageBox>
+#include <QtGlobal>
+
+#include "ui/controllers/session_controller.h"
+#include "core/common/version.h"
+
+namespace geste::app {
+
+namespace {
+QString tr(const char* text) { return QCoreApplication::translate("SessionDialogs", text); }
+}  // namespace
+
+QString sessionFileFilter() {
+  return tr("Sessions (*.txt *.lvm *.csv *.tsv *.dat);;All files (*)");
+}
+
+void showOpenSessionDialog(QWidget* parent, SessionController* sessions) {
+  auto* dialog = new QFileDialog(parent, tr("Open a session"), QString(), sessionFileFilter());
+  dialog->setAttribute(Qt::WA_DeleteOnClose);
+  dialog->setFileMode(QFileDialog::ExistingFile);
+  QObject::connect(dialog, &QFileDialog::fileSelected, sessions, &SessionController::open);
+  dialog->open();
+}
+
+QString adviceFor(const Error& error) {
+  switch (error.kind) {
+    case ErrorKind::kIo:
+      return tr(
+          "Check that the file exists, that you may read it, and that its disk is "
+          "still connected.");
+    case ErrorKind::kInput:
+      return tr(
+          "Geste reads NI text (.txt), LabVIEW .lvm and CSV sessions with one column per "
+          "channel. Open the file in a text editor at the line and column shown to see "
+          "what is wrong; the geste command line's --rate and --columns options read files "
+          "without a time column or channel names.");
+    case ErrorKind::kProcessing:
+      return tr(
+          "The file was read, but its contents cannot be plotted. Check the file, or "
+          "report it with the message above.");
+    case ErrorKind::kUsage:
+    case ErrorKind::kCancelled:
+      break;
+  }
+  return QString();
+}
+
+QMessageBox* showSessionError(QWidget* parent, const Error& error) {
+  const QString name = error.file.empty()
+                           ? tr("the session")
+                           : QFileInfo(QString::fromStdString(error.file)).fileName();
+  auto* box = new QMessageBox(QMessageBox::Critical, tr("Could not open the session"),
+                              tr("Could not open %1.").arg(name), QMessageBox::Ok, parent);
+  box->setObjectName(QStringLiteral("sessionErrorBox"));
+  box->setInformativeText(QString::fromStdString(error.toString()) + QStringLiteral("\n\n") +
+                          adviceFor(error));
+  box->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  box->setAttribute(Qt::WA_DeleteOnClose);
+  box->open();
+  return box;
+}
+
+QMessageBox* showAbout(QWidget* parent) {
+  auto* box = new QMessageBox(
+      QMessageBox::Information, tr("About Geste workbench"),
+      tr("<b>Geste workbench %1</b><br>Motion analysis for wearable attitude sensors.<br><br>"
+         "Built with Qt %2, running on Qt %3.")
+          .arg(QString::fromLatin1(kVersion), QStringLiteral(QT_VERSION_STR),
+               QString::fromLatin1(qVersion())),
+      QMessageBox::Ok, parent);
+  box->setObjectName(QStringLiteral("aboutBox"));
+  box->setAttribute(Qt::WA_DeleteOnClose);
+  box->open();
+  return box;
+}
+
+}  // namespace geste::app

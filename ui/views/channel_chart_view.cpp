@@ -1,0 +1,302 @@
+#include "ui/views/channel_chart_view.h"
+
+#include <QChart>
+#include <QKeyEvent>
+#include <QLegend>
+#include <QLegendMarker>
+#include <QMouseEvent>
+#include <QPen>
+#include <QWheelEvent>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "ui/plot/decimation.h"
+
+namespace geste::app {
+
+namespace {
+constexpr double kWheelZoomPerStep = 0.8;  // one wheel notch forward shows 80 % of the span
+constexpr double kKeyPanFraction = 0.1;    // an arrow key pans by a tenth of the span
+constexpr double kMinRubberBandPx = 4.0;   // a shorter drag is a click, not a zoom
+constexpr double kTimePxPerTick = 110.0;   // room for a time label such as "1234.5"
+constexpr double kValuePxPerTick = 40.0;
+constexpr double kValueMargin = 0.05;  // of the data's span, above and below
+// The value axis spans at least this fraction of the level: a steady 5.000 V supply with
+// 0.2 mV of noise would otherwise fill its chart with the noise and read as a wild signal.
+constexpr double kMinValueSpanFraction = 0.01;
+const QMargins kBaseMargins{4, 2, 12, 2};
+}  // namespace
+
+ChannelChartView::ChannelChartView(std::shared_ptr<const LoadedSession> session, ChannelGroup group,
+                                   TimeWindow* window, QWidget* parent)
+    : QChartView(new QChart, parent),
+      session_(std::move(session)),
+      group_(std::move(group)),
+      window_(window),
+      time_axis_(new QValueAxis(this)),
+      value_axis_(new QValueAxis(this)),
+      rubber_band_(new QRubberBand(QRubberBand::Rectangle, viewport())) {
+  QChart* c = chart();
+  c->setTitle(group_.title);
+  c->setAnimationOptions(QChart::NoAnimation);
+  c->setBackgroundRoundness(0);
+  c->setMargins(kBaseMargins);
+  QFont title_font = c->titleFont();
+  title_font.setBold(true);
+  c->setTitleFont(title_font);
+  // On the right, not under the title: a line of height per chart is worth more than the
+  // width of a short list, and TimePlotsView pads the right edges level as well.
+  c->legend()->setAlignment(Qt::AlignRight);
+  c->legend()->setVisible(true);
+
+  time_axis_->setTitleVisible(false);
+  time_axis_->setTitleText(tr("Time (s)"));
+  value_axis_->setTitleText(group_.value_axis_title);
+  c->addAxis(time_axis_, Qt::AlignBottom);
+  c->addAxis(value_axis_, Qt::AlignLeft);
+
+  for (const PlotChannel& channel : group_.channels) {
+    auto* line = new QLineSeries(this);
+    line->setName(channel.label);
+    QPen pen(channel.colour);
+    pen.setWidthF(1.0);
+    pen.setCosmetic(true);
+    line->setPen(pen);
+    c->addSeries(line);
+    line->attachAxis(time_axis_);
+    line->attachAxis(value_axis_);
+    series_.push_back(line);
+  }
+  buffers_.resize(series_.size());
+  const QList<QLegendMarker*> markers = c->legend()->markers();
+  for (int i = 0; i < markers.size(); ++i) {
+    connect(markers[i], &QLegendMarker::clicked, this, [this, i] { toggleSeries(i); });
+  }
+
+  // Drops go to the main window, which opens the file (QGraphicsView would swallow them).
+  setAcceptDrops(false);
+  viewport()->setAcceptDrops(false);
+  setRubberBand(QChartView::NoRubberBand);
+  setFocusPolicy(Qt::ClickFocus);
+  setMinimumHeight(150);
+  rubber_band_->hide();
+
+  redraw_timer_.setSingleShot(true);
+  redraw_timer_.setInterval(0);
+  connect(&redraw_timer_, &QTimer::timeout, this, &ChannelChartView::redraw);
+  connect(window_, &TimeWindow::visibleChanged, this, &ChannelChartView::redraw);
+  connect(time_axis_, &QValueAxis::rangeChanged, this, &ChannelChartView::followTimeAxis);
+  connect(c, &QChart::plotAreaChanged, this, &ChannelChartView::onPlotAreaChanged);
+  redraw();
+}
+
+QRectF ChannelChartView::plotRect() const {
+  // Not mapFromScene(): it rounds to whole pixels, and the columns follow the exact width.
+  return viewportTransform().mapRect(chart()->mapRectToScene(chart()->plotArea()));
+}
+
+void ChannelChartView::setTimeTitleVisible(bool visible) { time_axis_->setTitleVisible(visible); }
+
+void ChannelChartView::setExtraMargins(qreal left, qreal right) {
+  extra_left_ = std::max<qreal>(0.0, left);
+  extra_right_ = std::max<qreal>(0.0, right);
+  QMargins margins = kBaseMargins;
+  margins.setLeft(kBaseMargins.left() + static_cast<int>(std::lround(extra_left_)));
+  margins.setRight(kBaseMargins.right() + static_cast<int>(std::lround(extra_right_)));
+  chart()->setMargins(margins);
+}
+
+void ChannelChartView::redraw() {
+  const TimeRange visible = window_->visible();
+  const QRectF plot = chart()->plotArea();
+  // Before the first layout the plot area is empty: the widget's width is a fair guess, and
+  // the layout's plotAreaChanged will redraw at the true width.
+  const double width_px = plot.width() > 1.0 ? plot.width() : std::max(1, width() - 100);
+  columns_ = columnsFor(width_px);
+
+  const TimeBase& time = session_->session->time;
+  double lo = std::numeric_limits<double>::infinity();
+  double hi = -lo;
+  for (std::size_t k = 0; k < series_.size(); ++k) {
+    if (!series_[k]->isVisible()) continue;
+    const std::size_t channel = group_.channels[k].index;
+    decimate(session_->pyramids[channel], time, visible, columns_, &buffers_[k]);
+    for (const QPointF& p : buffers_[k]) {
+      lo = std::min(lo, p.y());
+      hi = std::max(hi, p.y());
+    }
+  }
+
+  // Qt Charts recomputes (and strokes, for hit testing) every curve of a chart synchronously
+  // on each axis change: emptied first, the curves make those updates free, and each is
+  // computed once, by its replace().
+  for (std::size_t k = 0; k < series_.size(); ++k) {
+    if (series_[k]->isVisible() && series_[k]->count() > 0) series_[k]->clear();
+  }
+  applying_ = true;
+  setAxisRange(time_axis_, visible.begin_s, visible.end_s, width_px, kTimePxPerTick);
+  applying_ = false;
+  if (lo <= hi) {  // else nothing is visible: the value axis stays as it is
+    const double level = std::max(std::abs(lo), std::abs(hi));
+    const double min_span = std::max(kMinValueSpanFraction * level, 1e-9);
+    if (hi - lo < min_span) {
+      const double mid = 0.5 * (lo + hi);
+      lo = mid - 0.5 * min_span;
+      hi = mid + 0.5 * min_span;
+    }
+    const double pad = kValueMargin * (hi - lo);
+    const double height_px = plot.height() > 1.0 ? plot.height() : 100.0;
+    setAxisRange(value_axis_, lo - pad, hi + pad, height_px, kValuePxPerTick);
+  }
+  for (std::size_t k = 0; k < series_.size(); ++k) {
+    if (series_[k]->isVisible()) series_[k]->replace(buffers_[k]);
+  }
+}
+
+void ChannelChartView::setAxisRange(QValueAxis* axis, double min, double max, double length_px,
+                                    double px_per_tick) {
+  const int target = std::clamp(static_cast<int>(length_px / px_per_tick), 3, 12);
+  const TickSpacing ticks = niceTicks(max - min, target);
+  axis->setTickType(QValueAxis::TicksDynamic);
+  axis->setLabelFormat(QStringLiteral("%.%1f").arg(ticks.decimals));
+  // Range and interval change one after the other, and Qt lays out the ticks in between:
+  // a wide range with the old fine interval would create thousands of labels for nothing
+  // (seconds of work on a reset zoom). So widen the interval first, or narrow the range first.
+  const bool coarser = ticks.interval >= axis->tickInterval();
+  if (coarser) axis->setTickInterval(ticks.interval);
+  axis->setTickAnchor(std::floor(min / ticks.interval) * ticks.interval);
+  axis->setRange(min, max);
+  if (!coarser) axis->setTickInterval(ticks.interval);
+}
+
+void ChannelChartView::followTimeAxis(qreal min, qreal max) {
+  if (!applying_) window_->setVisible({min, max});
+}
+
+int ChannelChartView::columnsFor(double width_px) const {
+  // At least one column per device pixel: with columns even a hair wider than a pixel, the
+  // rounding of their x now and then skips a pixel, which shows as a white line through a
+  // dense curve.
+  return std::max(1, static_cast<int>(std::ceil(width_px * devicePixelRatioF() - 1e-6)));
+}
+
+void ChannelChartView::onPlotAreaChanged() {
+  if (columnsFor(chart()->plotArea().width()) != columns_) redraw_timer_.start();
+  emit plotRectChanged();
+}
+
+void ChannelChartView::toggleSeries(int index) {
+  QLineSeries* line = series_[static_cast<std::size_t>(index)];
+  line->setVisible(!line->isVisible());
+  // Qt hides the marker with its series; keep it, dimmed, so the curve can come back.
+  QLegendMarker* marker = chart()->legend()->markers(line).value(0);
+  if (marker != nullptr) {
+    marker->setVisible(true);
+    QColor label = marker->labelBrush().color();
+    label.setAlphaF(line->isVisible() ? 1.0 : 0.35);
+    marker->setLabelBrush(label);
+  }
+  redraw();
+}
+
+double ChannelChartView::timeAtX(double x_px) const {
+  const QRectF plot = plotRect();
+  return timeAtPixel(window_->visible(), plot.left(), plot.width(), x_px);
+}
+
+void ChannelChartView::wheelEvent(QWheelEvent* event) {
+  const QPoint delta = event->angleDelta();
+  if (delta.y() != 0) {
+    window_->zoomAround(timeAtX(event->position().x()),
+                        std::pow(kWheelZoomPerStep, delta.y() / 120.0));
+  } else if (delta.x() != 0) {  // a horizontal wheel or trackpad swipe pans
+    window_->pan(-delta.x() / 120.0 * kKeyPanFraction * window_->visible().spanS());
+  }
+  event->accept();
+}
+
+void ChannelChartView::mousePressEvent(QMouseEvent* event) {
+  const QRectF plot = plotRect();
+  if (!plot.contains(event->position())) {
+    QChartView::mousePressEvent(event);  // the legend's markers
+    return;
+  }
+  press_pos_ = event->position();
+  press_range_ = window_->visible();
+  const bool shift = event->modifiers().testFlag(Qt::ShiftModifier);
+  if (event->button() == Qt::LeftButton && !shift) {
+    drag_ = Drag::kZoom;
+    rubber_band_->setGeometry(
+        QRect(QPoint(static_cast<int>(press_pos_.x()), static_cast<int>(plot.top())),
+              QSize(1, static_cast<int>(plot.height()))));
+    rubber_band_->show();
+  } else {
+    drag_ = Drag::kPan;
+    viewport()->setCursor(Qt::ClosedHandCursor);
+  }
+  event->accept();
+}
+
+void ChannelChartView::mouseMoveEvent(QMouseEvent* event) {
+  const QRectF plot = plotRect();
+  const double x = std::clamp(event->position().x(), plot.left(), plot.right());
+  if (drag_ == Drag::kZoom) {
+    const double left = std::min(x, press_pos_.x());
+    rubber_band_->setGeometry(
+        QRectF(left, plot.top(), std::abs(x - press_pos_.x()), plot.height()).toAlignedRect());
+  } else if (drag_ == Drag::kPan && plot.width() > 0.0) {
+    const double dx = event->position().x() - press_pos_.x();
+    window_->setVisible(panned(press_range_, -dx / plot.width() * press_range_.spanS()));
+  } else {
+    QChartView::mouseMoveEvent(event);
+    return;
+  }
+  event->accept();
+}
+
+void ChannelChartView::mouseReleaseEvent(QMouseEvent* event) {
+  if (drag_ == Drag::kNone) {
+    QChartView::mouseReleaseEvent(event);
+    return;
+  }
+  if (drag_ == Drag::kZoom) {
+    rubber_band_->hide();
+    const QRectF plot = plotRect();
+    const double x = std::clamp(event->position().x(), plot.left(), plot.right());
+    if (std::abs(x - press_pos_.x()) >= kMinRubberBandPx) {
+      const double a = timeAtPixel(press_range_, plot.left(), plot.width(), press_pos_.x());
+      const double b = timeAtPixel(press_range_, plot.left(), plot.width(), x);
+      window_->setVisible({std::min(a, b), std::max(a, b)});
+    }
+  } else {
+    viewport()->unsetCursor();
+  }
+  drag_ = Drag::kNone;
+  event->accept();
+}
+
+void ChannelChartView::keyPressEvent(QKeyEvent* event) {
+  const double span = window_->visible().spanS();
+  switch (event->key()) {
+    case Qt::Key_Left:
+      window_->pan(-kKeyPanFraction * span);
+      break;
+    case Qt::Key_Right:
+      window_->pan(kKeyPanFraction * span);
+      break;
+    case Qt::Key_Plus:
+    case Qt::Key_Equal:
+      window_->zoomIn();
+      break;
+    case Qt::Key_Minus:
+      window_->zoomOut();
+      break;
+    default:
+      QChartView::keyPressEvent(event);
+      return;
+  }
+  event->accept();
+}
+
+}  // namespace geste::app

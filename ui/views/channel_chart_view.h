@@ -1,0 +1,96 @@
+#pragma once
+// One chart of the time plots: the channels of one group (ChannelGroup) over the shared
+// TimeWindow. It draws what decimate() gives for the visible range and its plot width, and
+// turns the mouse into requests to the window: the wheel zooms around the time under the
+// cursor, a left drag draws a rubber band to zoom into, a right/middle (or Shift+left) drag
+// pans, arrow keys pan and +/- zoom. The window clamps and tells every chart.
+//
+// The chart's own time axis follows the window; if anything else moves it (QChart::zoom,
+// a later feature), rangeChanged feeds the window, guarded by applying_ so the echo of our
+// own setRange() never loops back.
+
+#include <QChartView>
+#include <QLineSeries>
+#include <QList>
+#include <QPointF>
+#include <QRubberBand>
+#include <QTimer>
+#include <QValueAxis>
+#include <memory>
+#include <vector>
+
+#include "ui/models/loaded_session.h"
+#include "ui/models/time_window.h"
+#include "ui/plot/channel_groups.h"
+
+namespace geste::app {
+
+class ChannelChartView : public QChartView {
+  Q_OBJECT
+
+ public:
+  ChannelChartView(std::shared_ptr<const LoadedSession> session, ChannelGroup group,
+                   TimeWindow* window, QWidget* parent = nullptr);
+
+  const ChannelGroup& group() const { return group_; }
+  // What this chart draws from: the time base and one pyramid per channel, whose values()
+  // are the full-resolution samples (the cursors' readouts and range statistics, issue #6).
+  const std::shared_ptr<const LoadedSession>& loadedSession() const { return session_; }
+  QValueAxis* timeAxis() const { return time_axis_; }
+  QValueAxis* valueAxis() const { return value_axis_; }
+  const std::vector<QLineSeries*>& series() const { return series_; }
+
+  // The plot area (where the curves are) in this widget's coordinates.
+  QRectF plotRect() const;
+  // The pixel columns the curves are decimated to (device pixels of the plot's width).
+  int columns() const { return columns_; }
+  void setTimeTitleVisible(bool visible);
+  // Extra margins, so the plot areas of stacked charts line up (TimePlotsView).
+  qreal extraLeftMargin() const { return extra_left_; }
+  qreal extraRightMargin() const { return extra_right_; }
+  void setExtraMargins(qreal left, qreal right);
+
+  // Re-decimates every visible curve for the window's range and the current plot width.
+  void redraw();
+
+ signals:
+  void plotRectChanged();
+
+ protected:
+  void wheelEvent(QWheelEvent* event) override;
+  void mousePressEvent(QMouseEvent* event) override;
+  void mouseMoveEvent(QMouseEvent* event) override;
+  void mouseReleaseEvent(QMouseEvent* event) override;
+  void keyPressEvent(QKeyEvent* event) override;
+
+ private:
+  enum class Drag { kNone, kZoom, kPan };
+
+  void followTimeAxis(qreal min, qreal max);
+  void onPlotAreaChanged();
+  int columnsFor(double width_px) const;
+  void toggleSeries(int index);
+  // Sets the range with round ticks about px_per_tick apart.
+  void setAxisRange(QValueAxis* axis, double min, double max, double length_px, double px_per_tick);
+  double timeAtX(double x_px) const;
+
+  std::shared_ptr<const LoadedSession> session_;
+  ChannelGroup group_;
+  TimeWindow* window_;
+  QValueAxis* time_axis_;
+  QValueAxis* value_axis_;
+  std::vector<QLineSeries*> series_;
+  std::vector<QList<QPointF>> buffers_;  // one per series, reused across redraws
+  QTimer redraw_timer_;                  // coalesces the redraws a resize asks for
+  int columns_ = 0;
+  bool applying_ = false;
+  qreal extra_left_ = 0.0;
+  qreal extra_right_ = 0.0;
+
+  Drag drag_ = Drag::kNone;
+  QPointF press_pos_;
+  TimeRange press_range_;
+  QRubberBand* rubber_band_;
+};
+
+}  // namespace geste::app

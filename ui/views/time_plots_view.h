@@ -1,0 +1,60 @@
+#pragma once
+// The central plots: one ChannelChartView per channel group, stacked, all on the shared
+// TimeWindow, their plot areas lined up so one instant sits at one x on every chart.
+
+#include <QPointer>
+#include <QTimer>
+#include <QWidget>
+#include <memory>
+#include <vector>
+
+#include "ui/models/loaded_session.h"
+#include "ui/models/time_window.h"
+
+class QVBoxLayout;
+
+namespace geste::app {
+
+class ChannelChartView;
+
+class TimePlotsView : public QWidget {
+  Q_OBJECT
+
+ public:
+  explicit TimePlotsView(TimeWindow* window, QWidget* parent = nullptr);
+
+  // Replaces the charts with those of `session` and shows all of it.
+  void setSession(std::shared_ptr<const LoadedSession> session);
+  const std::vector<ChannelChartView*>& charts() const { return charts_; }
+
+  // Charts another view makes (the processing results, issue #6): laid out above the channel
+  // charts, in this order, on the same time axis and lined up with them. The caller keeps
+  // them (deleting one takes it out); a new call replaces the previous list in the layout.
+  void setLeadingCharts(const std::vector<ChannelChartView*>& charts);
+  // Shows or hides the channel charts (View > Raw voltages), for this and later sessions.
+  void setChannelChartsVisible(bool visible);
+  bool channelChartsVisible() const { return channel_charts_visible_; }
+  // Lines up the plot areas again soon (a leading chart was shown or hidden).
+  void requestAlignment() { align_timer_.start(); }
+
+ private:
+  void alignPlotAreas();
+  // The charts shown, top to bottom: the leading charts, then the channel charts.
+  std::vector<ChannelChartView*> shownCharts() const;
+  void updateTimeTitles();
+
+  TimeWindow* window_;
+  QWidget* content_;
+  QVBoxLayout* layout_;
+  std::vector<ChannelChartView*> charts_;
+  std::vector<QPointer<ChannelChartView>> leading_;
+  bool channel_charts_visible_ = true;
+  QTimer align_timer_;  // coalesces the alignments that relayouts ask for
+};
+
+// The time extent of a session as the plots show it: first to last sample; the narrowest
+// zoom is a few sample intervals.
+TimeRange sessionTimeRange(const Session& session);
+double minimumTimeSpanS(const Session& session);
+
+}  // namespace geste::app
