@@ -1,5 +1,5 @@
 // geste-workbench: the Qt workbench. Everything lives in geste_app; this only reads the
-// command line and shows the window.
+// command line, builds the Workbench (the models and controllers) and shows the window.
 #include <QApplication>
 #include <QTimer>
 #include <cstdio>
@@ -8,6 +8,7 @@
 #include "ui/controllers/session_controller.h"
 #include "ui/screenshot.h"
 #include "ui/views/main_window.h"
+#include "ui/workbench.h"
 #include "ui/workbench_options.h"
 #include "core/common/version.h"
 
@@ -38,8 +39,9 @@ int main(int argc, char** argv) {
     return 0;
   }
 
-  geste::app::SessionController sessions;
-  geste::app::MainWindow window(&sessions);
+  geste::app::Workbench workbench;
+  geste::app::SessionController* sessions = workbench.sessions();
+  geste::app::MainWindow window(&workbench);
   if (!options->screenshot_path.isEmpty()) {
     window.resize(options->screenshot_size);
     window.show();
@@ -49,12 +51,12 @@ int main(int argc, char** argv) {
         done(geste::app::saveWidgetImage(&window, options->screenshot_path) ? 0 : 1);
       });
     } else {
-      geste::app::captureAfterLoad(&window, &sessions, options->screenshot_path, done);
-      sessions.openWith(options->file, options->read);
+      geste::app::captureAfterLoad(&window, sessions, options->screenshot_path, done);
+      sessions->openWith(options->file, options->read);
     }
     return QApplication::exec();
   }
   window.show();
-  if (!options->file.isEmpty()) sessions.openWith(options->file, options->read);
+  if (!options->file.isEmpty()) sessions->openWith(options->file, options->read);
   return QApplication::exec();
 }

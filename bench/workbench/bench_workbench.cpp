@@ -30,6 +30,7 @@
 #include "ui/plot/decimation.h"
 #include "ui/views/channel_chart_view.h"
 #include "ui/views/main_window.h"
+#include "ui/workbench.h"
 #include "ui/views/time_plots_view.h"
 
 namespace {
@@ -143,20 +144,20 @@ class FirstPaintProbe : public QObject {
 void BM_FirstPaint(benchmark::State& state) {
   for (auto _ : state) {
     auto session = std::make_shared<Session>(*sharedHour());  // the reader's output, moved in
-    SessionController controller(
+    Workbench workbench(
         [session](const std::string&, const io::ReadOptions&) -> Result<Session> {
           return std::move(*session);
         });
-    MainWindow window(&controller);
+  MainWindow window(&workbench);
     window.resize(1400, 900);
     FirstPaintProbe probe;
-    QObject::connect(&controller, &SessionController::loaded, &window, [&] {
-      window.plots()->charts().back()->viewport()->installEventFilter(&probe);
+    QObject::connect(workbench.sessions(), &SessionController::loaded, &window, [&] {
+      window.views().plots->charts().back()->viewport()->installEventFilter(&probe);
     });
     QElapsedTimer clock;
     clock.start();
     window.show();
-    controller.open(QStringLiteral("hour.txt"));
+    workbench.sessions()->open(QStringLiteral("hour.txt"));
     while (!probe.painted) QCoreApplication::processEvents(QEventLoop::WaitForMoreEvents, 5);
     state.SetIterationTime(static_cast<double>(clock.nsecsElapsed()) * 1e-9);
   }

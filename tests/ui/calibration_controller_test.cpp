@@ -21,6 +21,7 @@
 #include "ui/models/calibration_library.h"
 #include "ui/models/processing_state.h"
 #include "ui/views/calibration_panel.h"
+#include "ui/views/progress_strip.h"
 #include "core/calibration/calibrate.h"
 #include "core/io/session_reader.h"
 #include "core/model/calibration_json.h"

@@ -166,8 +166,7 @@ void ExportCsvTest::defaultTicksAreTheCliColumnsAndRangeNeedsASelection() {
   ProcessedFixture f;
   QVERIFY(f.open(sampleFile("static-poses.txt")));
   CursorModel cursors;
-  ExportController exports(&f.sessions, &f.state);
-  exports.setCursors(&cursors);
+  ExportController exports(&f.sessions, &f.state, &cursors);
   ExportDialog* dialog = exports.showCsvDialog(nullptr);
   QVERIFY(dialog != nullptr);
   std::vector<std::string> ticked;
@@ -206,8 +205,7 @@ void ExportCsvTest::selectedRangeIsTheCliRowsInThatRange() {
   QVERIFY(f.open(session));
   CursorModel cursors;
   cursors.setRange(TimeRange{10.0025, 12.5});
-  ExportController exports(&f.sessions, &f.state);
-  exports.setCursors(&cursors);
+  ExportController exports(&f.sessions, &f.state, &cursors);
   QTemporaryDir dir;
   const QString gui = dir.filePath(QStringLiteral("gui.csv"));
   const QString cli = dir.filePath(QStringLiteral("cli.csv"));
@@ -292,8 +290,7 @@ void ExportCsvTest::matFileReadsBackBitForBit() {
   QVERIFY(f.open(sampleFile("static-poses.txt")));
   CursorModel cursors;
   cursors.setRange(TimeRange{1.0, 2.0});
-  ExportController exports(&f.sessions, &f.state);
-  exports.setCursors(&cursors);
+  ExportController exports(&f.sessions, &f.state, &cursors);
   QTemporaryDir dir;
   const QString path = dir.filePath(QStringLiteral("poses.mat"));
   QVERIFY(exportThroughDialog(exports, path, {"roll_deg", "q_w", "ax (V)"}, ExportFormat::kMat,

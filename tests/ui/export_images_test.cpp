@@ -9,8 +9,10 @@
 
 #include "ui/controllers/export_controller.h"
 #include "ui/export/plot_image_export.h"
+#include "ui/views/channel_chart_view.h"
 #include "ui/plot/channel_groups.h"
 #include "ui/views/main_window.h"
+#include "ui/workbench.h"
 #include "ui/views/time_plots_view.h"
 #include "export_fixture.h"
 
@@ -19,6 +21,12 @@ using namespace geste::app;
 using namespace geste::app::test;
 
 namespace {
+
+// The charts the window shows, top to bottom, as the plot export takes them.
+std::vector<QWidget*> shownChartWidgets(const MainWindow& window) {
+  const std::vector<ChannelChartView*> shown = window.views().plots->shownCharts();
+  return std::vector<QWidget*>(shown.begin(), shown.end());
+}
 
 int pixelsNear(const QImage& image, const QColor& colour) {
   int n = 0;
@@ -44,27 +52,27 @@ class ExportImagesTest : public QObject {
 };
 
 void ExportImagesTest::pngSvgPdfOfTheShownPlots() {
-  SessionController sessions;
-  MainWindow window(&sessions);
+  Workbench workbench;
+  MainWindow window(&workbench);
   window.resize(1200, 900);
   window.show();
-  QSignalSpy loaded(&sessions, &SessionController::loaded);
-  sessions.open(sampleFile("static-poses.txt"));
+  QSignalSpy loaded(workbench.sessions(), &SessionController::loaded);
+  workbench.sessions()->open(sampleFile("static-poses.txt"));
   QVERIFY(loaded.wait(kFixtureWaitMs));
   QTest::qWait(200);  // the plots lay out
-  const std::vector<QWidget*> charts = shownCharts(window.plots());
+  const std::vector<QWidget*> charts = shownChartWidgets(window);
   QVERIFY(charts.size() >= 2);
   for (std::size_t i = 1; i < charts.size(); ++i) {
-    QVERIFY(charts[i - 1]->mapTo(window.plots(), QPoint()).y() <
-            charts[i]->mapTo(window.plots(), QPoint()).y());
+    QVERIFY(charts[i - 1]->mapTo(window.views().plots, QPoint()).y() <
+            charts[i]->mapTo(window.views().plots, QPoint()).y());
   }
-  ExportController* exports = window.exports();
+  ExportController* exports = workbench.exports();
   QVERIFY(exports != nullptr);
   QVERIFY(exports->plotsTitle().startsWith(QStringLiteral("static-poses.txt — ")));
   QTemporaryDir dir;
 
   const QString png = dir.filePath(QStringLiteral("plots.png"));
-  QVERIFY(exports->exportPlots(window.plots(), png).ok());
+  QVERIFY(exports->exportPlots(shownChartWidgets(window), png).ok());
   QImage image(png);
   QVERIFY(!image.isNull());
   QCOMPARE(image.width(), 2400);  // 1200 px at twice the size
@@ -74,7 +82,7 @@ void ExportImagesTest::pngSvgPdfOfTheShownPlots() {
   QCOMPARE(image.pixelColor(image.width() - 4, 4), QColor(Qt::white));  // the title band
 
   const QString svg = dir.filePath(QStringLiteral("plots.svg"));
-  QVERIFY(exports->exportPlots(window.plots(), svg).ok());
+  QVERIFY(exports->exportPlots(shownChartWidgets(window), svg).ok());
   QFile svg_file(svg);
   QVERIFY(svg_file.open(QIODevice::ReadOnly));
   QXmlStreamReader xml(&svg_file);
@@ -96,7 +104,7 @@ void ExportImagesTest::pngSvgPdfOfTheShownPlots() {
   QVERIFY(paths > 10);  // vector curves, not one bitmap
 
   const QString pdf = dir.filePath(QStringLiteral("plots.pdf"));
-  QVERIFY(exports->exportPlots(window.plots(), pdf).ok());
+  QVERIFY(exports->exportPlots(shownChartWidgets(window), pdf).ok());
   const QByteArray bytes = slurp(pdf);
   QVERIFY(bytes.startsWith("%PDF-1."));
   QVERIFY(bytes.trimmed().endsWith("%%EOF"));

@@ -22,6 +22,8 @@
 #include "ui/plot/channel_groups.h"
 #include "ui/screenshot.h"
 #include "ui/views/main_window.h"
+#include "ui/views/work_panel.h"
+#include "ui/workbench.h"
 #include "ui/views/processing_panel.h"
 #include "ui/views/result_plots.h"
 #include <QComboBox>
@@ -52,8 +54,8 @@ bool settled(MainWindow& w) {
   clock.start();
   while (clock.elapsed() < kFixtureWaitMs) {
     QTest::qWait(50);
-    const auto run = w.processingState()->run();
-    if (run && run->session == w.processing()->session() && !w.processing()->isBusy()) {
+    const auto run = w.workbench()->processingState()->run();
+    if (run && run->session == w.workbench()->processing()->session() && !w.workbench()->processing()->isBusy()) {
       QTest::qWait(600);  // layouts, deferred redraws
       return true;
     }
@@ -61,9 +63,10 @@ bool settled(MainWindow& w) {
   return false;
 }
 
-bool openAndSettle(MainWindow& w, SessionController& sessions, const QString& path) {
-  QSignalSpy loaded(&sessions, &SessionController::loaded);
-  sessions.open(path);
+bool openAndSettle(MainWindow& w, const QString& path) {
+  SessionController* sessions = w.workbench()->sessions();
+  QSignalSpy loaded(sessions, &SessionController::loaded);
+  sessions->open(path);
   return loaded.wait(kFixtureWaitMs) && settled(w);
 }
 
@@ -103,8 +106,8 @@ void UserGuideScreenshotsTest::cleanup() {
 }
 
 void UserGuideScreenshotsTest::startPage() {
-  SessionController sessions;
-  MainWindow w(&sessions);
+  Workbench workbench;
+  MainWindow w(&workbench);
   w.resize(1400, 900);
   w.show();
   QTest::qWait(300);
@@ -115,19 +118,19 @@ void UserGuideScreenshotsTest::startPage() {
 }
 
 void UserGuideScreenshotsTest::coachArcheryDraw() {
-  SessionController sessions;
-  MainWindow w(&sessions);
+  Workbench workbench;
+  MainWindow w(&workbench);
   w.resize(1400, 900);
   w.show();
-  QVERIFY(openAndSettle(w, sessions, sampleFile("archery-draw.txt")));
+  QVERIFY(openAndSettle(w, sampleFile("archery-draw.txt")));
   // data/archery-draw.truth.json: the anchor from 9 s, the 20 ms release at 12 s. Cursors on
   // both, the anchor selected (its statistics: how still the archer held), both named.
-  w.timeWindow()->setVisible({7.5, 14.0});
-  w.tools()->placeCursorA(9.0);
-  w.tools()->placeCursorB(12.0);
-  QVERIFY(w.tools()->selectRangeBetweenCursors());
-  w.tools()->addMarker(9.0, QStringLiteral("Anchor"));
-  w.tools()->addMarker(12.0, QStringLiteral("Release"));
+  workbench.timeWindow()->setVisible({7.5, 14.0});
+  workbench.tools()->placeCursorA(9.0);
+  workbench.tools()->placeCursorB(12.0);
+  QVERIFY(workbench.tools()->selectRangeBetweenCursors());
+  workbench.tools()->addMarker(9.0, QStringLiteral("Anchor"));
+  workbench.tools()->addMarker(12.0, QStringLiteral("Release"));
   QTest::qWait(600);
   QVERIFY(saveWidgetImage(&w, shot("coach-archery.png")));
   QImage image(shot("coach-archery.png"));
@@ -136,15 +139,15 @@ void UserGuideScreenshotsTest::coachArcheryDraw() {
 }
 
 void UserGuideScreenshotsTest::operatorCalibration() {
-  SessionController sessions;
-  MainWindow w(&sessions);
+  Workbench workbench;
+  MainWindow w(&workbench);
   w.resize(1400, 900);
   w.show();
-  QSignalSpy loaded(&sessions, &SessionController::loaded);
-  sessions.open(sampleFile("calibration-tumble.txt"));
+  QSignalSpy loaded(workbench.sessions(), &SessionController::loaded);
+  workbench.sessions()->open(sampleFile("calibration-tumble.txt"));
   QVERIFY(loaded.wait(kFixtureWaitMs));
-  QSignalSpy computed(w.calibrations(), &CalibrationController::computeFinished);
-  w.calibrations()->compute(sampleFile("calibration-tumble.txt"), calib::Method::kEllipsoid);
+  QSignalSpy computed(workbench.calibrations(), &CalibrationController::computeFinished);
+  workbench.calibrations()->compute(sampleFile("calibration-tumble.txt"), calib::Method::kEllipsoid);
   QVERIFY(computed.wait(120000));
   QVERIFY(settled(w));
   QVERIFY(saveWidgetImage(&w, shot("operator-calibration.png")));
@@ -153,32 +156,32 @@ void UserGuideScreenshotsTest::operatorCalibration() {
 }
 
 void UserGuideScreenshotsTest::researcherDynamicExport() {
-  SessionController sessions;
-  MainWindow w(&sessions);
+  Workbench workbench;
+  MainWindow w(&workbench);
   w.resize(1500, 1150);  // six motion charts: a tall screen
   w.show();
-  QSignalSpy loaded(&sessions, &SessionController::loaded);
-  sessions.open(sampleFile("dynamic-z.txt"));
+  QSignalSpy loaded(workbench.sessions(), &SessionController::loaded);
+  workbench.sessions()->open(sampleFile("dynamic-z.txt"));
   QVERIFY(loaded.wait(kFixtureWaitMs));
   QVERIFY(settled(w));
   // As the researcher does it: in the Processing panel, dynamic about z, 2 kg; the calibrated
   // sensor-frame charts hidden (View > Plots) to give the motion's charts room.
-  ProcessingPanel* panel = w.processingPanel();
+  ProcessingPanel* panel = w.views().work_panel->processingPanel();
   panel->modeBox()->setCurrentIndex(1);
   panel->axisBox()->setCurrentIndex(static_cast<int>(attitude::FreeAxis::kZ));
   panel->massBox()->setValue(2.0);
-  w.resultPlots()->setGroupShown(PlotGroup::kAcceleration, false);
-  w.resultPlots()->setGroupShown(PlotGroup::kField, false);
+  w.views().result_plots->setGroupShown(PlotGroup::kAcceleration, false);
+  w.views().result_plots->setGroupShown(PlotGroup::kField, false);
   QTest::qWait(300);
   QVERIFY(settled(w));
-  QCOMPARE(w.processingState()->result()->mode, pipeline::Mode::kDynamic);
+  QCOMPARE(workbench.processingState()->result()->mode, pipeline::Mode::kDynamic);
   QVERIFY(saveWidgetImage(&w, shot("researcher-dynamic.png")));
   QImage image(shot("researcher-dynamic.png"));
   QVERIFY(pixelsNear(image, channelColour("ax")) > 200);
-  w.tools()->placeCursorA(3.0);
-  w.tools()->placeCursorB(8.0);
-  QVERIFY(w.tools()->selectRangeBetweenCursors());
-  w.exportDataAction()->trigger();
+  workbench.tools()->placeCursorA(3.0);
+  workbench.tools()->placeCursorB(8.0);
+  QVERIFY(workbench.tools()->selectRangeBetweenCursors());
+  w.actions().export_data->trigger();
   auto* dialog = w.findChild<ExportDialog*>();
   QVERIFY(dialog != nullptr);
   dialog->pathEdit()->setText(QStringLiteral("/home/researcher/dynamic-z-push.mat"));
@@ -189,18 +192,18 @@ void UserGuideScreenshotsTest::researcherDynamicExport() {
   QVERIFY(saveWidgetImage(dialog, shot("export-dialog.png")));
   QVERIFY(!QImage(shot("export-dialog.png")).isNull());
   dialog->reject();
-  w.resultPlots()->setGroupShown(PlotGroup::kAcceleration, true);  // remembered: put back
-  w.resultPlots()->setGroupShown(PlotGroup::kField, true);
+  w.views().result_plots->setGroupShown(PlotGroup::kAcceleration, true);  // remembered: put back
+  w.views().result_plots->setGroupShown(PlotGroup::kField, true);
 }
 
 void UserGuideScreenshotsTest::frenchWindow() {
   LanguageController::instance()->choose(LanguageController::Choice::kFrench);
   QLocale::setDefault(QLocale(QLocale::French, QLocale::France));
-  SessionController sessions;
-  MainWindow w(&sessions);
+  Workbench workbench;
+  MainWindow w(&workbench);
   w.resize(1400, 900);
   w.show();
-  QVERIFY(openAndSettle(w, sessions, sampleFile("static-poses.txt")));
+  QVERIFY(openAndSettle(w, sampleFile("static-poses.txt")));
   QVERIFY(w.windowTitle().contains(QStringLiteral("Atelier Geste")));
   QVERIFY(saveWidgetImage(&w, shot("french-static-poses.png")));
   QVERIFY(pixelsNear(QImage(shot("french-static-poses.png")), channelColour("ax")) > 200);

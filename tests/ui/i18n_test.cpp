@@ -14,6 +14,7 @@
 #include "ui/controllers/session_controller.h"
 #include "ui/dialogs/about_dialog.h"
 #include "ui/views/main_window.h"
+#include "ui/workbench.h"
 #include "core/common/version.h"
 #include "test_support.h"
 
@@ -104,8 +105,8 @@ void I18nTest::systemLocaleChoosesAtStart() {
 }
 
 void I18nTest::languageMenuSwitchesAndRemembers() {
-  SessionController sessions;
-  MainWindow window(&sessions);
+  Workbench workbench;
+  MainWindow window(&workbench);
   QMenu* language = window.findChild<QMenu*>(QStringLiteral("languageMenu"));
   QVERIFY(language != nullptr);
   QCOMPARE(language->actions().size(), 3);
@@ -128,13 +129,13 @@ void I18nTest::languageMenuSwitchesAndRemembers() {
 
 void I18nTest::windowBuiltAfterTheSwitchIsFrench() {
   LanguageController::instance()->choose(LanguageController::Choice::kFrench);
-  SessionController sessions;
-  MainWindow window(&sessions);
+  Workbench workbench;
+  MainWindow window(&workbench);
   const QStringList titles = menuTitles(window);
   QVERIFY2(titles.contains(QStringLiteral("&Fichier")), qPrintable(titles.join(QLatin1Char(','))));
   QVERIFY(titles.contains(QStringLiteral("&Affichage")));
-  QCOMPARE(window.exportDataAction()->text(), QStringLiteral("&Exporter les données…"));
-  QCOMPARE(window.saveProjectAction()->text(), QStringLiteral("&Enregistrer le projet"));
+  QCOMPARE(window.actions().export_data->text(), QStringLiteral("&Exporter les données…"));
+  QCOMPARE(window.actions().save_project->text(), QStringLiteral("&Enregistrer le projet"));
   QCOMPARE(window.windowTitle(), QStringLiteral("Atelier Geste"));
 }
 
@@ -153,8 +154,8 @@ void I18nTest::aboutListsEveryLibraryWithAVersion() {
                                QStringLiteral("nlohmann-json")}));
   QCOMPARE(versions[1].second.left(QString::fromLatin1(qVersion()).size()),
            QString::fromLatin1(qVersion()));
-  SessionController sessions;
-  MainWindow window(&sessions);
+  Workbench workbench;
+  MainWindow window(&workbench);
   window.show();
   QAction* about = nullptr;
   for (QAction* a : window.findChildren<QAction*>()) {

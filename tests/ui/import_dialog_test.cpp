@@ -20,6 +20,7 @@
 #include "ui/dialogs/import_dialog.h"
 #include "ui/models/import_settings.h"
 #include "ui/views/main_window.h"
+#include "ui/workbench.h"
 #include "core/io/session_reader.h"
 #include "test_support.h"
 
@@ -138,10 +139,10 @@ void ImportDialogTest::detectedMappingAddsNoColumnsOption() {
 
 void ImportDialogTest::correctedMappingReachesTheSession() {
   const QString path = testFile("ni-text/english_200hz.txt");
-  SessionController controller;
-  MainWindow window(&controller);
+  Workbench workbench;
+  MainWindow window(&workbench);
   window.show();
-  ImportDialog* d = window.imports()->showImportDialog(path);
+  ImportDialog* d = workbench.imports()->showImportDialog(path);
   QVERIFY(d->isVisible());
   // The operator wired Ax and Ay the other way round.
   d->roleBox(1)->setCurrentText(QStringLiteral("ay"));
@@ -149,10 +150,10 @@ void ImportDialogTest::correctedMappingReachesTheSession() {
   const auto options = d->readOptions();
   QVERIFY(options && options->columns);
   bool loaded = false;
-  QObject::connect(&controller, &SessionController::loaded, [&loaded] { loaded = true; });
+  QObject::connect(workbench.sessions(), &SessionController::loaded, [&loaded] { loaded = true; });
   d->openButton()->click();
   QTRY_VERIFY_WITH_TIMEOUT(loaded, kWaitMs);
-  const Session& got = *controller.current()->session;
+  const Session& got = *workbench.sessions()->current()->session;
   const Result<Session> plain = io::readSession(path.toStdString());
   QVERIFY(plain);
   QVERIFY(channel(got, "ax") && channel(*plain, "ay"));
@@ -237,24 +238,24 @@ void ImportDialogTest::patternMakesDigitsAWildcard() {
 }
 
 void ImportDialogTest::plainOpenWithoutRateOffersTheDialog() {
-  SessionController controller;
-  MainWindow window(&controller);
+  Workbench workbench;
+  MainWindow window(&workbench);
   window.show();
   bool failed = false;
-  QObject::connect(&controller, &SessionController::failed, [&failed] { failed = true; });
-  controller.open(testFile("ni-text/headerless_7ch.txt"));
+  QObject::connect(workbench.sessions(), &SessionController::failed, [&failed] { failed = true; });
+  workbench.sessions()->open(testFile("ni-text/headerless_7ch.txt"));
   QTRY_VERIFY_WITH_TIMEOUT(failed, kWaitMs);
-  QTRY_VERIFY(window.imports()->dialog() != nullptr);
-  ImportDialog* d = window.imports()->dialog();
+  QTRY_VERIFY(workbench.imports()->dialog() != nullptr);
+  ImportDialog* d = workbench.imports()->dialog();
   QVERIFY(d->isVisible());
   QVERIFY(d->findChild<QLabel*>(QStringLiteral("importNote")));
   QVERIFY(!test::visibleMessageBox(QStringLiteral("sessionErrorBox")));  // replaced
   d->rateBox()->setValue(100.0);
   bool loaded = false;
-  QObject::connect(&controller, &SessionController::loaded, [&loaded] { loaded = true; });
+  QObject::connect(workbench.sessions(), &SessionController::loaded, [&loaded] { loaded = true; });
   d->openButton()->click();
   QTRY_VERIFY_WITH_TIMEOUT(loaded, kWaitMs);
-  QCOMPARE(*controller.current()->session->time.rateHz(), 100.0);
+  QCOMPARE(*workbench.sessions()->current()->session->time.rateHz(), 100.0);
 }
 
 void ImportDialogTest::unreadableFileSaysWhy() {

@@ -14,6 +14,7 @@
 #include "ui/controllers/session_controller.h"
 #include "ui/models/recent_files.h"
 #include "ui/views/main_window.h"
+#include "ui/workbench.h"
 #include "test_support.h"
 
 using namespace geste;
@@ -90,30 +91,30 @@ void ImportRecentTest::loadedSessionsAreAddedAndTheMenuOpensThem() {
   const QDir data(QStringLiteral(GESTE_SOURCE_DATA_DIR));
   const QString first = data.filePath(QStringLiteral("static-poses.txt"));
   const QString second = data.filePath(QStringLiteral("guided-lift.txt"));
-  SessionController controller;
-  MainWindow window(&controller);
+  Workbench workbench;
+  MainWindow window(&workbench);
   window.show();
   int loads = 0;
-  QObject::connect(&controller, &SessionController::loaded, [&loads] { ++loads; });
-  controller.open(first);
+  QObject::connect(workbench.sessions(), &SessionController::loaded, [&loads] { ++loads; });
+  workbench.sessions()->open(first);
   QTRY_COMPARE_WITH_TIMEOUT(loads, 1, kWaitMs);
-  controller.open(second);
+  workbench.sessions()->open(second);
   QTRY_COMPARE_WITH_TIMEOUT(loads, 2, kWaitMs);
-  const QStringList files = window.imports()->recent()->files();
+  const QStringList files = workbench.imports()->recent()->files();
   QCOMPARE(files, (QStringList{QFileInfo(second).absoluteFilePath(),
                                QFileInfo(first).absoluteFilePath()}));
 
   auto* menu = window.findChild<QMenu*>(QStringLiteral("recentMenu"));
   QVERIFY(menu);
-  window.imports()->fillRecentMenu(menu);
+  workbench.imports()->fillRecentMenu(menu);
   const QList<QAction*> actions = menu->actions();
   QVERIFY(actions.size() >= 2);
   QCOMPARE(actions[0]->text(), QStringLiteral("&1 guided-lift.txt — %1")
                                    .arg(QDir::toNativeSeparators(QFileInfo(second).path())));
   actions[1]->trigger();  // static-poses.txt again
   QTRY_COMPARE_WITH_TIMEOUT(loads, 3, kWaitMs);
-  QCOMPARE(QString::fromStdString(controller.current()->session->source_path), first);
-  QCOMPARE(window.imports()->recent()->files().front(), QFileInfo(first).absoluteFilePath());
+  QCOMPARE(QString::fromStdString(workbench.sessions()->current()->session->source_path), first);
+  QCOMPARE(workbench.imports()->recent()->files().front(), QFileInfo(first).absoluteFilePath());
 }
 
 QTEST_MAIN(ImportRecentTest)

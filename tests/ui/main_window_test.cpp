@@ -2,6 +2,7 @@
 // the charts and the status line; a bad file gives an error dialog and never a crash; Cancel
 // leaves no session and no dialog; a second file replaces the first.
 #include "ui/views/main_window.h"
+#include "ui/workbench.h"
 
 #include <QAction>
 #include <QFile>
@@ -21,7 +22,7 @@
 #include "ui/plot/channel_groups.h"
 #include "ui/screenshot.h"
 #include "ui/views/channel_chart_view.h"
-#include "ui/views/load_progress_widget.h"
+#include "ui/views/progress_strip.h"
 #include "ui/views/start_page.h"
 #include "ui/views/time_plots_view.h"
 #include "core/common/version.h"
@@ -34,7 +35,7 @@ namespace {
 constexpr int kWaitMs = 10000;
 
 bool showsPlots(const MainWindow& w) {
-  return qobject_cast<QStackedWidget*>(w.centralWidget())->currentWidget() == w.plots();
+  return qobject_cast<QStackedWidget*>(w.centralWidget())->currentWidget() == w.views().plots;
 }
 
 // Pixels close to `colour` in the image (the curves are drawn in exactly these colours).
@@ -90,53 +91,53 @@ SessionController::Loader MainWindowTest::twoSessions() const {
 }
 
 void MainWindowTest::startsOnTheStartPage() {
-  SessionController controller(twoSessions());
-  MainWindow window(&controller);
+  Workbench workbench(twoSessions());
+  MainWindow window(&workbench);
   window.show();
   QVERIFY(!showsPlots(window));
-  QVERIFY(window.startPage()->isVisible());
-  QVERIFY(!window.resetZoomAction()->isEnabled());
+  QVERIFY(window.views().start_page->isVisible());
+  QVERIFY(!window.actions().reset_zoom->isEnabled());
   QCOMPARE(window.windowTitle(), QStringLiteral("Geste workbench"));
 }
 
 void MainWindowTest::loadShowsChartsAndStatus() {
-  SessionController controller(twoSessions());
-  MainWindow window(&controller);
+  Workbench workbench(twoSessions());
+  MainWindow window(&workbench);
   window.show();
-  controller.open(QStringLiteral("/sessions/a.txt"));
-  QTRY_COMPARE_WITH_TIMEOUT(window.plots()->charts().size(), std::size_t{3}, kWaitMs);
+  workbench.sessions()->open(QStringLiteral("/sessions/a.txt"));
+  QTRY_COMPARE_WITH_TIMEOUT(window.views().plots->charts().size(), std::size_t{3}, kWaitMs);
   QVERIFY(showsPlots(window));
-  QCOMPARE(window.summaryLabel()->text(),
+  QCOMPARE(window.views().summary->text(),
            QStringLiteral("Simulated · 1000 Hz · 20.0 s · 7 channels"));
   QCOMPARE(window.windowTitle(), QStringLiteral("a.txt — Geste workbench"));
-  QVERIFY(window.resetZoomAction()->isEnabled());
-  QVERIFY(!window.progressWidget()->isVisible());
+  QVERIFY(window.actions().reset_zoom->isEnabled());
+  QVERIFY(!window.views().load_progress->isVisible());
   int series = 0;
-  for (ChannelChartView* c : window.plots()->charts())
+  for (ChannelChartView* c : window.views().plots->charts())
     series += static_cast<int>(c->series().size());
   QCOMPARE(series, 7);
 }
 
 void MainWindowTest::progressBarShowsWhileReading() {
   auto probe = std::make_shared<test::SlowLoaderProbe>();
-  SessionController controller(
+  Workbench workbench(
       test::slowLoader(test::medallionSession(1000, 100.0), 60, 10, probe));
-  MainWindow window(&controller);
+  MainWindow window(&workbench);
   window.show();
-  controller.open(QStringLiteral("slow.txt"));
-  QVERIFY(window.progressWidget()->isVisible());
-  QTRY_VERIFY_WITH_TIMEOUT(window.progressWidget()->bar()->value() > 0, kWaitMs);
+  workbench.sessions()->open(QStringLiteral("slow.txt"));
+  QVERIFY(window.views().load_progress->isVisible());
+  QTRY_VERIFY_WITH_TIMEOUT(window.views().load_progress->bar()->value() > 0, kWaitMs);
   QTRY_VERIFY_WITH_TIMEOUT(showsPlots(window), kWaitMs);
-  QVERIFY(!window.progressWidget()->isVisible());
+  QVERIFY(!window.views().load_progress->isVisible());
   QVERIFY(!probe->observed_cancel);
 }
 
 void MainWindowTest::failureShowsAnErrorDialog() {
   const Error error = Error::at("/sessions/broken.txt", 3, 14, "a number", "\"1,2.3\"");
-  SessionController controller(test::failingLoader(error));
-  MainWindow window(&controller);
+  Workbench workbench(test::failingLoader(error));
+  MainWindow window(&workbench);
   window.show();
-  controller.open(QStringLiteral("/sessions/broken.txt"));
+  workbench.sessions()->open(QStringLiteral("/sessions/broken.txt"));
   QTRY_VERIFY_WITH_TIMEOUT(test::visibleMessageBox(QStringLiteral("sessionErrorBox")), kWaitMs);
   QMessageBox* box = test::visibleMessageBox(QStringLiteral("sessionErrorBox"));
   QVERIFY(box->text().contains(QStringLiteral("broken.txt")));
@@ -147,7 +148,7 @@ void MainWindowTest::failureShowsAnErrorDialog() {
   // Closing it from a timer, as a user would, leaves the window usable.
   QTimer::singleShot(0, box, &QMessageBox::accept);
   QTRY_VERIFY(!test::visibleMessageBox(QStringLiteral("sessionErrorBox")));
-  QVERIFY(!window.progressWidget()->isVisible());
+  QVERIFY(!window.views().load_progress->isVisible());
 }
 
 void MainWindowTest::badFilesNeverCrash() {
@@ -163,13 +164,13 @@ void MainWindowTest::badFilesNeverCrash() {
     for (char& b : bytes) b = static_cast<char>(prng() & 0xFF);
     f.write(bytes);
   }
-  SessionController controller;
-  MainWindow window(&controller);
+  Workbench workbench;
+  MainWindow window(&workbench);
   window.show();
   for (const QString& path :
        {dir_.filePath(QStringLiteral("missing.txt")), empty, binary, dir_.path()}) {
-    QSignalSpy failed(&controller, &SessionController::failed);
-    controller.open(path);
+    QSignalSpy failed(workbench.sessions(), &SessionController::failed);
+    workbench.sessions()->open(path);
     QTRY_VERIFY_WITH_TIMEOUT(test::visibleMessageBox(QStringLiteral("sessionErrorBox")), kWaitMs);
     QCOMPARE(failed.count(), 1);
     const QString text =
@@ -182,26 +183,26 @@ void MainWindowTest::badFilesNeverCrash() {
 
 void MainWindowTest::cancelLeavesNoSessionAndNoDialog() {
   auto probe = std::make_shared<test::SlowLoaderProbe>();
-  SessionController controller(
+  Workbench workbench(
       test::slowLoader(test::medallionSession(1000, 100.0), 5000, 5, probe));
-  MainWindow window(&controller);
+  MainWindow window(&workbench);
   window.show();
-  QSignalSpy progress(&controller, &SessionController::progress);
-  controller.open(QStringLiteral("long.txt"));
+  QSignalSpy progress(workbench.sessions(), &SessionController::progress);
+  workbench.sessions()->open(QStringLiteral("long.txt"));
   QVERIFY(progress.wait(kWaitMs));
-  QVERIFY(window.progressWidget()->isVisible());
-  QTest::mouseClick(window.progressWidget()->cancelButton(), Qt::LeftButton);
-  QVERIFY(!window.progressWidget()->isVisible());
+  QVERIFY(window.views().load_progress->isVisible());
+  QTest::mouseClick(window.views().load_progress->cancelButton(), Qt::LeftButton);
+  QVERIFY(!window.views().load_progress->isVisible());
   QTRY_VERIFY_WITH_TIMEOUT(probe->observed_cancel.load(), kWaitMs);
   QTest::qWait(100);
-  QVERIFY(!controller.current());
+  QVERIFY(!workbench.sessions()->current());
   QVERIFY(!showsPlots(window));
   QCOMPARE(test::closeMessageBoxes(), 0);
 }
 
 void MainWindowTest::dropOpensTheFile() {
-  SessionController controller(twoSessions());
-  MainWindow window(&controller);
+  Workbench workbench(twoSessions());
+  MainWindow window(&workbench);
   window.show();
   QMimeData mime;
   mime.setUrls({QUrl::fromLocalFile(QStringLiteral("/drops/a.txt"))});
@@ -212,8 +213,8 @@ void MainWindowTest::dropOpensTheFile() {
   QDropEvent drop(QPointF(at), Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
   QApplication::sendEvent(&window, &drop);
   QVERIFY(drop.isAccepted());
-  QTRY_COMPARE_WITH_TIMEOUT(window.plots()->charts().size(), std::size_t{3}, kWaitMs);
-  QCOMPARE(controller.current()->session->source_path, std::string("/drops/a.txt"));
+  QTRY_COMPARE_WITH_TIMEOUT(window.views().plots->charts().size(), std::size_t{3}, kWaitMs);
+  QCOMPARE(workbench.sessions()->current()->session->source_path, std::string("/drops/a.txt"));
 }
 
 void MainWindowTest::dropRefusesWhatIsNotOneLocalFile() {
@@ -231,9 +232,9 @@ void MainWindowTest::dropRefusesWhatIsNotOneLocalFile() {
   one.setUrls({QUrl::fromLocalFile(QStringLiteral("/x/é.txt"))});
   QCOMPARE(droppedSessionPath(&one), QStringLiteral("/x/é.txt"));
 
-  SessionController controller(twoSessions());
-  MainWindow window(&controller);
-  QSignalSpy started(&controller, &SessionController::loadingStarted);
+  Workbench workbench(twoSessions());
+  MainWindow window(&workbench);
+  QSignalSpy started(workbench.sessions(), &SessionController::loadingStarted);
   QDragEnterEvent enter(QPoint(10, 10), Qt::CopyAction, &two, Qt::LeftButton, Qt::NoModifier);
   enter.setAccepted(false);
   QApplication::sendEvent(&window, &enter);
@@ -244,12 +245,12 @@ void MainWindowTest::dropRefusesWhatIsNotOneLocalFile() {
 void MainWindowTest::dropOnAChartReachesTheWindow() {
   // Qt gives a drag to the widget under the pointer that accepts drops, walking up its
   // parents (QWidgetWindow's findDnDTarget); a chart (a QGraphicsView) must not take it.
-  SessionController controller(twoSessions());
-  MainWindow window(&controller);
+  Workbench workbench(twoSessions());
+  MainWindow window(&workbench);
   window.show();
-  controller.open(QStringLiteral("a.txt"));
+  workbench.sessions()->open(QStringLiteral("a.txt"));
   QTRY_VERIFY_WITH_TIMEOUT(showsPlots(window), kWaitMs);
-  ChannelChartView* chart = window.plots()->charts()[1];
+  ChannelChartView* chart = window.views().plots->charts()[1];
   for (const QPointF at : {chart->plotRect().center(), QPointF(5.0, 5.0)}) {
     QWidget* w = window.childAt(chart->viewport()->mapTo(&window, at.toPoint()));
     QVERIFY(w != nullptr);
@@ -259,19 +260,19 @@ void MainWindowTest::dropOnAChartReachesTheWindow() {
 }
 
 void MainWindowTest::secondFileReplacesTheFirst() {
-  SessionController controller(twoSessions());
-  MainWindow window(&controller);
+  Workbench workbench(twoSessions());
+  MainWindow window(&workbench);
   window.show();
-  controller.open(QStringLiteral("a.txt"));
-  QTRY_COMPARE_WITH_TIMEOUT(window.plots()->charts().size(), std::size_t{3}, kWaitMs);
-  QPointer<ChannelChartView> old = window.plots()->charts().front();
-  controller.open(QStringLiteral("b.txt"));
-  QTRY_COMPARE_WITH_TIMEOUT(window.plots()->charts().size(), std::size_t{2}, kWaitMs);
+  workbench.sessions()->open(QStringLiteral("a.txt"));
+  QTRY_COMPARE_WITH_TIMEOUT(window.views().plots->charts().size(), std::size_t{3}, kWaitMs);
+  QPointer<ChannelChartView> old = window.views().plots->charts().front();
+  workbench.sessions()->open(QStringLiteral("b.txt"));
+  QTRY_COMPARE_WITH_TIMEOUT(window.views().plots->charts().size(), std::size_t{2}, kWaitMs);
   QVERIFY(old.isNull());  // the first session's charts are gone, not hidden
-  QCOMPARE(window.plots()->charts()[0]->chart()->title(), QStringLiteral("ch1"));
-  QCOMPARE(window.summaryLabel()->text(), QStringLiteral("CSV · 50 Hz · 10.0 s · 2 channels"));
+  QCOMPARE(window.views().plots->charts()[0]->chart()->title(), QStringLiteral("ch1"));
+  QCOMPARE(window.views().summary->text(), QStringLiteral("CSV · 50 Hz · 10.0 s · 2 channels"));
   QCOMPARE(window.windowTitle(), QStringLiteral("b.txt — Geste workbench"));
-  QVERIFY(std::abs(window.timeWindow()->full().end_s - 9.98) < 1e-9);
+  QVERIFY(std::abs(workbench.timeWindow()->full().end_s - 9.98) < 1e-9);
 }
 
 void MainWindowTest::openActionOpensTheChosenFile() {
@@ -281,39 +282,39 @@ void MainWindowTest::openActionOpensTheChosenFile() {
     QVERIFY(f.open(QIODevice::WriteOnly));
     f.write("placeholder: the injected loader serves this path\n");
   }
-  SessionController controller(twoSessions());
-  MainWindow window(&controller);
+  Workbench workbench(twoSessions());
+  MainWindow window(&workbench);
   window.show();
-  QCOMPARE(window.openAction()->shortcut(), QKeySequence(QKeySequence::Open));
-  window.openAction()->trigger();
+  QCOMPARE(window.actions().open->shortcut(), QKeySequence(QKeySequence::Open));
+  window.actions().open->trigger();
   QFileDialog* dialog = nullptr;
   QTRY_VERIFY((dialog = window.findChild<QFileDialog*>()) != nullptr && dialog->isVisible());
   dialog->selectFile(path);
   static_cast<QDialog*>(dialog)->accept();  // QFileDialog::accept, as the Open button does
-  QTRY_COMPARE_WITH_TIMEOUT(window.plots()->charts().size(), std::size_t{3}, kWaitMs);
-  QCOMPARE(QString::fromStdString(controller.current()->session->source_path), path);
+  QTRY_COMPARE_WITH_TIMEOUT(window.views().plots->charts().size(), std::size_t{3}, kWaitMs);
+  QCOMPARE(QString::fromStdString(workbench.sessions()->current()->session->source_path), path);
 }
 
 void MainWindowTest::resetZoomShowsTheWholeSession() {
-  SessionController controller(twoSessions());
-  MainWindow window(&controller);
+  Workbench workbench(twoSessions());
+  MainWindow window(&workbench);
   window.show();
-  controller.open(QStringLiteral("a.txt"));
+  workbench.sessions()->open(QStringLiteral("a.txt"));
   QTRY_VERIFY_WITH_TIMEOUT(showsPlots(window), kWaitMs);
-  window.timeWindow()->setVisible({2.0, 3.0});
-  QCOMPARE(window.plots()->charts()[1]->timeAxis()->min(), 2.0);
-  QVERIFY(window.resetZoomAction()->shortcuts().contains(QKeySequence(Qt::CTRL | Qt::Key_0)));
-  window.resetZoomAction()->trigger();
-  QCOMPARE(window.timeWindow()->visible(), window.timeWindow()->full());
-  for (ChannelChartView* c : window.plots()->charts()) {
+  workbench.timeWindow()->setVisible({2.0, 3.0});
+  QCOMPARE(window.views().plots->charts()[1]->timeAxis()->min(), 2.0);
+  QVERIFY(window.actions().reset_zoom->shortcuts().contains(QKeySequence(Qt::CTRL | Qt::Key_0)));
+  window.actions().reset_zoom->trigger();
+  QCOMPARE(workbench.timeWindow()->visible(), workbench.timeWindow()->full());
+  for (ChannelChartView* c : window.views().plots->charts()) {
     QCOMPARE(c->timeAxis()->min(), 0.0);
     QVERIFY(std::abs(c->timeAxis()->max() - 19.999) < 1e-9);
   }
 }
 
 void MainWindowTest::aboutShowsTheVersions() {
-  SessionController controller(twoSessions());
-  MainWindow window(&controller);
+  Workbench workbench(twoSessions());
+  MainWindow window(&workbench);
   window.show();
   QAction* about = nullptr;
   for (QAction* a : window.findChildren<QAction*>()) {
@@ -328,14 +329,14 @@ void MainWindowTest::aboutShowsTheVersions() {
 }
 
 void MainWindowTest::screenshotShowsTheCurves() {
-  SessionController controller(twoSessions());
-  MainWindow window(&controller);
+  Workbench workbench(twoSessions());
+  MainWindow window(&workbench);
   window.resize(1400, 900);
   window.show();
   const QString png = dir_.filePath(QStringLiteral("shots/window.png"));
   int status = -1;
-  captureAfterLoad(&window, &controller, png, [&status](int s) { status = s; });
-  controller.open(QStringLiteral("a.txt"));
+  captureAfterLoad(&window, workbench.sessions(), png, [&status](int s) { status = s; });
+  workbench.sessions()->open(QStringLiteral("a.txt"));
   QTRY_COMPARE_WITH_TIMEOUT(status, 0, kWaitMs);
   const QImage image(png);
   QCOMPARE(image.size(), QSize(1400, 900));

@@ -139,7 +139,7 @@ void ProcessingControllerTest::archeryDrawGivesOneValuePerSample() {
   for (const ResultChart& chart : plots.charts()) {
     for (const PlotChannel& channel : chart.channels.channels) {
       QCOMPARE(plots.values(channel.index).size(), rows);
-      QCOMPARE(plots.plotSession()->pyramids[channel.index].size(), rows);
+      QCOMPARE(plots.pyramid(channel.index).size(), rows);
     }
   }
   // The reference under |G| is the options' g.

@@ -23,8 +23,10 @@
 #include "ui/models/processing_state.h"
 #include "ui/views/calibration_panel.h"
 #include "ui/views/main_window.h"
+#include "ui/views/work_panel.h"
+#include "ui/workbench.h"
 #include "ui/views/processing_panel.h"
-#include "ui/views/processing_panel_progress.h"
+#include "ui/views/progress_strip.h"
 #include "ui/views/result_plots.h"
 #include "ui/views/result_plots_chart.h"
 #include "ui/views/time_plots_view.h"
@@ -42,10 +44,10 @@ QString sample(const char* name) {
 }
 
 // Opens `path` in `window` and waits for the first result on screen.
-bool openAndProcess(MainWindow& window, SessionController& sessions, const QString& path) {
-  QSignalSpy finished(window.processing(), &ProcessingController::finished);
-  sessions.open(path);
-  return finished.wait(kWaitMs) && window.processingState()->run() != nullptr;
+bool openAndProcess(MainWindow& window, const QString& path) {
+  QSignalSpy finished(window.workbench()->processing(), &ProcessingController::finished);
+  window.workbench()->sessions()->open(path);
+  return finished.wait(kWaitMs) && window.workbench()->processingState()->run() != nullptr;
 }
 
 QList<QPointF> pointsOf(ResultChartView* chart, int series) {
@@ -77,16 +79,16 @@ void ProcessingWindowTest::initTestCase() {
 void ProcessingWindowTest::init() { QSettings().clear(); }
 
 void ProcessingWindowTest::archeryDrawShowsResultsAboveTheRawChannels() {
-  SessionController sessions;
-  MainWindow window(&sessions);
+  Workbench workbench;
+  MainWindow window(&workbench);
   window.show();
-  QVERIFY(openAndProcess(window, sessions, sample("archery-draw.txt")));
+  QVERIFY(openAndProcess(window, sample("archery-draw.txt")));
   // The sample calibration was chosen, and the panel says so.
-  QVERIFY(window.processingState()->calibrationSource().kind == CalibrationSource::Kind::kSample);
-  QVERIFY(window.calibrationPanel()->summary().contains(QStringLiteral("sample")));
-  const std::vector<ResultChartView*> charts = window.resultPlots()->charts();
+  QVERIFY(workbench.processingState()->calibrationSource().kind == CalibrationSource::Kind::kSample);
+  QVERIFY(window.views().work_panel->calibrationPanel()->summary().contains(QStringLiteral("sample")));
+  const std::vector<ResultChartView*> charts = window.views().result_plots->charts();
   QVERIFY(charts.size() >= 3);
-  ResultChartView* angles = window.resultPlots()->chart(QStringLiteral("angles"));
+  ResultChartView* angles = window.views().result_plots->chart(QStringLiteral("angles"));
   QVERIFY(angles != nullptr);
   QVERIFY(angles->isVisible());
   QCOMPARE(angles->valueAxis()->titleText(), QStringLiteral("Angle (deg)"));
@@ -95,39 +97,39 @@ void ProcessingWindowTest::archeryDrawShowsResultsAboveTheRawChannels() {
   QCOMPARE(angles->series()[1]->color(), QColor(kAxisYColour));
   QCOMPARE(angles->series()[2]->color(), QColor(kAxisZColour));
   // |G| against g, dashed.
-  ResultChartView* acc = window.resultPlots()->chart(QStringLiteral("acceleration"));
+  ResultChartView* acc = window.views().result_plots->chart(QStringLiteral("acceleration"));
   QVERIFY(acc != nullptr && acc->referenceSeries() != nullptr);
   QCOMPARE(acc->referenceSeries()->pen().style(), Qt::DashLine);
   QCOMPARE(acc->valueAxis()->titleText(), QStringLiteral("Acceleration (m/s²)"));
   // The raw voltages are off by default once there are results (View > Plots brings them
   // back, above: plotGroupsHideAndRemember), and come first again without a result.
-  QVERIFY(!window.plots()->charts().empty());
-  QVERIFY(window.plots()->charts().front()->isHidden());
+  QVERIFY(!window.views().plots->charts().empty());
+  QVERIFY(window.views().plots->charts().front()->isHidden());
   // The archery draw holds still at the start: the still periods are shaded.
   QVERIFY(!angles->shadedSpans().empty());
   QTRY_VERIFY(!angles->shadedRects(SpanKind::kStill).empty());
 }
 
 void ProcessingWindowTest::cutoffEditUpdatesTheCurves() {
-  SessionController sessions;
-  MainWindow window(&sessions);
+  Workbench workbench;
+  MainWindow window(&workbench);
   window.resize(1400, 900);
   window.show();
-  QVERIFY(openAndProcess(window, sessions, sample("archery-draw.txt")));
-  ResultChartView* before = window.resultPlots()->chart(QStringLiteral("angles"));
+  QVERIFY(openAndProcess(window, sample("archery-draw.txt")));
+  ResultChartView* before = window.views().result_plots->chart(QStringLiteral("angles"));
   QTRY_VERIFY(!pointsOf(before, 0).isEmpty());
   const QList<QPointF> roll_before = pointsOf(before, 0);
-  const auto run_before = window.processingState()->run();
+  const auto run_before = workbench.processingState()->run();
 
   // The user types 1 Hz into the results' low-pass.
-  QSignalSpy finished(window.processing(), &ProcessingController::finished);
-  QDoubleSpinBox* lowpass = window.processingPanel()->lowpassBox();
+  QSignalSpy finished(workbench.processing(), &ProcessingController::finished);
+  QDoubleSpinBox* lowpass = window.views().work_panel->processingPanel()->lowpassBox();
   lowpass->setValue(1.0);
   QVERIFY(finished.wait(kWaitMs));
-  const auto run_after = window.processingState()->run();
+  const auto run_after = workbench.processingState()->run();
   QVERIFY(run_after != run_before);
   QCOMPARE(run_after->options.filter.lowpass_hz, 1.0);
-  ResultChartView* after = window.resultPlots()->chart(QStringLiteral("angles"));
+  ResultChartView* after = window.views().result_plots->chart(QStringLiteral("angles"));
   QVERIFY(after != nullptr);
   QTRY_VERIFY(!pointsOf(after, 0).isEmpty());
   const QList<QPointF> roll_after = pointsOf(after, 0);
@@ -136,74 +138,74 @@ void ProcessingWindowTest::cutoffEditUpdatesTheCurves() {
   QVERIFY(roll_after.size() <= 2 * after->columns() + 4);
   QVERIFY(roll_after.size() >= after->columns());
   const auto& result = *run_after->result;
-  QCOMPARE(result.roll_deg.size(), window.processingState()->run()->session->session->time.size());
+  QCOMPARE(result.roll_deg.size(), workbench.processingState()->run()->session->session->time.size());
   // The numbers are the core's on the same options.
-  auto core = pipeline::process(*run_after->session->session, window.processingState()->options());
+  auto core = pipeline::process(*run_after->session->session, workbench.processingState()->options());
   QVERIFY(core.ok());
   QVERIFY(core->roll_deg == result.roll_deg);
-  QVERIFY(window.processingPanel()->summary().contains(QStringLiteral("low-pass 1 Hz")));
+  QVERIFY(window.views().work_panel->processingPanel()->summary().contains(QStringLiteral("low-pass 1 Hz")));
 }
 
 void ProcessingWindowTest::dynamicModeAddsTheEarthFrameCharts() {
-  SessionController sessions;
-  MainWindow window(&sessions);
+  Workbench workbench;
+  MainWindow window(&workbench);
   window.show();
-  QVERIFY(openAndProcess(window, sessions, sample("dynamic-z.txt")));
-  QVERIFY(window.resultPlots()->chart(QStringLiteral("earth_acceleration")) == nullptr);
-  QSignalSpy finished(window.processing(), &ProcessingController::finished);
-  ProcessingPanel* panel = window.processingPanel();
+  QVERIFY(openAndProcess(window, sample("dynamic-z.txt")));
+  QVERIFY(window.views().result_plots->chart(QStringLiteral("earth_acceleration")) == nullptr);
+  QSignalSpy finished(workbench.processing(), &ProcessingController::finished);
+  ProcessingPanel* panel = window.views().work_panel->processingPanel();
   panel->axisBox()->setCurrentIndex(2);  // z
   panel->modeBox()->setCurrentIndex(1);  // dynamic
   QVERIFY(finished.wait(kWaitMs));
-  QVERIFY(window.processingState()->options().mode == pipeline::Mode::kDynamic);
-  QVERIFY(window.processingState()->options().dynamic.axis == attitude::FreeAxis::kZ);
+  QVERIFY(workbench.processingState()->options().mode == pipeline::Mode::kDynamic);
+  QVERIFY(workbench.processingState()->options().dynamic.axis == attitude::FreeAxis::kZ);
   for (const char* id : {"earth_acceleration", "velocity", "position"}) {
-    ResultChartView* chart = window.resultPlots()->chart(QString::fromLatin1(id));
+    ResultChartView* chart = window.views().result_plots->chart(QString::fromLatin1(id));
     QVERIFY2(chart != nullptr, id);
     QVERIFY2(chart->isVisible(), id);
   }
-  QCOMPARE(window.resultPlots()->chart(QStringLiteral("velocity"))->valueAxis()->titleText(),
+  QCOMPARE(window.views().result_plots->chart(QStringLiteral("velocity"))->valueAxis()->titleText(),
            QStringLiteral("Velocity (m/s)"));
   // No mass: no force; with one, force and power come.
-  QVERIFY(window.resultPlots()->chart(QStringLiteral("force")) == nullptr);
+  QVERIFY(window.views().result_plots->chart(QStringLiteral("force")) == nullptr);
   panel->massBox()->setValue(40.0);
   QVERIFY(finished.wait(kWaitMs));
-  QVERIFY(window.resultPlots()->chart(QStringLiteral("power")) != nullptr);
-  QCOMPARE(window.resultPlots()->chart(QStringLiteral("power"))->valueAxis()->titleText(),
+  QVERIFY(window.views().result_plots->chart(QStringLiteral("power")) != nullptr);
+  QCOMPARE(window.views().result_plots->chart(QStringLiteral("power"))->valueAxis()->titleText(),
            QStringLiteral("Power (W)"));
 }
 
 void ProcessingWindowTest::uncertaintyBandsOnDemand() {
-  SessionController sessions;
-  MainWindow window(&sessions);
+  Workbench workbench;
+  MainWindow window(&workbench);
   window.show();
-  QVERIFY(openAndProcess(window, sessions, sample("static-poses.txt")));
-  ResultChartView* acc = window.resultPlots()->chart(QStringLiteral("acceleration"));
+  QVERIFY(openAndProcess(window, sample("static-poses.txt")));
+  ResultChartView* acc = window.views().result_plots->chart(QStringLiteral("acceleration"));
   QVERIFY(acc != nullptr);
   QVERIFY(acc->bandSeries().empty());
-  QSignalSpy finished(window.processing(), &ProcessingController::finished);
-  window.resultPlots()->bandsAction()->trigger();
-  QVERIFY(window.processingState()->bandsWanted());
+  QSignalSpy finished(workbench.processing(), &ProcessingController::finished);
+  window.views().result_plots->bandsAction()->trigger();
+  QVERIFY(workbench.processingState()->bandsWanted());
   QVERIFY(finished.wait(kWaitMs));
-  QVERIFY2(window.processingState()->run()->bands_note.isEmpty(),
-           qPrintable(window.processingState()->run()->bands_note));
-  acc = window.resultPlots()->chart(QStringLiteral("acceleration"));
+  QVERIFY2(workbench.processingState()->run()->bands_note.isEmpty(),
+           qPrintable(workbench.processingState()->run()->bands_note));
+  acc = window.views().result_plots->chart(QStringLiteral("acceleration"));
   QCOMPARE(acc->bandSeries().size(), std::size_t{3});
   QVERIFY(acc->bandsVisible());
   QVERIFY(acc->bandSeries()[0]->isVisible());
   // Off again: hidden at once, no re-run needed.
-  window.resultPlots()->bandsAction()->trigger();
+  window.views().result_plots->bandsAction()->trigger();
   QVERIFY(!acc->bandSeries()[0]->isVisible());
 }
 
 void ProcessingWindowTest::longRunShowsProgressCancelAndTheWindowAnswers() {
-  SessionController sessions;
-  MainWindow window(&sessions);
+  Workbench workbench;
+  MainWindow window(&workbench);
   window.show();
-  QVERIFY(openAndProcess(window, sessions, sample("archery-draw.txt")));
-  const auto shown = window.processingState()->run();
+  QVERIFY(openAndProcess(window, sample("archery-draw.txt")));
+  const auto shown = workbench.processingState()->run();
   auto stopped = std::make_shared<std::atomic<bool>>(false);
-  window.processing()->setProcessor(
+  workbench.processing()->setProcessor(
       [stopped](const Session&, const pipeline::ProcessingOptions& options)
           -> Result<pipeline::ProcessingResult> {
         for (int i = 1; i <= 4000; ++i) {  // 20 s if not stopped
@@ -215,8 +217,8 @@ void ProcessingWindowTest::longRunShowsProgressCancelAndTheWindowAnswers() {
         }
         return Error::processing("not cancelled");
       });
-  window.processingPanel()->lowpassBox()->setValue(2.0);
-  ProcessingProgressWidget* progress = window.processingProgress();
+  window.views().work_panel->processingPanel()->lowpassBox()->setValue(2.0);
+  ProgressStrip* progress = window.views().processing_progress;
   QTRY_VERIFY_WITH_TIMEOUT(progress->isVisible(), kWaitMs);
   QTRY_VERIFY(progress->bar()->value() > 0);
   // The GUI thread is free: timers fire, the window repaints.
@@ -225,33 +227,33 @@ void ProcessingWindowTest::longRunShowsProgressCancelAndTheWindowAnswers() {
   connect(&tick, &QTimer::timeout, this, [&ticks] { ++ticks; });
   tick.start(10);
   QTRY_VERIFY(ticks >= 5);
-  QVERIFY(window.processing()->isRunning());
+  QVERIFY(workbench.processing()->isRunning());
   progress->cancelButton()->click();
   QVERIFY(!progress->isVisible());
   QTRY_VERIFY_WITH_TIMEOUT(stopped->load(), kWaitMs);
-  QCOMPARE(window.processingState()->run(), shown);  // the curves shown stay
+  QCOMPARE(workbench.processingState()->run(), shown);  // the curves shown stay
 }
 
 void ProcessingWindowTest::plotGroupsHideAndRemember() {
   {
-    SessionController sessions;
-    MainWindow window(&sessions);
+    Workbench workbench;
+  MainWindow window(&workbench);
     window.show();
-    QVERIFY(openAndProcess(window, sessions, sample("archery-draw.txt")));
-    QAction* field = window.resultPlots()->actionFor(PlotGroup::kField);
+    QVERIFY(openAndProcess(window, sample("archery-draw.txt")));
+    QAction* field = window.views().result_plots->actionFor(PlotGroup::kField);
     QVERIFY(field != nullptr && field->isChecked());
     field->trigger();
-    QVERIFY(!window.resultPlots()->chart(QStringLiteral("field"))->isVisible());
-    QAction* raw = window.resultPlots()->actionFor(PlotGroup::kRawVoltages);
+    QVERIFY(!window.views().result_plots->chart(QStringLiteral("field"))->isVisible());
+    QAction* raw = window.views().result_plots->actionFor(PlotGroup::kRawVoltages);
     raw->trigger();
-    ChannelChartView* voltages = window.plots()->charts().front();
+    ChannelChartView* voltages = window.views().plots->charts().front();
     QVERIFY(!voltages->isHidden());
-    QTRY_VERIFY(window.resultPlots()->chart(QStringLiteral("angles"))->y() < voltages->y());
+    QTRY_VERIFY(window.views().result_plots->chart(QStringLiteral("angles"))->y() < voltages->y());
   }
-  SessionController sessions;
-  MainWindow window(&sessions);
-  QVERIFY(!window.resultPlots()->actionFor(PlotGroup::kField)->isChecked());
-  QVERIFY(window.resultPlots()->actionFor(PlotGroup::kRawVoltages)->isChecked());
+  Workbench reopened;
+  MainWindow window(&reopened);
+  QVERIFY(!window.views().result_plots->actionFor(PlotGroup::kField)->isChecked());
+  QVERIFY(window.views().result_plots->actionFor(PlotGroup::kRawVoltages)->isChecked());
 }
 
 QTEST_MAIN(ProcessingWindowTest)

@@ -221,8 +221,7 @@ void ProjectTest::saveAndReopenGivesTheSameView() {
     cursors.setRange(TimeRange{7.0, 8.25});
     markers.add(7.42, QStringLiteral("Release"));
     markers.add(2.0, QStringLiteral("Raise"));
-    ProjectController projects(&f.sessions, &f.state, &window);
-    projects.setTools(&cursors, &markers);
+    ProjectController projects(&f.sessions, &f.state, &window, &cursors, &markers);
     QSignalSpy saved(&projects, &ProjectController::saved);
     QVERIFY(projects.save(project).ok());
     QCOMPARE(saved.size(), 1);
@@ -237,8 +236,7 @@ void ProjectTest::saveAndReopenGivesTheSameView() {
                    0.01);
     markers.clear();  // as the tools do for a new session
   });
-  ProjectController projects(&f.sessions, &f.state, &window);
-  projects.setTools(&cursors, &markers);
+  ProjectController projects(&f.sessions, &f.state, &window, &cursors, &markers);
   QSignalSpy restored(&projects, &ProjectController::restored);
   QSignalSpy finished(&f.processing, &ProcessingController::finished);
   projects.open(project);

@@ -10,6 +10,7 @@
 #include "ui/controllers/session_controller.h"
 #include "ui/views/channel_chart_view.h"
 #include "ui/views/main_window.h"
+#include "ui/workbench.h"
 #include "ui/views/time_plots_view.h"
 #include "test_support.h"
 
@@ -25,8 +26,9 @@ QString testFile(const char* relative) {
 
 // Opens `path` in a fresh window and waits for the outcome.
 struct Opened {
-  SessionController controller;
-  MainWindow window{&controller};
+  Workbench workbench;
+  SessionController& controller = *workbench.sessions();
+  MainWindow window{&workbench};
   bool loaded = false;
   QString error;
   explicit Opened(const QString& path, io::ReadOptions options = {}) {
@@ -40,7 +42,7 @@ struct Opened {
   }
   std::vector<QString> chartTitles() const {
     std::vector<QString> titles;
-    for (ChannelChartView* c : window.plots()->charts()) titles.push_back(c->chart()->title());
+    for (ChannelChartView* c : window.views().plots->charts()) titles.push_back(c->chart()->title());
     return titles;
   }
 };
@@ -71,9 +73,9 @@ void RealFilesTest::niTextOpensIntoTheMedallionCharts() {
   QVERIFY2(o.loaded, qPrintable(o.error));
   QCOMPARE(o.chartTitles(), kMedallionCharts);
   // 12 rows at 200 Hz.
-  QCOMPARE(o.window.summaryLabel()->text(),
+  QCOMPARE(o.window.views().summary->text(),
            QStringLiteral("NI text · 200 Hz · 60 ms · 7 channels"));
-  const auto* az = o.window.plots()->charts()[0]->series()[2];
+  const auto* az = o.window.views().plots->charts()[0]->series()[2];
   QCOMPARE(az->count(), 12);  // so few samples are drawn as they are
   QCOMPARE(az->at(0), QPointF(0.0, 3.1405519));
   QCOMPARE(o.window.windowTitle(), QStringLiteral("english_200hz.txt — Geste workbench"));
@@ -83,14 +85,14 @@ void RealFilesTest::frenchNiTextOpensToo() {
   Opened o(testFile("ni-text/french_200hz.txt"));
   QVERIFY2(o.loaded, qPrintable(o.error));
   QCOMPARE(o.chartTitles(), kMedallionCharts);
-  QCOMPARE(o.window.plots()->charts()[0]->series()[2]->at(0), QPointF(0.0, 3.1405519));
+  QCOMPARE(o.window.views().plots->charts()[0]->series()[2]->at(0), QPointF(0.0, 3.1405519));
 }
 
 void RealFilesTest::lvmOpens() {
   Opened o(testFile("lvm/daqmx_seven_channels.lvm"));
   QVERIFY2(o.loaded, qPrintable(o.error));
   QCOMPARE(o.chartTitles(), kMedallionCharts);
-  QVERIFY(o.window.summaryLabel()->text().startsWith(QStringLiteral("LabVIEW LVM · ")));
+  QVERIFY(o.window.views().summary->text().startsWith(QStringLiteral("LabVIEW LVM · ")));
 }
 
 void RealFilesTest::csvWithoutVccHasNoSupplyChart() {
@@ -98,15 +100,15 @@ void RealFilesTest::csvWithoutVccHasNoSupplyChart() {
   QVERIFY2(o.loaded, qPrintable(o.error));
   QCOMPARE(o.chartTitles(),
            (std::vector<QString>{QStringLiteral("Accelerometer"), QStringLiteral("Magnetometer")}));
-  QVERIFY(o.window.summaryLabel()->text().startsWith(QStringLiteral("CSV · 50 Hz · ")));
+  QVERIFY(o.window.views().summary->text().startsWith(QStringLiteral("CSV · 50 Hz · ")));
 }
 
 void RealFilesTest::readerWarningsShowInTheStatusLine() {
   Opened o(testFile("ni-text/daqmx_dev1_ai.txt"));  // Dev1/ai0..6: medallion order, warned
   QVERIFY2(o.loaded, qPrintable(o.error));
   QCOMPARE(o.chartTitles(), kMedallionCharts);
-  QVERIFY(o.window.summaryLabel()->text().contains(QStringLiteral("warning")));
-  QVERIFY(!o.window.summaryLabel()->toolTip().isEmpty());
+  QVERIFY(o.window.views().summary->text().contains(QStringLiteral("warning")));
+  QVERIFY(!o.window.views().summary->toolTip().isEmpty());
 }
 
 void RealFilesTest::brokenFileSaysWhereItIsBroken() {
@@ -138,7 +140,7 @@ void RealFilesTest::fileWithoutTimeNeedsARate() {
   options.rate_hz = 100.0;  // geste-workbench --rate 100
   Opened o(testFile("ni-text/headerless_7ch.txt"), options);
   QVERIFY2(o.loaded, qPrintable(o.error));
-  QVERIFY(o.window.summaryLabel()->text().contains(QStringLiteral("100 Hz")));
+  QVERIFY(o.window.views().summary->text().contains(QStringLiteral("100 Hz")));
 }
 
 void RealFilesTest::sampleSessionsOpen() {
@@ -160,12 +162,12 @@ void RealFilesTest::archeryDrawShowsTheRelease() {
   Opened o(
       QDir(QStringLiteral(GESTE_SOURCE_DATA_DIR)).filePath(QStringLiteral("archery-draw.txt")));
   QVERIFY2(o.loaded, qPrintable(o.error));
-  QVERIFY(o.window.summaryLabel()->text().startsWith(QStringLiteral("NI text · 200 Hz · ")));
+  QVERIFY(o.window.views().summary->text().startsWith(QStringLiteral("NI text · 200 Hz · ")));
   const auto& session = *o.controller.current()->session;
   const std::vector<double>& ax = session.find("ax")->values;
   const double peak = *std::max_element(ax.begin(), ax.end());
   const double low = *std::min_element(ax.begin(), ax.end());
-  const QLineSeries* drawn = o.window.plots()->charts()[0]->series()[0];
+  const QLineSeries* drawn = o.window.views().plots->charts()[0]->series()[0];
   QVERIFY(drawn->count() < static_cast<int>(ax.size()));  // decimated, not drawn sample by sample
   double drawn_peak = -1e300;
   double drawn_low = 1e300;

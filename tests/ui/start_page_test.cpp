@@ -14,6 +14,7 @@
 #include "ui/controllers/session_controller.h"
 #include "ui/models/loaded_session.h"
 #include "ui/views/main_window.h"
+#include "ui/workbench.h"
 #include "ui/views/time_plots_view.h"
 #include "test_support.h"
 
@@ -60,17 +61,18 @@ class StartPageTest : public QObject {
   }
 
   void theWindowOpensTheSampleClicked() {
-    SessionController controller;  // the real readers
-    MainWindow window(&controller);
+    Workbench workbench;  // the real readers
+    SessionController& controller = *workbench.sessions();
+    MainWindow window(&workbench);
     window.show();
-    QVERIFY(!window.startPage()->sampleButtons().isEmpty());
+    QVERIFY(!window.views().start_page->sampleButtons().isEmpty());
     QSignalSpy loaded(&controller, &SessionController::loaded);
-    window.startPage()->sampleButtons().front()->click();
+    window.views().start_page->sampleButtons().front()->click();
     QVERIFY(loaded.wait(20000));
     auto session = loaded.front().front().value<std::shared_ptr<const LoadedSession>>();
     QVERIFY(session != nullptr);
     auto* pages = qobject_cast<QStackedWidget*>(window.centralWidget());
-    QTRY_VERIFY_WITH_TIMEOUT(pages->currentWidget() == window.plots(), 5000);
+    QTRY_VERIFY_WITH_TIMEOUT(pages->currentWidget() == window.views().plots, 5000);
   }
 };
 

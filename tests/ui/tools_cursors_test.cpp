@@ -18,6 +18,7 @@
 #include "ui/views/cursor_overlay.h"
 #include "ui/views/inspector_panel.h"
 #include "ui/views/main_window.h"
+#include "ui/workbench.h"
 #include "ui/views/time_plots_view.h"
 #include "test_support.h"
 
@@ -32,8 +33,9 @@ QString sampleFile(const char* name) {
 }
 
 struct Window {
-  SessionController controller;
-  MainWindow window{&controller};
+  Workbench workbench;
+  SessionController& controller = *workbench.sessions();
+  MainWindow window{&workbench};
   bool loaded = false;
   Window() {
     QObject::connect(&controller, &SessionController::loaded, [this] { loaded = true; });
@@ -43,11 +45,11 @@ struct Window {
     QTest::qWait(30);  // the charts' first layout, the overlays' attachment
   }
   const Session& session() const { return *controller.current()->session; }
-  ChannelChartView* chart(std::size_t i = 0) const { return window.plots()->charts().at(i); }
+  ChannelChartView* chart(std::size_t i = 0) const { return window.views().plots->charts().at(i); }
   CursorOverlay* overlay(std::size_t i = 0) const {
     return chart(i)->viewport()->findChild<CursorOverlay*>();
   }
-  ToolsController* tools() const { return window.tools(); }
+  ToolsController* tools() const { return window.workbench()->tools(); }
 };
 
 std::size_t channelIndex(const Session& s, const char* name) {
@@ -140,18 +142,18 @@ class ToolsCursorsTest : public QObject {
 
 void ToolsCursorsTest::everyChartGetsAnOverlay() {
   Window w;
-  QCOMPARE(w.window.plots()->charts().size(), std::size_t{3});
+  QCOMPARE(w.window.views().plots->charts().size(), std::size_t{3});
   for (std::size_t i = 0; i < 3; ++i) QTRY_VERIFY(w.overlay(i) != nullptr);
   // 7 channels, all visible.
   QCOMPARE(w.tools()->curves().size(), std::size_t{7});
-  QCOMPARE(w.window.inspector()->cursorTable()->rowCount(), 7);
+  QCOMPARE(w.window.views().inspector->cursorTable()->rowCount(), 7);
 }
 
 void ToolsCursorsTest::clickPlacesCursorAAndCtrlClickCursorB() {
   Window w;
   QTRY_VERIFY(w.overlay() != nullptr);
   const QRectF plot = w.chart()->plotRect();
-  const TimeRange before = w.window.timeWindow()->visible();
+  const TimeRange before = w.window.workbench()->timeWindow()->visible();
   const double xa = plot.left() + 0.25 * plot.width();
   const double xb = plot.left() + 0.60 * plot.width();
   QTest::mouseClick(w.chart()->viewport(), Qt::LeftButton, Qt::NoModifier,
@@ -164,8 +166,8 @@ void ToolsCursorsTest::clickPlacesCursorAAndCtrlClickCursorB() {
   const double px_s = before.spanS() / plot.width();
   QVERIFY(std::abs(*a - (before.begin_s + 0.25 * before.spanS())) <= px_s);
   QVERIFY(std::abs(*b - (before.begin_s + 0.60 * before.spanS())) <= px_s);
-  QCOMPARE(w.window.timeWindow()->visible(), before);  // a click is not a zoom
-  QVERIFY(w.window.inspector()->cursorSummary()->text().contains(QStringLiteral("Δt")));
+  QCOMPARE(w.window.workbench()->timeWindow()->visible(), before);  // a click is not a zoom
+  QVERIFY(w.window.views().inspector->cursorSummary()->text().contains(QStringLiteral("Δt")));
 }
 
 void ToolsCursorsTest::cursorTableReadsTheNearestSamples() {
@@ -178,7 +180,7 @@ void ToolsCursorsTest::cursorTableReadsTheNearestSamples() {
   const std::size_t ib = nearestByScan(s.time, tb);
   const auto rows = w.tools()->cursorReadouts();
   QCOMPARE(rows.size(), std::size_t{7});
-  const QTableWidget* table = w.window.inspector()->cursorTable();
+  const QTableWidget* table = w.window.views().inspector->cursorTable();
   for (std::size_t r = 0; r < rows.size(); ++r) {
     const std::size_t c = channelIndex(s, rows[r].curve.label.toStdString().c_str());
     QVERIFY(c < s.channels.size());
@@ -196,8 +198,8 @@ void ToolsCursorsTest::cursorTableReadsTheNearestSamples() {
     QVERIFY(std::abs(full - va) <= 5e-10 * std::abs(va));
   }
   QCOMPARE(*w.tools()->cursors()->deltaS(), tb - ta);
-  QVERIFY2(w.window.inspector()->cursorSummary()->text().contains(QStringLiteral("18.750")),
-           qPrintable(w.window.inspector()->cursorSummary()->text()));
+  QVERIFY2(w.window.views().inspector->cursorSummary()->text().contains(QStringLiteral("18.750")),
+           qPrintable(w.window.views().inspector->cursorSummary()->text()));
 }
 
 void ToolsCursorsTest::rangeBetweenCursorsGivesTheSamplesStatistics() {
@@ -214,7 +216,7 @@ void ToolsCursorsTest::rangeBetweenCursorsGivesTheSamplesStatistics() {
   const Session& s = w.session();
   const auto rows = w.tools()->rangeStats();
   QCOMPARE(rows.size(), std::size_t{7});
-  const QTableWidget* table = w.window.inspector()->rangeTable();
+  const QTableWidget* table = w.window.views().inspector->rangeTable();
   QCOMPARE(table->rowCount(), 7);
   for (std::size_t r = 0; r < rows.size(); ++r) {
     const std::size_t c = channelIndex(s, rows[r].curve.label.toStdString().c_str());
@@ -239,9 +241,9 @@ void ToolsCursorsTest::rangeBetweenCursorsGivesTheSamplesStatistics() {
   }
   // 200 Hz: the samples at 8.005 .. 37.500 s.
   const Expected first = statsByScan(s, 0, ta, tb);
-  QVERIFY2(w.window.inspector()->rangeSummary()->text().contains(
+  QVERIFY2(w.window.views().inspector->rangeSummary()->text().contains(
                QStringLiteral("%1 samples").arg(first.count)),
-           qPrintable(w.window.inspector()->rangeSummary()->text()));
+           qPrintable(w.window.views().inspector->rangeSummary()->text()));
 }
 
 void ToolsCursorsTest::shiftDragSelectsARangeWithoutPanning() {
@@ -249,7 +251,7 @@ void ToolsCursorsTest::shiftDragSelectsARangeWithoutPanning() {
   QTRY_VERIFY(w.overlay() != nullptr);
   QWidget* vp = w.chart()->viewport();
   const QRectF plot = w.chart()->plotRect();
-  const TimeRange before = w.window.timeWindow()->visible();
+  const TimeRange before = w.window.workbench()->timeWindow()->visible();
   const QPointF p0(plot.left() + 0.2 * plot.width(), plot.center().y());
   const QPointF p1(plot.left() + 0.5 * plot.width(), plot.center().y());
   sendMouse(vp, QEvent::MouseButtonPress, p0, Qt::LeftButton, Qt::LeftButton, Qt::ShiftModifier);
@@ -261,8 +263,8 @@ void ToolsCursorsTest::shiftDragSelectsARangeWithoutPanning() {
   const double px_s = before.spanS() / plot.width();
   QVERIFY(std::abs(range->begin_s - (before.begin_s + 0.2 * before.spanS())) <= px_s);
   QVERIFY(std::abs(range->end_s - (before.begin_s + 0.5 * before.spanS())) <= px_s);
-  QCOMPARE(w.window.timeWindow()->visible(), before);
-  QCOMPARE(w.window.inspector()->rangeTable()->rowCount(), 7);
+  QCOMPARE(w.window.workbench()->timeWindow()->visible(), before);
+  QCOMPARE(w.window.views().inspector->rangeTable()->rowCount(), 7);
 }
 
 void ToolsCursorsTest::draggingACursorMovesItWithoutZooming() {
@@ -270,7 +272,7 @@ void ToolsCursorsTest::draggingACursorMovesItWithoutZooming() {
   QTRY_VERIFY(w.overlay() != nullptr);
   QWidget* vp = w.chart()->viewport();
   const QRectF plot = w.chart()->plotRect();
-  const TimeRange before = w.window.timeWindow()->visible();
+  const TimeRange before = w.window.workbench()->timeWindow()->visible();
   w.tools()->placeCursorA(before.begin_s + 0.3 * before.spanS());
   const double x = w.overlay()->xOfTime(*w.tools()->cursors()->cursorAS());
   const QPointF from(x + 2.0, plot.center().y());  // within grab distance
@@ -280,7 +282,7 @@ void ToolsCursorsTest::draggingACursorMovesItWithoutZooming() {
   sendMouse(vp, QEvent::MouseButtonRelease, to, Qt::LeftButton, Qt::NoButton);
   const double expected = w.overlay()->timeOfX(to.x());
   QCOMPARE(*w.tools()->cursors()->cursorAS(), expected);
-  QCOMPARE(w.window.timeWindow()->visible(), before);  // the rubber band never started
+  QCOMPARE(w.window.workbench()->timeWindow()->visible(), before);  // the rubber band never started
   QVERIFY(!w.tools()->cursors()->cursorBS());
 }
 
@@ -328,15 +330,15 @@ void ToolsCursorsTest::hiddenCurveLeavesTheTables() {
   Window w;
   QTRY_VERIFY(w.overlay() != nullptr);
   w.tools()->placeCursorA(5.0);
-  QCOMPARE(w.window.inspector()->cursorTable()->rowCount(), 7);
+  QCOMPARE(w.window.views().inspector->cursorTable()->rowCount(), 7);
   w.chart()->series()[1]->setVisible(false);  // what a click on "ay" in the legend does
-  QTRY_COMPARE(w.window.inspector()->cursorTable()->rowCount(), 6);
+  QTRY_COMPARE(w.window.views().inspector->cursorTable()->rowCount(), 6);
   for (const CurveRef& c : w.tools()->curves()) QVERIFY(c.label != QStringLiteral("ay"));
 }
 
 void ToolsCursorsTest::keysPlaceCursorsInTheMiddleOfTheView() {
   Window w;
-  w.window.timeWindow()->setVisible({10.0, 20.0});
+  w.window.workbench()->timeWindow()->setVisible({10.0, 20.0});
   auto* place_a = w.window.findChild<QAction*>(QStringLiteral("placeCursorA"));
   auto* place_b = w.window.findChild<QAction*>(QStringLiteral("placeCursorB"));
   QVERIFY(place_a && place_b);
@@ -344,7 +346,7 @@ void ToolsCursorsTest::keysPlaceCursorsInTheMiddleOfTheView() {
   QCOMPARE(place_a->shortcut(), QKeySequence(Qt::Key_A));
   place_a->trigger();
   QCOMPARE(*w.tools()->cursors()->cursorAS(), 15.0);
-  w.window.timeWindow()->setVisible({20.0, 22.0});
+  w.window.workbench()->timeWindow()->setVisible({20.0, 22.0});
   place_b->trigger();
   QCOMPARE(*w.tools()->cursors()->cursorBS(), 21.0);
   w.window.findChild<QAction*>(QStringLiteral("selectRangeAB"))->trigger();
@@ -355,7 +357,7 @@ void ToolsCursorsTest::keysPlaceCursorsInTheMiddleOfTheView() {
 
 void ToolsCursorsTest::cursorsStayInsideTheSession() {
   Window w;
-  const TimeRange full = w.window.timeWindow()->full();
+  const TimeRange full = w.window.workbench()->timeWindow()->full();
   w.tools()->placeCursorA(full.begin_s - 100.0);
   w.tools()->placeCursorB(full.end_s + 100.0);
   QCOMPARE(*w.tools()->cursors()->cursorAS(), full.begin_s);

@@ -7,6 +7,7 @@
 #include "ui/controllers/session_controller.h"
 #include "ui/models/time_window.h"
 #include "ui/views/main_window.h"
+#include "ui/workbench.h"
 #include "ui/views/overview_strip.h"
 #include "test_support.h"
 
@@ -81,12 +82,12 @@ void ToolsOverviewTest::wheelZoomsAroundThePointer() {
 }
 
 void ToolsOverviewTest::stripIsInTheWindowUnderThePlots() {
-  SessionController controller(test::fixedLoader(test::medallionSession(2000, 100.0)));
-  MainWindow window(&controller);
+  Workbench workbench(test::fixedLoader(test::medallionSession(2000, 100.0)));
+  MainWindow window(&workbench);
   window.show();
   bool done = false;
-  QObject::connect(&controller, &SessionController::loaded, [&done] { done = true; });
-  controller.open(QStringLiteral("a.txt"));
+  QObject::connect(workbench.sessions(), &SessionController::loaded, [&done] { done = true; });
+  workbench.sessions()->open(QStringLiteral("a.txt"));
   QTRY_VERIFY(done);
   auto* strip = window.findChild<OverviewStrip*>();
   QVERIFY(strip && strip->isVisible());

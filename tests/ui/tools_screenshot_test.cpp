@@ -20,6 +20,7 @@
 #include "ui/views/cursor_style.h"
 #include "ui/views/inspector_panel.h"
 #include "ui/views/main_window.h"
+#include "ui/workbench.h"
 #include "ui/views/medallion_view.h"
 #include "ui/views/time_plots_view.h"
 
@@ -62,21 +63,21 @@ void ToolsScreenshotTest::initTestCase() {
 }
 
 void ToolsScreenshotTest::cursorsRangeAndPanelAreDrawn() {
-  SessionController controller;
-  MainWindow window(&controller);
+  Workbench workbench;
+  MainWindow window(&workbench);
   window.resize(1400, 900);
   window.show();
   bool loaded = false;
-  QObject::connect(&controller, &SessionController::loaded, [&loaded] { loaded = true; });
-  controller.open(
+  QObject::connect(workbench.sessions(), &SessionController::loaded, [&loaded] { loaded = true; });
+  workbench.sessions()->open(
       QDir(QStringLiteral(GESTE_SOURCE_DATA_DIR)).filePath(QStringLiteral("static-poses.txt")));
   QTRY_VERIFY_WITH_TIMEOUT(loaded, kWaitMs);
   // A bundled sample comes with its calibration: the result (and the attitude) follow.
-  if (window.processingState() != nullptr) {
-    QTRY_VERIFY_WITH_TIMEOUT(window.processingState()->run() != nullptr, kWaitMs);
+  if (workbench.processingState() != nullptr) {
+    QTRY_VERIFY_WITH_TIMEOUT(workbench.processingState()->run() != nullptr, kWaitMs);
   }
   QTest::qWait(100);
-  ToolsController* tools = window.tools();
+  ToolsController* tools = workbench.tools();
   tools->placeCursorA(14.0);
   tools->placeCursorB(24.0);
   QVERIFY(tools->selectRangeBetweenCursors());
@@ -110,12 +111,12 @@ void ToolsScreenshotTest::cursorsRangeAndPanelAreDrawn() {
     QVERIFY2(columnHas(image, xa, y0, y1, kCursorAColour), qPrintable(chart->chart()->title()));
     QVERIFY2(columnHas(image, xb, y0, y1, kCursorBColour), qPrintable(chart->chart()->title()));
   }
-  InspectorPanel* panel = window.inspector();
+  InspectorPanel* panel = window.views().inspector;
   QVERIFY(panel->isVisible());
   QVERIFY(panel->cursorTable()->rowCount() > 0);
   QCOMPARE(panel->rangeTable()->rowCount(), panel->cursorTable()->rowCount());
   QVERIFY(panel->medallion()->isVisible());
-  if (window.processingState() != nullptr) QVERIFY(panel->medallion()->attitude().has_value());
+  if (workbench.processingState() != nullptr) QVERIFY(panel->medallion()->attitude().has_value());
 }
 
 QTEST_MAIN(ToolsScreenshotTest)

@@ -25,6 +25,8 @@
 #include "ui/models/time_window.h"
 #include "ui/views/channel_chart_view.h"
 #include "ui/views/main_window.h"
+#include "ui/views/work_panel.h"
+#include "ui/workbench.h"
 #include "ui/views/processing_panel.h"
 #include "ui/views/result_plots.h"
 #include "ui/views/result_plots_chart.h"
@@ -40,14 +42,14 @@ namespace {
 
 // Waits until the window's processing has settled on a run of the current session.
 bool waitForProcessing(MainWindow& w) {
-  ProcessingState* state = w.processingState();
+  ProcessingState* state = w.workbench()->processingState();
   QElapsedTimer clock;
   clock.start();
   while (clock.elapsed() < kFixtureWaitMs) {
     QTest::qWait(20);
     const auto run = state->run();
-    if (run && run->session == w.processing()->session() &&
-        !w.processing()->isBusy()) {
+    if (run && run->session == w.workbench()->processing()->session() &&
+        !w.workbench()->processing()->isBusy()) {
       return true;
     }
   }
@@ -56,7 +58,7 @@ bool waitForProcessing(MainWindow& w) {
 
 // The roll curve as drawn: the points of the attitude chart's first series.
 QList<QPointF> drawnRoll(MainWindow& w) {
-  ResultChartView* angles = w.resultPlots()->chart(QStringLiteral("angles"));
+  ResultChartView* angles = w.views().result_plots->chart(QStringLiteral("angles"));
   if (angles == nullptr || angles->series().empty()) return {};
   return angles->series().front()->points();
 }
@@ -89,38 +91,38 @@ void WorkbenchE2eTest::coachOpensFiltersReadsExportsAndReopens() {
   std::vector<double> roll_saved;
   TimeRange view_saved;
   {
-    SessionController sessions;
-    MainWindow w(&sessions);
+    Workbench workbench;
+  MainWindow w(&workbench);
     w.resize(1400, 900);
     w.show();
 
     // 1. Open a sample session: the plots replace the start page, processed with the
     //    sample device's calibration.
-    QSignalSpy loaded(&sessions, &SessionController::loaded);
-    sessions.open(session);
+    QSignalSpy loaded(workbench.sessions(), &SessionController::loaded);
+    workbench.sessions()->open(session);
     QVERIFY(loaded.wait(kFixtureWaitMs));
     QCOMPARE(qobject_cast<QStackedWidget*>(w.centralWidget())->currentWidget(),
-             static_cast<QWidget*>(w.plots()));
+             static_cast<QWidget*>(w.views().plots));
     QVERIFY(waitForProcessing(w));
-    QCOMPARE(w.processingState()->calibrationSource().kind, CalibrationSource::Kind::kSample);
+    QCOMPARE(workbench.processingState()->calibrationSource().kind, CalibrationSource::Kind::kSample);
     QTRY_VERIFY_WITH_TIMEOUT(drawnRoll(w).size() > 100, 5000);  // drawn after a short delay
     const QList<QPointF> before = drawnRoll(w);
-    const std::vector<double> roll_before = w.processingState()->result()->roll_deg;
+    const std::vector<double> roll_before = workbench.processingState()->result()->roll_deg;
 
     // 2. Change the filter in the panel: a new run, and the drawn curve changes with it.
-    QDoubleSpinBox* lowpass = w.processingPanel()->lowpassBox();
+    QDoubleSpinBox* lowpass = w.views().work_panel->processingPanel()->lowpassBox();
     lowpass->setValue(1.5);
     QVERIFY(QMetaObject::invokeMethod(lowpass, "editingFinished"));
-    QTRY_COMPARE_WITH_TIMEOUT(w.processingState()->options().filter.lowpass_hz, 1.5, 5000);
+    QTRY_COMPARE_WITH_TIMEOUT(workbench.processingState()->options().filter.lowpass_hz, 1.5, 5000);
     QVERIFY(waitForProcessing(w));
-    const std::vector<double>& roll_after = w.processingState()->result()->roll_deg;
+    const std::vector<double>& roll_after = workbench.processingState()->result()->roll_deg;
     QCOMPARE(roll_after.size(), roll_before.size());
     QVERIFY(roll_after != roll_before);
     QTRY_VERIFY_WITH_TIMEOUT(drawnRoll(w) != before, 5000);
 
     // 3. Cursors and statistics: A and B at two times, the range between them, the
     //    statistics of roll against the result's own samples in that range.
-    ToolsController* tools = w.tools();
+    ToolsController* tools = workbench.tools();
     tools->placeCursorA(10.0);
     tools->placeCursorB(14.0);
     QVERIFY(tools->selectRangeBetweenCursors());
@@ -132,7 +134,7 @@ void WorkbenchE2eTest::coachOpensFiltersReadsExportsAndReopens() {
       if (r.curve.label == QStringLiteral("roll")) roll_row = &r;
     }
     QVERIFY(roll_row != nullptr);
-    const TimeBase& time = w.processingState()->result()->time;
+    const TimeBase& time = workbench.processingState()->result()->time;
     double sum = 0.0, lo = 1e300, hi = -1e300;
     std::size_t n = 0;
     for (std::size_t i = 0; i < time.size(); ++i) {
@@ -151,13 +153,13 @@ void WorkbenchE2eTest::coachOpensFiltersReadsExportsAndReopens() {
     // 4. Export CSV through File > Export Data, whole session: the CLI's file, byte for byte.
     const QString gui_csv = dir_.filePath(QStringLiteral("gui.csv"));
     const QString cli_csv = dir_.filePath(QStringLiteral("cli.csv"));
-    w.exportDataAction()->trigger();
+    w.actions().export_data->trigger();
     auto* dialog = w.findChild<ExportDialog*>();
     QVERIFY(dialog != nullptr && dialog->isVisible());
     QVERIFY(dialog->rangeButton()->isChecked());  // the selection is offered first
     dialog->wholeSessionButton()->setChecked(true);
     dialog->pathEdit()->setText(gui_csv);
-    QSignalSpy exported(w.exports(), &ExportController::finished);
+    QSignalSpy exported(workbench.exports(), &ExportController::finished);
     dialog->buttons()->button(QDialogButtonBox::Ok)->click();
     QVERIFY(exported.wait(kFixtureWaitMs));
     QVERIFY(runCli({QStringLiteral("attitude"), session, QStringLiteral("--calibration"),
@@ -167,30 +169,30 @@ void WorkbenchE2eTest::coachOpensFiltersReadsExportsAndReopens() {
     QVERIFY(slurp(gui_csv) == slurp(cli_csv));
 
     // 5. Save the project.
-    w.timeWindow()->setVisible({8.0, 16.0});
-    view_saved = w.timeWindow()->visible();
+    workbench.timeWindow()->setVisible({8.0, 16.0});
+    view_saved = workbench.timeWindow()->visible();
     roll_saved = roll_after;
-    QVERIFY(w.projects()->save(project).ok());
+    QVERIFY(workbench.projects()->save(project).ok());
   }
 
   // 6. Reopen it in a new window: the same session, filter, curves, markers, cursors, view.
-  SessionController sessions;
-  MainWindow w(&sessions);
+  Workbench workbench;
+  MainWindow w(&workbench);
   w.resize(1400, 900);
   w.show();
-  QSignalSpy restored(w.projects(), &ProjectController::restored);
-  w.projects()->open(project);
+  QSignalSpy restored(workbench.projects(), &ProjectController::restored);
+  workbench.projects()->open(project);
   QVERIFY(restored.wait(kFixtureWaitMs));
   QVERIFY(waitForProcessing(w));
-  QCOMPARE(QString::fromStdString(sessions.current()->session->source_path), session);
-  QCOMPARE(w.processingState()->options().filter.lowpass_hz, 1.5);
-  QCOMPARE(w.processingPanel()->lowpassBox()->value(), 1.5);
-  QVERIFY(w.processingState()->result()->roll_deg == roll_saved);
-  QVERIFY(w.timeWindow()->visible() == view_saved);
-  QCOMPARE(w.tools()->cursors()->cursorAS(), std::optional<double>(10.0));
-  QVERIFY(w.tools()->cursors()->range().has_value());
-  QCOMPARE(w.tools()->markers()->markers().size(), std::size_t{1});
-  QCOMPARE(w.tools()->markers()->markers().front().name, QStringLiteral("Hold 3"));
+  QCOMPARE(QString::fromStdString(workbench.sessions()->current()->session->source_path), session);
+  QCOMPARE(workbench.processingState()->options().filter.lowpass_hz, 1.5);
+  QCOMPARE(w.views().work_panel->processingPanel()->lowpassBox()->value(), 1.5);
+  QVERIFY(workbench.processingState()->result()->roll_deg == roll_saved);
+  QVERIFY(workbench.timeWindow()->visible() == view_saved);
+  QCOMPARE(workbench.tools()->cursors()->cursorAS(), std::optional<double>(10.0));
+  QVERIFY(workbench.tools()->cursors()->range().has_value());
+  QCOMPARE(workbench.tools()->markers()->markers().size(), std::size_t{1});
+  QCOMPARE(workbench.tools()->markers()->markers().front().name, QStringLiteral("Hold 3"));
 }
 
 void WorkbenchE2eTest::badFileGivesAnErrorDialog() {
@@ -199,11 +201,11 @@ void WorkbenchE2eTest::badFileGivesAnErrorDialog() {
   QVERIFY(f.open(QIODevice::WriteOnly));
   f.write("time_s,ax,ay\n0,1,2\n0.005,1,oops\n");
   f.close();
-  SessionController sessions;
-  MainWindow w(&sessions);
+  Workbench workbench;
+  MainWindow w(&workbench);
   w.show();
-  QSignalSpy failed(&sessions, &SessionController::failed);
-  sessions.open(bad);
+  QSignalSpy failed(workbench.sessions(), &SessionController::failed);
+  workbench.sessions()->open(bad);
   QVERIFY(failed.wait(kFixtureWaitMs));
   QTRY_VERIFY(visibleMessageBox(QStringLiteral("sessionErrorBox")) != nullptr);
   QMessageBox* box = visibleMessageBox(QStringLiteral("sessionErrorBox"));
@@ -211,7 +213,7 @@ void WorkbenchE2eTest::badFileGivesAnErrorDialog() {
   QVERIFY2(all.contains(QStringLiteral("bad.csv:3:")), qPrintable(all));  // FILE:LINE:COLUMN
   QVERIFY(all.contains(QStringLiteral("oops")));
   // The window stays usable: the start page, nothing to export.
-  QVERIFY(!w.exportDataAction()->isEnabled());
+  QVERIFY(!w.actions().export_data->isEnabled());
 }
 
 QTEST_MAIN(WorkbenchE2eTest)

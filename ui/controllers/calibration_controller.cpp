@@ -4,11 +4,8 @@
 #include <QDir>
 #include <QFileInfo>
 #include <QLocale>
-#include <QtConcurrent/QtConcurrentRun>
-#include <exception>
 #include <nlohmann/json.hpp>
 
-#include "ui/controllers/worker_exception.h"
 #include "ui/models/calibration_library.h"
 #include "core/calibration/calibrate.h"
 #include "core/calibration/report_json.h"
@@ -20,7 +17,6 @@ namespace geste::app {
 namespace {
 constexpr double kReadShare = 0.35;     // reading the calibration session
 constexpr double kFitShare = 0.95;      // then the fits; the checksum takes the rest
-constexpr double kProgressStep = 0.005;
 
 const QString kSampleCalibrationName = QStringLiteral("calibration-tumble.truth-calibration.json");
 
@@ -75,10 +71,6 @@ QString reportText(const calib::CalibrationReport& report) {
   return lines.join(QLatin1Char('\n'));
 }
 
-struct CalibrationController::Job {
-  std::atomic<bool> cancel{false};
-};
-
 CalibrationController::CalibrationController(ProcessingState* state, CalibrationLibrary* library,
                                              QObject* parent)
     : QObject(parent),
@@ -90,15 +82,13 @@ CalibrationController::CalibrationController(ProcessingState* state, Calibration
       calibrator_([](const Session& session, const calib::CalibrationOptions& options) {
         return calib::calibrateSession(session, options);
       }) {
-  qRegisterMetaType<Error>();
   qRegisterMetaType<std::shared_ptr<const ComputedCalibration>>();
-  pool_.setMaxThreadCount(2);
+  connect(&job_, &BackgroundJob::progress, this, &CalibrationController::computeProgress);
+  connect(&job_, &BackgroundJob::failed, this, &CalibrationController::computeFailed);
+  connect(&job_, &BackgroundJob::cancelled, this, &CalibrationController::computeCancelled);
 }
 
-CalibrationController::~CalibrationController() {
-  if (job_) job_->cancel = true;
-  pool_.waitForDone();
-}
+CalibrationController::~CalibrationController() = default;
 
 Status CalibrationController::loadFile(const QString& path) {
   auto calibration = readCalibrationFile(QDir::toNativeSeparators(path).toStdString());
@@ -140,8 +130,7 @@ Result<calib::CalibrationOptions> CalibrationController::computeOptions(
 }
 
 void CalibrationController::compute(const QString& session_path, calib::Method method) {
-  if (job_) job_->cancel = true;
-  job_.reset();
+  job_.abandon();
   auto options = computeOptions(method);
   if (!options) {
     emit computeFailed(options.error());
@@ -153,107 +142,46 @@ void CalibrationController::compute(const QString& session_path, calib::Method m
   refs["inclination_deg"] = options->inclination_deg;
   refs["field_norm"] = options->field_norm;
   refs["from_site"] = earth.site.has_value();
-  auto job = std::make_shared<Job>();
-  job_ = job;
-  last_progress_ = 0.0;
   emit computeStarted(session_path);
-  (void)QtConcurrent::run(&pool_, [this, job, reader = reader_, calibrator = calibrator_,
-                                   session_path, options = std::move(*options),
-                                   references = refs.dump()]() mutable {
-    runCompute(job, std::move(reader), std::move(calibrator), std::move(session_path),
-               std::move(options), std::move(references));
-  });
-}
-
-void CalibrationController::cancelCompute() {
-  if (!job_) return;
-  job_->cancel = true;
-  job_.reset();
-  emit computeCancelled();
-}
-
-// Worker thread: only its own copies and queued calls back.
-void CalibrationController::runCompute(const std::shared_ptr<Job>& job, SessionReader reader,
-                                       Calibrator calibrator, QString session_path,
-                                       calib::CalibrationOptions options,
-                                       std::string references) {
-  CalibrationController* self = this;
-  double posted = 0.0;
-  const ProgressCallback report = [self, job, &posted](double fraction) {
-    if (fraction >= posted + kProgressStep || (fraction >= 1.0 && posted < 1.0)) {
-      posted = fraction;
-      QMetaObject::invokeMethod(
-          self, [self, job, fraction] { self->relayProgress(job, fraction); },
-          Qt::QueuedConnection);
-    }
-    return !job->cancel.load();
-  };
-  auto outcome = std::make_shared<Outcome>(Error::cancelled());
-  try {
-    const std::string path = session_path.toStdString();
-    io::ReadOptions read;
-    read.progress = subProgress(report, 0.0, kReadShare);
-    Result<Session> session = reader(path, read);
-    if (!session) {
-      *outcome = session.error();
-    } else {
-      options.progress = subProgress(report, kReadShare, kFitShare);
-      Result<calib::CalibrationReport> fitted = calibrator(*session, options);
-      if (!fitted) {
-        *outcome = fitted.error();
-      } else {
+  // Worker thread: its own copies of the reader, the fit, the path and the options.
+  job_.start<std::shared_ptr<const ComputedCalibration>>(
+      [reader = reader_, calibrator = calibrator_, session_path, options = std::move(*options),
+       references = refs.dump()](const ProgressCallback& report) mutable
+      -> Result<std::shared_ptr<const ComputedCalibration>> {
+        const std::string path = session_path.toStdString();
+        io::ReadOptions read;
+        read.progress = subProgress(report, 0.0, kReadShare);
+        Result<Session> session = reader(path, read);
+        if (!session) return session.error();
+        options.progress = subProgress(report, kReadShare, kFitShare);
+        Result<calib::CalibrationReport> fitted = calibrator(*session, options);
+        if (!fitted) return fitted.error();
         calib::ReportContext context;
         context.source_file = path;
         // A session that was not read from a file (tests) has no checksum to record.
         if (QFileInfo::exists(session_path)) {
           auto digest = calib::fileSha256Hex(path, subProgress(report, kFitShare, 1.0));
-          if (!digest) {
-            *outcome = digest.error();
-            fitted = digest.error();
-          } else {
-            context.source_sha256 = *digest;
-          }
+          if (!digest) return digest.error();
+          context.source_sha256 = *digest;
         }
-        if (fitted) {
-          context.session_date = sessionDate(*session, session_path);
-          context.created_utc = calib::utcNowIso8601();
-          context.additional.emplace_back("references", references);
-          calib::attachExtras(*fitted, context);
-          auto computed = std::make_shared<ComputedCalibration>();
-          computed->report = std::move(*fitted);
-          computed->method = options.method;
-          computed->session_path = session_path;
-          *outcome = std::shared_ptr<const ComputedCalibration>(std::move(computed));
-        }
-      }
-    }
-  } catch (...) {
-    *outcome = Error::processing(
-        currentExceptionMessage("compute the calibration", "the calibration failed"));
-  }
-  QMetaObject::invokeMethod(
-      self, [self, job, outcome] { self->finishCompute(job, outcome); }, Qt::QueuedConnection);
+        context.session_date = sessionDate(*session, session_path);
+        context.created_utc = calib::utcNowIso8601();
+        context.additional.emplace_back("references", references);
+        calib::attachExtras(*fitted, context);
+        auto computed = std::make_shared<ComputedCalibration>();
+        computed->report = std::move(*fitted);
+        computed->method = options.method;
+        computed->session_path = session_path;
+        return std::shared_ptr<const ComputedCalibration>(std::move(computed));
+      },
+      [this](std::shared_ptr<const ComputedCalibration> computed) { onComputed(std::move(computed)); },
+      {"compute the calibration", "the calibration failed", {}});
 }
 
-void CalibrationController::relayProgress(const std::shared_ptr<Job>& job, double fraction) {
-  if (job != job_ || fraction <= last_progress_) return;
-  last_progress_ = std::min(fraction, 1.0);
-  emit computeProgress(last_progress_);
-}
+void CalibrationController::cancelCompute() { job_.cancel(); }
 
-void CalibrationController::finishCompute(const std::shared_ptr<Job>& job,
-                                          const std::shared_ptr<Outcome>& outcome) {
-  if (job != job_) return;
-  job_.reset();
-  if (!outcome->ok()) {
-    if (outcome->error().kind == ErrorKind::kCancelled) {
-      emit computeCancelled();
-    } else {
-      emit computeFailed(outcome->error());
-    }
-    return;
-  }
-  computed_ = outcome->value();
+void CalibrationController::onComputed(std::shared_ptr<const ComputedCalibration> computed) {
+  computed_ = std::move(computed);
   emit computeFinished(computed_);
   if (computed_->report.verdict != calib::Verdict::kRefuse) useComputed();
 }

@@ -12,12 +12,10 @@
 
 #include <QObject>
 #include <QString>
-#include <QThreadPool>
-#include <atomic>
 #include <functional>
 #include <memory>
 
-#include "ui/controllers/session_controller.h"  // Q_DECLARE_METATYPE(geste::Error)
+#include "ui/controllers/background_job.h"
 #include "ui/models/loaded_session.h"
 #include "ui/models/processing_state.h"
 #include "core/calibration/calibration_options.h"
@@ -69,7 +67,9 @@ class CalibrationController : public QObject {
   // at once, a refused one only after useComputed().
   void compute(const QString& session_path, calib::Method method);
   void cancelCompute();
-  bool isComputing() const { return job_ != nullptr; }
+  bool isComputing() const { return job_.isRunning(); }
+  // The running computation, for a progress strip.
+  const BackgroundJob* job() const { return &job_; }
   std::shared_ptr<const ComputedCalibration> computed() const { return computed_; }
   void useComputed();  // "Use anyway" for a refused one
   // Writes the computed calibration into the library (a new file) and uses it from there.
@@ -100,26 +100,18 @@ class CalibrationController : public QObject {
   void saved(const QString& path);
 
  private:
-  struct Job;
-  using Outcome = Result<std::shared_ptr<const ComputedCalibration>>;
-
   void setNote(const QString& note);
   Result<calib::CalibrationOptions> computeOptions(calib::Method method) const;
-  void runCompute(const std::shared_ptr<Job>& job, SessionReader reader, Calibrator calibrator,
-                  QString session_path, calib::CalibrationOptions options, std::string references);
-  void relayProgress(const std::shared_ptr<Job>& job, double fraction);
-  void finishCompute(const std::shared_ptr<Job>& job, const std::shared_ptr<Outcome>& outcome);
+  void onComputed(std::shared_ptr<const ComputedCalibration> computed);
   void useComputedFrom(const QString& path);
 
   ProcessingState* state_;
   CalibrationLibrary* library_;
   SessionReader reader_;
   Calibrator calibrator_;
-  std::shared_ptr<Job> job_;
   std::shared_ptr<const ComputedCalibration> computed_;
-  double last_progress_ = 0.0;
   QString note_;
-  QThreadPool pool_;
+  BackgroundJob job_;
 };
 
 // The verdict in the operator's words: "Good", "Usable", "Refused".

@@ -3,12 +3,8 @@
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QLocale>
-#include <QtConcurrent/QtConcurrentRun>
-#include <atomic>
-#include <exception>
 
 #include "ui/controllers/session_controller.h"
-#include "ui/controllers/worker_exception.h"
 #include "ui/dialogs/export_dialog.h"
 #include "ui/export/mat_export.h"
 #include "ui/export/plot_image_export.h"
@@ -21,25 +17,20 @@ namespace {
 constexpr double kProgressStep = 0.01;
 }
 
-struct ExportController::Job {
-  std::atomic<bool> cancel{false};
-};
-
 ExportController::ExportController(SessionController* sessions, ProcessingState* processing,
-                                   QObject* parent)
-    : QObject(parent), sessions_(sessions), processing_(processing) {
-  qRegisterMetaType<Error>();
+                                   CursorModel* cursors, QObject* parent)
+    : QObject(parent),
+      sessions_(sessions),
+      processing_(processing),
+      cursors_(cursors),
+      job_(nullptr, kProgressStep, 1) {
   qRegisterMetaType<CsvExportRequest>();
-  pool_.setMaxThreadCount(1);
+  connect(&job_, &BackgroundJob::progress, this, &ExportController::progress);
+  connect(&job_, &BackgroundJob::failed, this, &ExportController::failed);
+  connect(&job_, &BackgroundJob::cancelled, this, &ExportController::cancelled);
 }
 
-void ExportController::setCursors(CursorModel* cursors) { cursors_ = cursors; }
-void ExportController::setProcessing(ProcessingState* processing) { processing_ = processing; }
-
-ExportController::~ExportController() {
-  if (job_) job_->cancel = true;
-  pool_.waitForDone();
-}
+ExportController::~ExportController() = default;
 
 ExportCurves ExportController::currentCurves() const {
   const std::shared_ptr<const LoadedSession> loaded = sessions_ ? sessions_->current() : nullptr;
@@ -93,41 +84,24 @@ void ExportController::exportMat(CsvExportRequest request, bool with_metadata) {
 }
 
 void ExportController::start(CsvExportRequest request, bool with_metadata, Writer writer) {
-  if (job_) job_->cancel = true;  // a newer export supersedes the one running
   if (with_metadata) {
     auto lines = metadataFor(request.range);
     request.metadata.insert(request.metadata.begin(), lines.begin(), lines.end());
   }
-  auto job = std::make_shared<Job>();
-  job_ = job;
-  last_progress_ = 0.0;
   const QString path = QString::fromStdString(request.path);
+  const std::string file = request.path;
   emit started(path);
   // The curves are built here, on the GUI thread, from the state as it is now; the worker
-  // only reads them (shared_ptr views of an immutable result).
-  (void)QtConcurrent::run(&pool_, [this, job, path, writer = std::move(writer),
-                                   curves = currentCurves(), request = std::move(request)] {
-    ExportController* self = this;
-    double posted = 0.0;
-    const ProgressCallback report = [self, job, &posted](double fraction) {
-      if (fraction >= posted + kProgressStep || (fraction >= 1.0 && posted < 1.0)) {
-        posted = fraction;
-        QMetaObject::invokeMethod(
-            self, [self, job, fraction] { self->relayProgress(job, fraction); },
-            Qt::QueuedConnection);
-      }
-      return !job->cancel.load();
-    };
-    Status status;
-    try {
-      status = writer(curves, request, report);
-    } catch (...) {
-      status = Error::io(request.path, currentExceptionMessage("export", "export failed"));
-    }
-    QMetaObject::invokeMethod(
-        self, [self, job, status, path] { self->finish(job, status, path); },
-        Qt::QueuedConnection);
-  });
+  // only reads them (shared_ptr views of an immutable result). A newer export supersedes the
+  // one running.
+  job_.start<QString>(
+      [path, writer = std::move(writer), curves = currentCurves(),
+       request = std::move(request)](const ProgressCallback& report) -> Result<QString> {
+        if (Status written = writer(curves, request, report); !written) return written.error();
+        return path;
+      },
+      [this](QString written) { emit finished(written); },
+      {"export", "export failed", file});
 }
 
 QString ExportController::plotsTitle() const {
@@ -150,8 +124,8 @@ QString ExportController::plotsTitle() const {
   return tr("%1 — %2").arg(name, run);
 }
 
-Status ExportController::exportPlots(QWidget* plots, const QString& path) {
-  Status status = writePlotsImage(shownCharts(plots), plotsTitle(), path);
+Status ExportController::exportPlots(const std::vector<QWidget*>& charts, const QString& path) {
+  Status status = writePlotsImage(charts, plotsTitle(), path);
   if (status) {
     emit finished(path);
   } else {
@@ -160,7 +134,7 @@ Status ExportController::exportPlots(QWidget* plots, const QString& path) {
   return status;
 }
 
-void ExportController::showPlotsDialog(QWidget* parent, QWidget* plots) {
+void ExportController::showPlotsDialog(QWidget* parent, ChartsShown charts) {
   auto* dialog = new QFileDialog(parent, tr("Export the plots"));
   dialog->setAcceptMode(QFileDialog::AcceptSave);
   dialog->setNameFilters({tr("PNG image (*.png)"), tr("SVG drawing (*.svg)"),
@@ -173,36 +147,11 @@ void ExportController::showPlotsDialog(QWidget* parent, QWidget* plots) {
                              : filter.contains(QLatin1String("*.pdf")) ? QStringLiteral("pdf")
                                                                        : QStringLiteral("png"));
   });
-  QPointer<QWidget> target(plots);
   connect(dialog, &QFileDialog::fileSelected, this,
-          [this, target](const QString& path) { (void)exportPlots(target, path); });
+          [this, charts = std::move(charts)](const QString& path) { (void)exportPlots(charts(), path); });
   dialog->open();
 }
 
-void ExportController::cancel() {
-  if (!job_) return;
-  job_->cancel = true;
-  job_.reset();
-  emit cancelled();
-}
-
-void ExportController::relayProgress(const std::shared_ptr<Job>& job, double fraction) {
-  if (job != job_ || fraction <= last_progress_) return;
-  last_progress_ = std::min(fraction, 1.0);
-  emit progress(last_progress_);
-}
-
-void ExportController::finish(const std::shared_ptr<Job>& job, const Status& status,
-                              const QString& path) {
-  if (job != job_) return;
-  job_.reset();
-  if (status) {
-    emit finished(path);
-  } else if (status.error().kind == ErrorKind::kCancelled) {
-    emit cancelled();
-  } else {
-    emit failed(status.error());
-  }
-}
+void ExportController::cancel() { job_.cancel(); }
 
 }  // namespace geste::app

@@ -1,24 +1,22 @@
 #pragma once
-// ExportController: everything the workbench writes for use elsewhere (issue #6, "wbexport"):
-// CSV of chosen curves (csv_export.h), MATLAB .mat (mat_export.h), and PNG / SVG / PDF of
+// ExportController: everything the workbench writes for use elsewhere: CSV of chosen curves (csv_export.h), MATLAB .mat (mat_export.h), and PNG / SVG / PDF of
 // the plots (plot_image_export.h). It knows where the curves are (the latest processing run,
 // else the loaded session's raw channels) and the selected range, opens the dialogs, and
 // writes files on a worker thread with progress and Cancel: a 1-hour 1 kHz export of twenty
 // curves is 1.5 GB of text, which must not freeze the window.
 //
-// Threading is SessionController's: one Job with an atomic cancel flag that the writers'
-// ProgressCallback consults, queued calls back to this object, a private pool the destructor
-// waits for. The curves handed to the worker are shared_ptr views (ExportCurves), so a newer
-// processing result may replace the state's while a file is being written.
+// The writing is a BackgroundJob (the destructor waits for it). The curves handed to the
+// worker are shared_ptr views (ExportCurves), so a newer processing result may replace the
+// state's while a file is being written.
 
 #include <QObject>
 #include <QPointer>
 #include <QString>
-#include <QThreadPool>
 #include <functional>
 #include <memory>
 #include <optional>
 
+#include "ui/controllers/background_job.h"
 #include "ui/export/csv_export.h"
 #include "ui/export/export_curves.h"
 #include "ui/plot/time_range.h"
@@ -38,13 +36,10 @@ class ExportController : public QObject {
   Q_OBJECT
 
  public:
-  // `processing` may be null (raw channels only); cursors are set with setCursors.
+  // `processing` may be null (raw channels only), `cursors` too (no selected range).
   ExportController(SessionController* sessions, ProcessingState* processing,
-                   QObject* parent = nullptr);
+                   CursorModel* cursors = nullptr, QObject* parent = nullptr);
   ~ExportController() override;
-
-  void setCursors(CursorModel* cursors);
-  void setProcessing(ProcessingState* processing);
 
   // What can be exported now: the latest run's curves when the run is of the session shown,
   // then the raw channels; empty before a session.
@@ -56,7 +51,9 @@ class ExportController : public QObject {
   std::vector<std::pair<std::string, std::string>> metadataFor(
       const std::optional<TimeRange>& range) const;
 
-  bool isBusy() const { return job_ != nullptr; }
+  bool isBusy() const { return job_.isRunning(); }
+  // The running export, for a progress strip.
+  const BackgroundJob* job() const { return &job_; }
 
   // File > Export > CSV…: the dialog, window-modal (open(), not exec()); its OK starts
   // exportCsv. Returns the dialog (deleted on close), null when there is nothing to export.
@@ -67,12 +64,13 @@ class ExportController : public QObject {
   void exportCsv(CsvExportRequest request, bool with_metadata);
   // A .mat file of the same curves (MATLAB 7.3 / Octave readable, mat_export.h).
   void exportMat(CsvExportRequest request, bool with_metadata);
-  // PNG / SVG / PDF (by the suffix) of the charts shown in `plots`, under a title naming the
-  // session and the run (plot_image_export.h). On the GUI thread: painting widgets must be.
-  // finished(path) or failed(error).
-  Status exportPlots(QWidget* plots, const QString& path);
-  // File > Export > Plots…: a save dialog, then exportPlots.
-  void showPlotsDialog(QWidget* parent, QWidget* plots);
+  // PNG / SVG / PDF (by the suffix) of `charts` stacked top to bottom, under a title naming
+  // the session and the run (plot_image_export.h). On the GUI thread: painting widgets must
+  // be. finished(path) or failed(error).
+  Status exportPlots(const std::vector<QWidget*>& charts, const QString& path);
+  // File > Export > Plots…: a save dialog, then exportPlots of what `charts` gives then.
+  using ChartsShown = std::function<std::vector<QWidget*>()>;
+  void showPlotsDialog(QWidget* parent, ChartsShown charts);
   // The title line of the images: "static-poses.txt — static mode, TRIAD, low-pass 5 Hz".
   QString plotsTitle() const;
 
@@ -87,19 +85,14 @@ class ExportController : public QObject {
   void cancelled();
 
  private:
-  struct Job;
   using Writer = std::function<Status(const ExportCurves&, const CsvExportRequest&,
                                       const ProgressCallback&)>;
   void start(CsvExportRequest request, bool with_metadata, Writer writer);
-  void finish(const std::shared_ptr<Job>& job, const Status& status, const QString& path);
-  void relayProgress(const std::shared_ptr<Job>& job, double fraction);
 
   SessionController* sessions_;
   QPointer<ProcessingState> processing_;
   QPointer<CursorModel> cursors_;
-  std::shared_ptr<Job> job_;
-  double last_progress_ = 0.0;
-  QThreadPool pool_;
+  BackgroundJob job_;
 };
 
 }  // namespace geste::app

@@ -1,11 +1,9 @@
 #include "ui/controllers/import_controller.h"
 
-#include <QApplication>
 #include <QDir>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QMenu>
-#include <QMessageBox>
 
 #include "ui/controllers/session_controller.h"
 #include "ui/dialogs/import_dialog.h"
@@ -13,8 +11,8 @@
 
 namespace geste::app {
 
-ImportController::ImportController(SessionController* sessions, QWidget* window, QObject* parent)
-    : QObject(parent), sessions_(sessions), window_(window), recent_(new RecentFiles(this)) {
+ImportController::ImportController(SessionController* sessions, QObject* parent)
+    : QObject(parent), sessions_(sessions), recent_(new RecentFiles(this)) {
   connect(sessions_, &SessionController::loadingStarted, this,
           [this](const QString& path) { opening_ = path; });
   connect(sessions_, &SessionController::loaded, recent_,
@@ -53,12 +51,8 @@ ImportDialog* ImportController::showImportDialog(const QString& path, const QStr
 
 void ImportController::onFailed(const Error& error) {
   if (!needsRate(error) || opening_.isEmpty()) return;
-  // The error box (MainWindow shows it first) would only say "give --rate": the import dialog
-  // asks for the rate and shows the rows it applies to, so it replaces the box.
-  for (QWidget* w : QApplication::topLevelWidgets()) {
-    auto* box = qobject_cast<QMessageBox*>(w);
-    if (box != nullptr && box->objectName() == QStringLiteral("sessionErrorBox")) box->close();
-  }
+  // An error box would only say "give the rate": the import dialog asks for it and shows the
+  // rows it applies to.
   showImportDialog(opening_, tr("This file has no time column and its header gives no sample "
                                 "rate. Give the rate at which it was recorded, check the "
                                 "columns, then open it."));

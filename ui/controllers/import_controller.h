@@ -1,17 +1,17 @@
 #pragma once
-// Opening with a say in how the file is read (issue #6, "wbtools"): File > Import… (choose a
-// file, then the ImportDialog), the same dialog offered by itself when a plain open fails
-// only because the file has no time column and no rate, and File > Open Recent (RecentFiles,
-// fed by every session that loads, whoever opened it).
+// Opening with a say in how the file is read: File > Import… (choose a file, then the
+// ImportDialog), the same dialog offered by itself when a plain open fails only because the
+// file has no time column and no rate (the window then shows no error box), and File > Open
+// Recent (RecentFiles, fed by every session that loads, whoever opened it).
 
 #include <QObject>
 #include <QPointer>
 #include <QString>
+#include <QWidget>
 
 #include "core/common/error.h"
 
 class QMenu;
-class QWidget;
 
 namespace geste::app {
 
@@ -23,8 +23,10 @@ class ImportController : public QObject {
   Q_OBJECT
 
  public:
-  // `window` parents the dialogs.
-  ImportController(SessionController* sessions, QWidget* window, QObject* parent = nullptr);
+  explicit ImportController(SessionController* sessions, QObject* parent = nullptr);
+
+  // The window the dialogs belong to (null: top-level dialogs).
+  void setDialogParent(QWidget* window) { window_ = window; }
 
   RecentFiles* recent() const { return recent_; }
   // The import dialog shown now, if any.
@@ -44,7 +46,7 @@ class ImportController : public QObject {
   void onFailed(const Error& error);
 
   SessionController* sessions_;
-  QWidget* window_;
+  QPointer<QWidget> window_;
   RecentFiles* recent_;
   QString opening_;  // the path of the load running (loadingStarted)
   QPointer<ImportDialog> dialog_;

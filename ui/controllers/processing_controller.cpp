@@ -1,9 +1,5 @@
 #include "ui/controllers/processing_controller.h"
 
-#include <QtConcurrent/QtConcurrentRun>
-#include <exception>
-
-#include "ui/controllers/worker_exception.h"
 #include "core/analysis/uncertainty.h"
 #include "core/pipeline/process.h"
 
@@ -12,7 +8,6 @@ namespace geste::app {
 namespace {
 // The pipeline dominates; the pyramids and the bounds take the rest of the bar.
 constexpr double kProcessShare = 0.85;
-constexpr double kProgressStep = 0.005;  // at most ~200 progress events per run
 
 Result<analysis::Eq3Sigma> parameterSigma(const SensorCalibration& sensor, const char* name,
                                           analysis::SensorKind kind) {
@@ -53,10 +48,6 @@ Result<UncertaintyBounds> eq3Bounds(const Session& session,
   return bounds;
 }
 
-struct ProcessingController::Job {
-  std::atomic<bool> cancel{false};
-};
-
 ProcessingController::ProcessingController(ProcessingState* state, QObject* parent)
     : ProcessingController(
           state,
@@ -68,21 +59,20 @@ ProcessingController::ProcessingController(ProcessingState* state, QObject* pare
 ProcessingController::ProcessingController(ProcessingState* state, Processor processor,
                                            QObject* parent)
     : QObject(parent), state_(state), processor_(std::move(processor)) {
-  qRegisterMetaType<Error>();
   qRegisterMetaType<std::shared_ptr<const ProcessedRun>>();
-  pool_.setMaxThreadCount(2);  // a superseded run may still be winding down
   debounce_.setSingleShot(true);
   debounce_.setInterval(kDefaultDebounceMs);
   connect(&debounce_, &QTimer::timeout, this, &ProcessingController::runNow);
   connect(state_, &ProcessingState::optionsChanged, this, &ProcessingController::schedule);
   connect(state_, &ProcessingState::calibrationChanged, this, &ProcessingController::schedule);
   connect(state_, &ProcessingState::bandsWantedChanged, this, &ProcessingController::onBandsWanted);
+  connect(&job_, &BackgroundJob::started, this, &ProcessingController::started);
+  connect(&job_, &BackgroundJob::progress, this, &ProcessingController::progress);
+  connect(&job_, &BackgroundJob::failed, this, &ProcessingController::onFailed);
+  connect(&job_, &BackgroundJob::cancelled, this, &ProcessingController::cancelled);
 }
 
-ProcessingController::~ProcessingController() {
-  if (job_) job_->cancel = true;
-  pool_.waitForDone();
-}
+ProcessingController::~ProcessingController() = default;
 
 QString ProcessingController::blocker() const {
   if (!session_) return tr("Open a session to process it.");
@@ -118,122 +108,68 @@ void ProcessingController::onBandsWanted(bool wanted) {
 
 void ProcessingController::runNow() {
   debounce_.stop();
-  if (job_) job_->cancel = true;
-  job_.reset();
   const QString why = blocker();
   if (!why.isEmpty()) {
+    job_.abandon();
     last_error_.reset();
     state_->clearRun();
     emit blocked(why);
     return;
   }
-  auto job = std::make_shared<Job>();
-  job_ = job;
-  last_progress_ = 0.0;
   ++runs_started_;
-  emit started();
   pipeline::ProcessingOptions options = state_->options();
   options.progress = {};
-  (void)QtConcurrent::run(&pool_, [this, job, processor = processor_, session = session_,
-                                   options = std::move(options),
-                                   source = state_->calibrationSource(),
-                                   bands = state_->bandsWanted()]() mutable {
-    run(job, processor, std::move(session), std::move(options), std::move(source), bands);
-  });
-}
-
-void ProcessingController::cancel() {
-  const bool was_busy = isBusy();
-  debounce_.stop();
-  if (job_) job_->cancel = true;
-  job_.reset();
-  if (was_busy) emit cancelled();
-}
-
-// Worker thread: touches nothing of the controller (its own copies only) and posts back.
-void ProcessingController::run(const std::shared_ptr<Job>& job, const Processor& processor,
-                               std::shared_ptr<const LoadedSession> session,
-                               pipeline::ProcessingOptions options, CalibrationSource source,
-                               bool bands) {
-  ProcessingController* self = this;
-  double posted = 0.0;
-  const ProgressCallback report = [self, job, &posted](double fraction) {
-    if (fraction >= posted + kProgressStep || (fraction >= 1.0 && posted < 1.0)) {
-      posted = fraction;
-      QMetaObject::invokeMethod(
-          self, [self, job, fraction] { self->relayProgress(job, fraction); },
-          Qt::QueuedConnection);
-    }
-    return !job->cancel.load();
-  };
-  auto outcome = std::make_shared<Outcome>(Error::cancelled());
-  // No exception may cross the thread boundary or reach the event loop.
-  try {
-    options.progress = subProgress(report, 0.0, kProcessShare);
-    Result<pipeline::ProcessingResult> processed = processor(*session->session, options);
-    options.progress = {};
-    if (!processed) {
-      *outcome = processed.error();
-    } else if (job->cancel) {
-      *outcome = Error::cancelled();
-    } else {
-      auto result = std::make_shared<const pipeline::ProcessingResult>(std::move(*processed));
-      auto done = std::make_shared<ProcessedRun>();
-      std::optional<UncertaintyBounds> bounds;
-      if (bands) {
-        auto computed = eq3Bounds(*session->session, options, *result);
-        if (computed) {
-          bounds = std::move(*computed);
-        } else {
-          done->bands_note = QString::fromStdString(computed.error().message);
+  // Worker thread: its own copies (the session and the result are immutable, shared).
+  job_.start<std::shared_ptr<const ProcessedRun>>(
+      [processor = processor_, session = session_, options = std::move(options),
+       source = state_->calibrationSource(), bands = state_->bandsWanted()](
+          const ProgressCallback& report) mutable -> Result<std::shared_ptr<const ProcessedRun>> {
+        options.progress = subProgress(report, 0.0, kProcessShare);
+        Result<pipeline::ProcessingResult> processed = processor(*session->session, options);
+        options.progress = {};
+        if (!processed) return processed.error();
+        auto result = std::make_shared<const pipeline::ProcessingResult>(std::move(*processed));
+        auto done = std::make_shared<ProcessedRun>();
+        std::optional<UncertaintyBounds> bounds;
+        if (bands) {
+          auto computed = eq3Bounds(*session->session, options, *result);
+          if (computed) {
+            bounds = std::move(*computed);
+          } else {
+            done->bands_note = QString::fromStdString(computed.error().message);
+          }
         }
-      }
-      auto plots =
-          ResultPlotData::build(result, std::move(bounds), subProgress(report, kProcessShare, 1.0));
-      if (!plots) {
-        *outcome = plots.error();
-      } else {
+        auto plots = ResultPlotData::build(result, std::move(bounds),
+                                           subProgress(report, kProcessShare, 1.0));
+        if (!plots) return plots.error();
         done->result = std::move(result);
         done->plots = std::move(*plots);
         done->session = std::move(session);
         done->options = std::move(options);
         done->calibration_source = std::move(source);
-        *outcome = std::shared_ptr<const ProcessedRun>(std::move(done));
-      }
-    }
-  } catch (...) {
-    *outcome = Error::processing(
-        currentExceptionMessage("process this session", "processing failed"));
-  }
-  QMetaObject::invokeMethod(
-      self, [self, job, outcome] { self->finish(job, outcome); }, Qt::QueuedConnection);
+        return std::shared_ptr<const ProcessedRun>(std::move(done));
+      },
+      [this](std::shared_ptr<const ProcessedRun> run) { onFinished(std::move(run)); },
+      {"process this session", "processing failed", {}});
 }
 
-void ProcessingController::relayProgress(const std::shared_ptr<Job>& job, double fraction) {
-  if (job != job_ || fraction <= last_progress_) return;
-  last_progress_ = std::min(fraction, 1.0);
-  emit progress(last_progress_);
+void ProcessingController::cancel() {
+  const bool only_pending = isPending() && !isRunning();
+  debounce_.stop();
+  job_.cancel();  // says cancelled() when a run was going
+  if (only_pending) emit cancelled();
 }
 
-void ProcessingController::finish(const std::shared_ptr<Job>& job,
-                                  const std::shared_ptr<Outcome>& outcome) {
-  if (job != job_) return;  // superseded or cancelled: nobody wants it any more
-  job_.reset();
-  if (outcome->ok()) {
-    if (last_progress_ < 1.0) {
-      last_progress_ = 1.0;
-      emit progress(1.0);
-    }
-    last_error_.reset();
-    state_->setRun(outcome->value());
-    emit finished(outcome->value());
-  } else if (outcome->error().kind == ErrorKind::kCancelled) {
-    emit cancelled();
-  } else {
-    last_error_ = outcome->error();
-    state_->clearRun();  // curves of other options would be read as these options' answer
-    emit failed(outcome->error());
-  }
+void ProcessingController::onFinished(std::shared_ptr<const ProcessedRun> run) {
+  last_error_.reset();
+  state_->setRun(run);
+  emit finished(run);
+}
+
+void ProcessingController::onFailed(const Error& error) {
+  last_error_ = error;
+  state_->clearRun();  // curves of other options would be read as these options' answer
+  emit failed(error);
 }
 
 }  // namespace geste::app

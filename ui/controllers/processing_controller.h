@@ -14,20 +14,17 @@
 //   failure: blocked(reason) says what the user should do.
 // The worker also builds the result's plot pyramids and, when the bands are wanted, the
 // Eq. 9 bounds (analysis::computeUncertainty), so the GUI thread never scans a curve.
-// Threading is SessionController's: a Job with an atomic cancel flag, queued calls back to
-// this object, a private pool the destructor waits for.
+// The run is a BackgroundJob (the destructor waits for it).
 
 #include <QObject>
 #include <QString>
-#include <QThreadPool>
 #include <QTimer>
-#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <memory>
 #include <optional>
 
-#include "ui/controllers/session_controller.h"  // Q_DECLARE_METATYPE(geste::Error)
+#include "ui/controllers/background_job.h"
 #include "ui/models/loaded_session.h"
 #include "ui/models/processing_state.h"
 #include "core/common/error.h"
@@ -57,7 +54,9 @@ class ProcessingController : public QObject {
   void setDebounceMs(int ms) { debounce_.setInterval(ms); }
 
   std::shared_ptr<const LoadedSession> session() const { return session_; }
-  bool isRunning() const { return job_ != nullptr; }
+  bool isRunning() const { return job_.isRunning(); }
+  // The running run, for a progress strip.
+  const BackgroundJob* job() const { return &job_; }
   bool isPending() const { return debounce_.isActive(); }
   bool isBusy() const { return isRunning() || isPending(); }
   // Why no run can start now, in the user's words ("" when one can).
@@ -82,25 +81,17 @@ class ProcessingController : public QObject {
   void blocked(const QString& reason);
 
  private:
-  struct Job;
-  using Outcome = Result<std::shared_ptr<const ProcessedRun>>;
-
   void onBandsWanted(bool wanted);
-  void run(const std::shared_ptr<Job>& job, const Processor& processor,
-           std::shared_ptr<const LoadedSession> session, pipeline::ProcessingOptions options,
-           CalibrationSource source, bool bands);
-  void relayProgress(const std::shared_ptr<Job>& job, double fraction);
-  void finish(const std::shared_ptr<Job>& job, const std::shared_ptr<Outcome>& outcome);
+  void onFinished(std::shared_ptr<const ProcessedRun> run);
+  void onFailed(const Error& error);
 
   ProcessingState* state_;
   Processor processor_;
   std::shared_ptr<const LoadedSession> session_;
-  std::shared_ptr<Job> job_;  // the run whose result is wanted; null when idle
   std::optional<Error> last_error_;
   std::uint64_t runs_started_ = 0;
-  double last_progress_ = 0.0;
   QTimer debounce_;
-  QThreadPool pool_;
+  BackgroundJob job_;
 };
 
 // The Eq. 9 bounds of a run (the calibration's "sigma" keys, else the report's repeatability

@@ -17,20 +17,19 @@ QString projectFileFilter() {
 }
 
 ProjectController::ProjectController(SessionController* sessions, ProcessingState* processing,
-                                     TimeWindow* window, QObject* parent)
-    : QObject(parent), sessions_(sessions), processing_(processing), window_(window) {
+                                     TimeWindow* window, CursorModel* cursors,
+                                     MarkerModel* markers, QObject* parent)
+    : QObject(parent),
+      sessions_(sessions),
+      processing_(processing),
+      window_(window),
+      cursors_(cursors),
+      markers_(markers) {
   qRegisterMetaType<Error>();
   connect(sessions_, &SessionController::loaded, this, [this] { onLoaded(); });
   connect(sessions_, &SessionController::failed, this, [this] { pending_.reset(); });
   connect(sessions_, &SessionController::cancelled, this, [this] { pending_.reset(); });
 }
-
-void ProjectController::setTools(CursorModel* cursors, MarkerModel* markers) {
-  cursors_ = cursors;
-  markers_ = markers;
-}
-
-void ProjectController::setProcessing(ProcessingState* processing) { processing_ = processing; }
 
 bool ProjectController::canSave() const { return sessions_->current() != nullptr; }
 

@@ -39,13 +39,11 @@ class ProjectController : public QObject {
   Q_OBJECT
 
  public:
-  ProjectController(SessionController* sessions, ProcessingState* processing,
-                    TimeWindow* window, QObject* parent = nullptr);
-
-  // The cursor and marker models (ToolsController's); without them cursors and markers are
+  // `cursors` and `markers` (ToolsController's) may be null: then cursors and markers are
   // neither saved nor restored.
-  void setTools(CursorModel* cursors, MarkerModel* markers);
-  void setProcessing(ProcessingState* processing);
+  ProjectController(SessionController* sessions, ProcessingState* processing,
+                    TimeWindow* window, CursorModel* cursors = nullptr,
+                    MarkerModel* markers = nullptr, QObject* parent = nullptr);
 
   // The project file last saved or opened ("" when none).
   QString currentPath() const { return path_; }

@@ -3,21 +3,17 @@
 // (io::readSession, or an injected loader in tests), builds the plot pyramids there too, and
 // reports progress, the loaded session, a failure or a cancellation back on the GUI thread.
 //
-// Threading: each open() is a Job with an atomic cancel flag that the reader's
-// ProgressCallback consults. The worker only posts queued calls to this object; the GUI
-// thread decides whether a result is still wanted (a newer open() or cancel() makes the old
-// job stale, and its result is dropped). The destructor cancels and waits for the workers,
-// so no posted call can outlive the controller. QFutureWatcher was the rejected alternative:
-// its progress is an int and its cancellation does not reach a ProgressCallback by itself.
+// The work runs as a BackgroundJob (one at a time, a newer open() supersedes an older one,
+// progress throttled, no exception leaves the worker); the destructor waits for it.
 
 #include <QMetaType>
 #include <QObject>
 #include <QString>
-#include <QThreadPool>
 #include <functional>
 #include <memory>
 #include <string>
 
+#include "ui/controllers/background_job.h"
 #include "ui/models/loaded_session.h"
 #include "core/common/error.h"
 #include "core/common/result.h"
@@ -38,7 +34,9 @@ class SessionController : public QObject {
   explicit SessionController(Loader loader, QObject* parent = nullptr);
   ~SessionController() override;
 
-  bool isLoading() const { return job_ != nullptr; }
+  bool isLoading() const { return job_.isRunning(); }
+  // The running load, for a progress strip.
+  const BackgroundJob* job() const { return &job_; }
   // The last session loaded successfully (null before the first).
   std::shared_ptr<const LoadedSession> current() const { return current_; }
   // The options current() was read with (--rate, --columns, format; no progress callback):
@@ -59,22 +57,10 @@ class SessionController : public QObject {
   void cancelled();
 
  private:
-  struct Job;
-  using Outcome = Result<std::shared_ptr<const LoadedSession>>;
-
-  void run(const std::shared_ptr<Job>& job, std::string path, io::ReadOptions options);
-  void relayProgress(const std::shared_ptr<Job>& job, double fraction);
-  void finish(const std::shared_ptr<Job>& job, const std::shared_ptr<Outcome>& outcome);
-
   Loader loader_;
-  std::shared_ptr<Job> job_;  // the load whose results are wanted; null when idle
   std::shared_ptr<const LoadedSession> current_;
-  io::ReadOptions pending_options_;  // of job_
   io::ReadOptions current_options_;  // of current_
-  double last_progress_ = 0.0;
-  QThreadPool pool_;  // ours, so the destructor can wait for exactly our workers
+  BackgroundJob job_;
 };
 
 }  // namespace geste::app
-
-Q_DECLARE_METATYPE(geste::Error)

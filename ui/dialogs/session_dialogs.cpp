@@ -4,10 +4,8 @@
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QMessageBox>
-#include <QtGlobal>
 
 #include "ui/controllers/session_controller.h"
-#include "core/common/version.h"
 
 namespace geste::app {
 
@@ -60,20 +58,6 @@ QMessageBox* showSessionError(QWidget* parent, const Error& error) {
   box->setInformativeText(QString::fromStdString(error.toString()) + QStringLiteral("\n\n") +
                           adviceFor(error));
   box->setTextInteractionFlags(Qt::TextSelectableByMouse);
-  box->setAttribute(Qt::WA_DeleteOnClose);
-  box->open();
-  return box;
-}
-
-QMessageBox* showAbout(QWidget* parent) {
-  auto* box = new QMessageBox(
-      QMessageBox::Information, tr("About Geste workbench"),
-      tr("<b>Geste workbench %1</b><br>Motion analysis for wearable attitude sensors.<br><br>"
-         "Built with Qt %2, running on Qt %3.")
-          .arg(QString::fromLatin1(kVersion), QStringLiteral(QT_VERSION_STR),
-               QString::fromLatin1(qVersion())),
-      QMessageBox::Ok, parent);
-  box->setObjectName(QStringLiteral("aboutBox"));
   box->setAttribute(Qt::WA_DeleteOnClose);
   box->open();
   return box;

@@ -23,9 +23,6 @@ QMessageBox* showSessionError(QWidget* parent, const Error& error);
 // What the user can do about an error of this kind, in one or two sentences.
 QString adviceFor(const Error& error);
 
-// Help > About: the version of Geste and of Qt.
-QMessageBox* showAbout(QWidget* parent);
-
 // The name filters of the open dialog.
 QString sessionFileFilter();
 

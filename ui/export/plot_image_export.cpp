@@ -69,18 +69,6 @@ std::optional<ImageFormat> imageFormatFor(const QString& path) {
   return std::nullopt;
 }
 
-std::vector<QWidget*> shownCharts(QWidget* plots) {
-  std::vector<QWidget*> out;
-  if (plots == nullptr) return out;
-  for (QChartView* view : plots->findChildren<QChartView*>()) {
-    if (view->isVisibleTo(plots) && view->height() > 0) out.push_back(view);
-  }
-  std::sort(out.begin(), out.end(), [plots](QWidget* a, QWidget* b) {
-    return a->mapTo(plots, QPoint()).y() < b->mapTo(plots, QPoint()).y();
-  });
-  return out;
-}
-
 Status writePlotsImage(const std::vector<QWidget*>& charts, const QString& title,
                        const QString& path, int width_px) {
   if (charts.empty()) return Error::usage("there is no plot to export: open a session first");

@@ -19,9 +19,6 @@ enum class ImageFormat { kPng, kSvg, kPdf };
 // From the file's suffix (case-insensitive); nullopt for anything else.
 std::optional<ImageFormat> imageFormatFor(const QString& path);
 
-// The charts of `plots` that are shown, top to bottom.
-std::vector<QWidget*> shownCharts(QWidget* plots);
-
 // Writes `charts` stacked, `width_px` wide (each chart at its shown height scaled to that
 // width), under `title`. Errors: no chart (kUsage), an unknown suffix (kUsage), the file
 // (kIo). The file appears whole or not at all.

@@ -8,15 +8,20 @@
 #include <vector>
 
 #include "ui/plot/min_max_pyramid.h"
+#include "ui/plot/plot_curves.h"
 #include "core/common/progress.h"
 #include "core/common/result.h"
 #include "core/model/session.h"
 
 namespace geste::app {
 
-struct LoadedSession {
+struct LoadedSession final : PlotCurves {
   std::shared_ptr<const Session> session;  // never null
   std::vector<MinMaxPyramid> pyramids;     // pyramids[i] indexes session->channels[i].values
+
+  const TimeBase& time() const override { return session->time; }
+  std::size_t curveCount() const override { return pyramids.size(); }
+  const MinMaxPyramid& pyramid(std::size_t index) const override { return pyramids[index]; }
 };
 
 // What the views rely on and a reader bug must not turn into a crash: every channel has one

@@ -85,8 +85,8 @@ UncertaintyBounds uncertaintyBounds(const pipeline::ProcessingResult& r,
 struct ResultPlotData::Store {
   std::shared_ptr<const pipeline::ProcessingResult> result;
   UncertaintyBounds bounds;
-  Session session;                          // time + names; values stay where they are
-  std::vector<std::span<const double>> curves;  // one per session channel
+  TimeBase time;                                // the result's
+  std::vector<std::span<const double>> curves;  // the curves and bounds the charts draw
 };
 
 namespace {
@@ -108,22 +108,21 @@ class ChartBuilder {
     chart_.shading = shading;
   }
   // Adds `values` as a curve; returns its channel index, or nullopt when it is empty.
-  std::optional<std::size_t> curve(const char* name, const QString& label, const QColor& colour,
+  std::optional<std::size_t> curve(const QString& label, const QColor& colour,
                                    const std::vector<double>& values) {
-    if (values.empty() || values.size() != store_.session.time.size()) return std::nullopt;
-    const std::size_t index = addChannel(name, values);
+    if (values.empty() || values.size() != store_.time.size()) return std::nullopt;
+    const std::size_t index = addChannel(values);
     chart_.channels.channels.push_back(PlotChannel{index, label, colour});
     return index;
   }
-  void band(std::optional<std::size_t> of, const char* name, const std::vector<double>& lower,
+  void band(std::optional<std::size_t> of, const std::vector<double>& lower,
             const std::vector<double>& upper, const QColor& colour) {
-    if (!of || lower.size() != store_.session.time.size() ||
-        upper.size() != store_.session.time.size()) {
+    if (!of || lower.size() != store_.time.size() ||
+        upper.size() != store_.time.size()) {
       return;
     }
-    const std::string base(name);
-    const std::size_t lo = addChannel((base + "_lower").c_str(), lower);
-    const std::size_t hi = addChannel((base + "_upper").c_str(), upper);
+    const std::size_t lo = addChannel(lower);
+    const std::size_t hi = addChannel(upper);
     chart_.bands.push_back({lo, hi, colour});
   }
   void reference(double value, const QString& label) {
@@ -135,10 +134,7 @@ class ChartBuilder {
   }
 
  private:
-  std::size_t addChannel(const char* name, const std::vector<double>& values) {
-    Channel c;
-    c.name = name;
-    store_.session.channels.push_back(std::move(c));
+  std::size_t addChannel(const std::vector<double>& values) {
     store_.curves.emplace_back(values);
     return store_.curves.size() - 1;
   }
@@ -160,68 +156,66 @@ void addCharts(ChartBuilder& b, const pipeline::ProcessingResult& r, const Uncer
     b.begin(PlotGroup::kAngles, "angles", tr("Attitude"), deg,
             still | spanBit(SpanKind::kMoving) | spanBit(SpanKind::kDisturbed) |
                 spanBit(SpanKind::kNoAttitude));
-    b.curve("roll_deg", tr("roll"), kAxisXColour, r.roll_deg);
-    b.curve("pitch_deg", tr("pitch"), kAxisYColour, r.pitch_deg);
-    b.curve("yaw_deg", tr("yaw"), kAxisZColour, r.yaw_deg);
+    b.curve(tr("roll"), kAxisXColour, r.roll_deg);
+    b.curve(tr("pitch"), kAxisYColour, r.pitch_deg);
+    b.curve(tr("yaw"), kAxisZColour, r.yaw_deg);
   } else {
     b.begin(PlotGroup::kAngles, "angles", tr("Angle about the free axis"), deg,
             still | spanBit(SpanKind::kUnconstrained) | spanBit(SpanKind::kNoAttitude));
-    b.curve("theta_deg", tr("θ"), kScalarColour, r.theta_deg);
+    b.curve(tr("θ"), kScalarColour, r.theta_deg);
   }
   b.finish();
 
   b.begin(PlotGroup::kEarthAcceleration, "earth_acceleration",
           tr("Earth-frame acceleration (gravity removed)"), mps2,
           still | spanBit(SpanKind::kUnconstrained));
-  b.curve("ax_mps2", tr("north (x)"), kAxisXColour, r.acc_earth_x_mps2);
-  b.curve("ay_mps2", tr("west (y)"), kAxisYColour, r.acc_earth_y_mps2);
-  b.curve("az_mps2", tr("up (z)"), kAxisZColour, r.acc_earth_z_mps2);
+  b.curve(tr("north (x)"), kAxisXColour, r.acc_earth_x_mps2);
+  b.curve(tr("west (y)"), kAxisYColour, r.acc_earth_y_mps2);
+  b.curve(tr("up (z)"), kAxisZColour, r.acc_earth_z_mps2);
   b.finish();
 
   b.begin(PlotGroup::kKinematics, "velocity", tr("Velocity"), tr("Velocity (m/s)"), still);
-  b.curve("vx_mps", tr("north (x)"), kAxisXColour, r.vel_x_mps);
-  b.curve("vy_mps", tr("west (y)"), kAxisYColour, r.vel_y_mps);
-  b.curve("vz_mps", tr("up (z)"), kAxisZColour, r.vel_z_mps);
+  b.curve(tr("north (x)"), kAxisXColour, r.vel_x_mps);
+  b.curve(tr("west (y)"), kAxisYColour, r.vel_y_mps);
+  b.curve(tr("up (z)"), kAxisZColour, r.vel_z_mps);
   b.finish();
   b.begin(PlotGroup::kKinematics, "position", tr("Position"), tr("Position (m)"), still);
-  b.curve("px_m", tr("north (x)"), kAxisXColour, r.pos_x_m);
-  b.curve("py_m", tr("west (y)"), kAxisYColour, r.pos_y_m);
-  b.curve("pz_m", tr("up (z)"), kAxisZColour, r.pos_z_m);
+  b.curve(tr("north (x)"), kAxisXColour, r.pos_x_m);
+  b.curve(tr("west (y)"), kAxisYColour, r.pos_y_m);
+  b.curve(tr("up (z)"), kAxisZColour, r.pos_z_m);
   b.finish();
 
   b.begin(PlotGroup::kForcePower, "force", tr("Force"), tr("Force (N)"), still);
-  b.curve("fx_N", tr("north (x)"), kAxisXColour, r.force_x_N);
-  b.curve("fy_N", tr("west (y)"), kAxisYColour, r.force_y_N);
-  b.curve("fz_N", tr("up (z)"), kAxisZColour, r.force_z_N);
+  b.curve(tr("north (x)"), kAxisXColour, r.force_x_N);
+  b.curve(tr("west (y)"), kAxisYColour, r.force_y_N);
+  b.curve(tr("up (z)"), kAxisZColour, r.force_z_N);
   b.finish();
   b.begin(PlotGroup::kForcePower, "power", tr("Power"), tr("Power (W)"), still);
-  b.curve("power_W", tr("power"), kScalarColour, r.power_W);
+  b.curve(tr("power"), kScalarColour, r.power_W);
   b.finish();
 
-  const char* acc_names[3] = {"acc_x_mps2", "acc_y_mps2", "acc_z_mps2"};
   const std::vector<double>* acc[3] = {&r.acc_x_mps2, &r.acc_y_mps2, &r.acc_z_mps2};
   const QString axis_labels[3] = {QStringLiteral("x"), QStringLiteral("y"), QStringLiteral("z")};
   b.begin(PlotGroup::kAcceleration, "acceleration", tr("Calibrated acceleration (sensor frame)"),
           mps2, still | (is_static ? spanBit(SpanKind::kMoving) : 0u));
   for (int k = 0; k < 3; ++k) {
-    const auto index = b.curve(acc_names[k], axis_labels[k], kAxisColours[k], *acc[k]);
-    b.band(index, acc_names[k], u.acc_lower[k], u.acc_upper[k], kAxisColours[k]);
+    const auto index = b.curve(axis_labels[k], kAxisColours[k], *acc[k]);
+    b.band(index, u.acc_lower[k], u.acc_upper[k], kAxisColours[k]);
   }
-  if (b.curve("acc_norm_mps2", tr("|G|"), kScalarColour, r.acc_norm_mps2)) {
+  if (b.curve(tr("|G|"), kScalarColour, r.acc_norm_mps2)) {
     b.reference(r.references.gravity_mps2,
                 tr("g = %1 m/s²").arg(number(r.references.gravity_mps2, 3)));
   }
   b.finish();
 
-  const char* field_names[3] = {"field_x", "field_y", "field_z"};
   const std::vector<double>* field[3] = {&r.field_x, &r.field_y, &r.field_z};
   b.begin(PlotGroup::kField, "field", tr("Calibrated magnetic field (sensor frame)"),
           tr("Field (normalised)"), still | spanBit(SpanKind::kDisturbed));
   for (int k = 0; k < 3; ++k) {
-    const auto index = b.curve(field_names[k], axis_labels[k], kAxisColours[k], *field[k]);
-    b.band(index, field_names[k], u.field_lower[k], u.field_upper[k], kAxisColours[k]);
+    const auto index = b.curve(axis_labels[k], kAxisColours[k], *field[k]);
+    b.band(index, u.field_lower[k], u.field_upper[k], kAxisColours[k]);
   }
-  if (b.curve("field_norm", tr("|H|"), kScalarColour, r.field_norm)) {
+  if (b.curve(tr("|H|"), kScalarColour, r.field_norm)) {
     const double reference = r.attitude_references.field_earth_unit.norm();
     b.reference(reference, tr("reference |H| = %1").arg(number(reference, 2)));
   }
@@ -236,9 +230,7 @@ Result<std::shared_ptr<const ResultPlotData>> ResultPlotData::build(
   auto store = std::make_shared<Store>();
   store->result = result;
   if (bounds) store->bounds = std::move(*bounds);
-  store->session.format = "result";
-  store->session.time = result->time;
-  store->session.time_column = true;
+  store->time = result->time;
 
   std::shared_ptr<ResultPlotData> data(new ResultPlotData);
   data->result_ = result;
@@ -248,24 +240,22 @@ Result<std::shared_ptr<const ResultPlotData>> ResultPlotData::build(
     if (!chart.bands.empty()) data->has_bands_ = true;
   }
 
-  auto loaded = std::make_shared<LoadedSession>();
-  // The session shares the store's ownership, so the result lives as long as any chart.
-  loaded->session = std::shared_ptr<const Session>(store, &store->session);
   const std::size_t count = store->curves.size();
-  loaded->pyramids.reserve(count);
+  data->pyramids_.reserve(count);
   for (std::size_t i = 0; i < count; ++i) {
     const double from = static_cast<double>(i) / static_cast<double>(count);
     const double to = static_cast<double>(i + 1) / static_cast<double>(count);
     MinMaxPyramid pyramid = MinMaxPyramid::build(store->curves[i], subProgress(progress, from, to));
     if (pyramid.isCancelled()) return Error::cancelled();
-    loaded->pyramids.push_back(std::move(pyramid));
+    data->pyramids_.push_back(std::move(pyramid));
   }
   data->spans_ = resultSpans(*result);
   data->store_ = store;
-  data->plot_session_ = std::move(loaded);
   if (!reportProgress(progress, 1.0)) return Error::cancelled();
   return std::shared_ptr<const ResultPlotData>(std::move(data));
 }
+
+const TimeBase& ResultPlotData::time() const { return store_->time; }
 
 const ResultChart* ResultPlotData::chart(const QString& id) const {
   for (const ResultChart& c : charts_) {

@@ -7,10 +7,9 @@
 // ResultPlotData is everything the charts of one result need, built once on the worker thread:
 // a min/max pyramid per curve (as the channel charts have), the shaded spans, and the Eq. 9
 // bounds when asked for. The curves are not copied: the pyramids index the result's own
-// vectors, which the data keeps alive. Its plotSession() is a LoadedSession for
-// ChannelChartView whose session holds the time base and one named channel per curve, with
-// EMPTY values (a 1-hour 1 kHz result has 20-odd curves of 29 MB each: copies would double
-// the memory); read a curve's values with ResultPlotData::values(), or its pyramid's values().
+// vectors, which the data keeps alive (a 1-hour 1 kHz result has 20-odd curves of 29 MB
+// each: copies would double the memory). It is the PlotCurves its charts draw from: the
+// result's time base and one pyramid per curve or bound.
 
 #include <QColor>
 #include <QString>
@@ -20,8 +19,9 @@
 #include <span>
 #include <vector>
 
-#include "ui/models/loaded_session.h"
 #include "ui/plot/channel_groups.h"
+#include "ui/plot/min_max_pyramid.h"
+#include "ui/plot/plot_curves.h"
 #include "ui/plot/result_spans.h"
 #include "core/analysis/uncertainty.h"
 #include "core/common/progress.h"
@@ -65,11 +65,11 @@ UncertaintyBounds uncertaintyBounds(const pipeline::ProcessingResult& result,
 struct ResultChart {
   PlotGroup group = PlotGroup::kAngles;
   QString id;              // "angles", "acceleration", "field", "earth_acceleration", ...
-  ChannelGroup channels;   // title, value axis title, curves (indices into plotSession())
+  ChannelGroup channels;   // title, value axis title, curves (indices of this data's curves)
   std::optional<double> reference;  // a dashed horizontal line: g, |Ht|
   QString reference_label;          // its legend text: "g = 9.81 m/s²"
   struct Band {
-    std::size_t lower = 0;  // channel indices into plotSession() of the two bounds
+    std::size_t lower = 0;  // curve indices of the two bounds
     std::size_t upper = 0;
     QColor colour;
   };
@@ -77,7 +77,7 @@ struct ResultChart {
   unsigned shading = 0;     // spanBit() of the SpanKinds this chart shades
 };
 
-class ResultPlotData {
+class ResultPlotData final : public PlotCurves {
  public:
   // Builds the charts, pyramids and spans of `result` (never null). `bounds` (optional) adds
   // the bands. Progress 0..1 over the pyramids; false cancels (Error::cancelled()).
@@ -87,13 +87,14 @@ class ResultPlotData {
 
   const pipeline::ProcessingResult& result() const { return *result_; }
   std::shared_ptr<const pipeline::ProcessingResult> sharedResult() const { return result_; }
-  // For ChannelChartView: time + named channels (empty values) + one pyramid per curve.
-  const std::shared_ptr<const LoadedSession>& plotSession() const { return plot_session_; }
+  const TimeBase& time() const override;
+  std::size_t curveCount() const override { return pyramids_.size(); }
+  const MinMaxPyramid& pyramid(std::size_t index) const override { return pyramids_[index]; }
   const std::vector<ResultChart>& charts() const { return charts_; }
   const std::vector<SpanSet>& spans() const { return spans_; }
   // The chart of that id, or null.
   const ResultChart* chart(const QString& id) const;
-  // The values of channel `index` of plotSession() (a result curve or a bound).
+  // The values of curve `index` (a result curve or a bound).
   std::span<const double> values(std::size_t index) const;
   bool hasBands() const { return has_bands_; }
 
@@ -104,7 +105,7 @@ class ResultPlotData {
 
   std::shared_ptr<const pipeline::ProcessingResult> result_;
   std::shared_ptr<const Store> store_;
-  std::shared_ptr<const LoadedSession> plot_session_;
+  std::vector<MinMaxPyramid> pyramids_;  // one per store_->curves
   std::vector<ResultChart> charts_;
   std::vector<SpanSet> spans_;
   bool has_bands_ = false;

@@ -8,7 +8,6 @@
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
-#include <QProgressBar>
 #include <QPushButton>
 #include <QTreeView>
 #include <QVBoxLayout>
@@ -16,13 +15,13 @@
 #include <cmath>
 
 #include "ui/controllers/calibration_controller.h"
+#include "ui/views/progress_strip.h"
 #include "ui/models/calibration_library.h"
 #include "ui/models/processing_state.h"
 
 namespace geste::app {
 
 namespace {
-constexpr int kBarSteps = 1000;
 
 QLabel* wrappedLabel(QWidget* parent) {
   auto* label = new QLabel(parent);
@@ -95,8 +94,7 @@ CalibrationPanel::CalibrationPanel(CalibrationController* controller, QWidget* p
       load_(new QPushButton(tr("Load file…"), this)),
       method_(new QComboBox(this)),
       compute_(new QPushButton(tr("Compute…"), this)),
-      progress_(new QProgressBar(this)),
-      cancel_(new QPushButton(tr("Cancel"), this)),
+      progress_(new ProgressStrip({tr("Stop computing this calibration"), 0, 160}, this)),
       verdict_(wrappedLabel(this)),
       report_(wrappedLabel(this)),
       use_anyway_(new QPushButton(tr("Use anyway"), this)),
@@ -122,10 +120,7 @@ CalibrationPanel::CalibrationPanel(CalibrationController* controller, QWidget* p
                          "full model adds cross-axis terms"));
   compute_->setToolTip(tr("Compute a calibration from a calibration session (the sensor turned "
                           "slowly through every direction)"));
-  progress_->setRange(0, kBarSteps);
-  progress_->hide();
-  cancel_->setToolTip(tr("Stop computing this calibration"));
-  cancel_->hide();
+  progress_->follow(controller_->job());
   QFont bold = verdict_->font();
   bold.setBold(true);
   verdict_->setFont(bold);
@@ -161,9 +156,6 @@ CalibrationPanel::CalibrationPanel(CalibrationController* controller, QWidget* p
   auto* compute_row = new QHBoxLayout;
   compute_row->addWidget(method_, 1);
   compute_row->addWidget(compute_);
-  auto* progress_row = new QHBoxLayout;
-  progress_row->addWidget(progress_, 1);
-  progress_row->addWidget(cancel_);
   auto* save_row = new QHBoxLayout;
   save_row->addWidget(use_anyway_);
   save_row->addWidget(save_);
@@ -182,7 +174,7 @@ CalibrationPanel::CalibrationPanel(CalibrationController* controller, QWidget* p
   layout->addLayout(load_row);
   layout->addWidget(new QLabel(tr("From a calibration session:"), this));
   layout->addLayout(compute_row);
-  layout->addLayout(progress_row);
+  layout->addWidget(progress_);
   layout->addWidget(verdict_);
   layout->addWidget(report_);
   layout->addLayout(save_row);
@@ -199,7 +191,8 @@ CalibrationPanel::CalibrationPanel(CalibrationController* controller, QWidget* p
 
   connect(load_, &QPushButton::clicked, this, &CalibrationPanel::showLoadDialog);
   connect(compute_, &QPushButton::clicked, this, &CalibrationPanel::showComputeDialog);
-  connect(cancel_, &QPushButton::clicked, controller_, &CalibrationController::cancelCompute);
+  connect(progress_, &ProgressStrip::cancelRequested, controller_,
+          &CalibrationController::cancelCompute);
   connect(use_anyway_, &QPushButton::clicked, controller_, &CalibrationController::useComputed);
   connect(save_, &QPushButton::clicked, this, &CalibrationPanel::saveToLibrary);
   connect(save_as_, &QPushButton::clicked, this, &CalibrationPanel::showSaveAsDialog);
@@ -232,9 +225,6 @@ CalibrationPanel::CalibrationPanel(CalibrationController* controller, QWidget* p
   connect(controller_, &CalibrationController::loadFailed, this, &CalibrationPanel::showError);
   connect(controller_, &CalibrationController::computeStarted, this,
           &CalibrationPanel::computeStarted);
-  connect(controller_, &CalibrationController::computeProgress, progress_, [this](double f) {
-    progress_->setValue(static_cast<int>(std::lround(std::clamp(f, 0.0, 1.0) * kBarSteps)));
-  });
   connect(controller_, &CalibrationController::computeFinished, this,
           [this](const auto& computed) { showComputed(*computed); });
   connect(controller_, &CalibrationController::computeFailed, this, [this](const Error& e) {
@@ -251,6 +241,8 @@ CalibrationPanel::CalibrationPanel(CalibrationController* controller, QWidget* p
 }
 
 QString CalibrationPanel::summary() const { return calibrationSummary(*controller_); }
+
+QPushButton* CalibrationPanel::cancelButton() const { return progress_->cancelButton(); }
 
 void CalibrationPanel::showCurrent() {
   current_->setText(tr("In use: %1").arg(summary()));
@@ -272,9 +264,6 @@ void CalibrationPanel::clearError() {
 
 void CalibrationPanel::computeStarted() {
   clearError();
-  progress_->setValue(0);
-  progress_->show();
-  cancel_->show();
   compute_->setEnabled(false);
   verdict_->setText(tr("Computing…"));
   verdict_->setStyleSheet(QString());
@@ -287,8 +276,6 @@ void CalibrationPanel::computeStarted() {
 }
 
 void CalibrationPanel::computeEnded() {
-  progress_->hide();
-  cancel_->hide();
   compute_->setEnabled(true);
   if (!controller_->computed()) {
     verdict_->hide();
@@ -298,8 +285,6 @@ void CalibrationPanel::computeEnded() {
 }
 
 void CalibrationPanel::showComputed(const ComputedCalibration& computed) {
-  progress_->hide();
-  cancel_->hide();
   compute_->setEnabled(true);
   const calib::CalibrationReport& report = computed.report;
   const QString session = QFileInfo(computed.session_path).fileName();

@@ -12,11 +12,12 @@
 
 class QComboBox;
 class QLabel;
-class QProgressBar;
 class QPushButton;
 class QTreeView;
 
 namespace geste::app {
+
+class ProgressStrip;
 
 class CalibrationController;
 class CalibrationLibrary;
@@ -37,8 +38,8 @@ class CalibrationPanel : public QWidget {
   QPushButton* loadButton() const { return load_; }
   QComboBox* methodBox() const { return method_; }
   QPushButton* computeButton() const { return compute_; }
-  QProgressBar* computeProgress() const { return progress_; }
-  QPushButton* cancelButton() const { return cancel_; }
+  ProgressStrip* computeProgress() const { return progress_; }
+  QPushButton* cancelButton() const;
   QLabel* verdictLabel() const { return verdict_; }
   QLabel* reportLabel() const { return report_; }
   QPushButton* useAnywayButton() const { return use_anyway_; }
@@ -76,8 +77,7 @@ class CalibrationPanel : public QWidget {
   QPushButton* load_;
   QComboBox* method_;
   QPushButton* compute_;
-  QProgressBar* progress_;
-  QPushButton* cancel_;
+  ProgressStrip* progress_;
   QLabel* verdict_;
   QLabel* report_;
   QPushButton* use_anyway_;

@@ -28,10 +28,10 @@ constexpr double kMinValueSpanFraction = 0.01;
 const QMargins kBaseMargins{4, 2, 12, 2};
 }  // namespace
 
-ChannelChartView::ChannelChartView(std::shared_ptr<const LoadedSession> session, ChannelGroup group,
+ChannelChartView::ChannelChartView(std::shared_ptr<const PlotCurves> curves, ChannelGroup group,
                                    TimeWindow* window, QWidget* parent)
     : QChartView(new QChart, parent),
-      session_(std::move(session)),
+      curves_(std::move(curves)),
       group_(std::move(group)),
       window_(window),
       time_axis_(new QValueAxis(this)),
@@ -115,13 +115,13 @@ void ChannelChartView::redraw() {
   const double width_px = plot.width() > 1.0 ? plot.width() : std::max(1, width() - 100);
   columns_ = columnsFor(width_px);
 
-  const TimeBase& time = session_->session->time;
+  const TimeBase& time = curves_->time();
   double lo = std::numeric_limits<double>::infinity();
   double hi = -lo;
   for (std::size_t k = 0; k < series_.size(); ++k) {
     if (!series_[k]->isVisible()) continue;
     const std::size_t channel = group_.channels[k].index;
-    decimate(session_->pyramids[channel], time, visible, columns_, &buffers_[k]);
+    decimate(curves_->pyramid(channel), time, visible, columns_, &buffers_[k]);
     for (const QPointF& p : buffers_[k]) {
       lo = std::min(lo, p.y());
       hi = std::max(hi, p.y());

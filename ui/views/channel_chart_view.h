@@ -19,9 +19,9 @@
 #include <memory>
 #include <vector>
 
-#include "ui/models/loaded_session.h"
 #include "ui/models/time_window.h"
 #include "ui/plot/channel_groups.h"
+#include "ui/plot/plot_curves.h"
 
 namespace geste::app {
 
@@ -29,13 +29,13 @@ class ChannelChartView : public QChartView {
   Q_OBJECT
 
  public:
-  ChannelChartView(std::shared_ptr<const LoadedSession> session, ChannelGroup group,
+  // `group`'s channel indices are curve indices of `curves`.
+  ChannelChartView(std::shared_ptr<const PlotCurves> curves, ChannelGroup group,
                    TimeWindow* window, QWidget* parent = nullptr);
 
   const ChannelGroup& group() const { return group_; }
-  // What this chart draws from: the time base and one pyramid per channel, whose values()
-  // are the full-resolution samples (the cursors' readouts and range statistics, issue #6).
-  const std::shared_ptr<const LoadedSession>& loadedSession() const { return session_; }
+  // What this chart draws from (the cursors' readouts and range statistics read it too).
+  const std::shared_ptr<const PlotCurves>& curves() const { return curves_; }
   QValueAxis* timeAxis() const { return time_axis_; }
   QValueAxis* valueAxis() const { return value_axis_; }
   const std::vector<QLineSeries*>& series() const { return series_; }
@@ -74,7 +74,7 @@ class ChannelChartView : public QChartView {
   void setAxisRange(QValueAxis* axis, double min, double max, double length_px, double px_per_tick);
   double timeAtX(double x_px) const;
 
-  std::shared_ptr<const LoadedSession> session_;
+  std::shared_ptr<const PlotCurves> curves_;
   ChannelGroup group_;
   TimeWindow* window_;
   QValueAxis* time_axis_;

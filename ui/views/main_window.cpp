@@ -1,32 +1,89 @@
 #include "ui/views/main_window.h"
 
 #include <QAction>
-#include <QApplication>
+#include <QDockWidget>
 #include <QDragEnterEvent>
 #include <QDropEvent>
 #include <QFileInfo>
 #include <QLabel>
+#include <QMenu>
 #include <QMenuBar>
+#include <QMessageBox>
 #include <QMimeData>
+#include <QPushButton>
+#include <QScrollArea>
 #include <QStackedWidget>
 #include <QStatusBar>
 #include <QStyle>
 #include <QToolBar>
 #include <QUrl>
 
+#include "ui/controllers/calibration_controller.h"
+#include "ui/controllers/export_controller.h"
+#include "ui/controllers/import_controller.h"
+#include "ui/controllers/language_controller.h"
+#include "ui/controllers/processing_controller.h"
+#include "ui/controllers/project_controller.h"
 #include "ui/controllers/session_controller.h"
+#include "ui/controllers/tools_controller.h"
+#include "ui/dialogs/about_dialog.h"
 #include "ui/dialogs/session_dialogs.h"
 #include "ui/models/session_summary.h"
 #include "ui/models/time_window.h"
-#include "ui/views/load_progress_widget.h"
+#include "ui/views/calibration_panel.h"
+#include "ui/views/channel_chart_view.h"
+#include "ui/views/cursor_charts.h"
+#include "ui/views/inspector_panel.h"
+#include "ui/views/overview_strip.h"
+#include "ui/views/processing_panel.h"
+#include "ui/views/progress_strip.h"
+#include "ui/views/result_plots.h"
 #include "ui/views/start_page.h"
 #include "ui/views/time_plots_view.h"
+#include "ui/views/work_panel.h"
+#include "ui/workbench.h"
 
 namespace geste::app {
 
 namespace {
-constexpr int kStatusMessageMs = 4000;
+
+constexpr int kStatusMessageMs = 6000;
+// Room for a curve name and five numbers of six digits; the plots keep the rest.
+constexpr int kInspectorWidthPx = 420;
+constexpr int kInspectorMinWidthPx = 300;
+
+QAction* makeAction(const QString& text, const QKeySequence& key, const QString& tip,
+                    QObject* parent, const QString& object_name = QString()) {
+  auto* action = new QAction(text, parent);
+  action->setShortcut(key);
+  action->setStatusTip(tip);
+  if (!object_name.isEmpty()) action->setObjectName(object_name);
+  return action;
 }
+
+QDockWidget* makeDock(const QString& title, const QString& object_name, QWidget* content,
+                      QWidget* parent) {
+  auto* dock = new QDockWidget(title, parent);
+  dock->setObjectName(object_name);
+  dock->setFeatures(QDockWidget::DockWidgetClosable | QDockWidget::DockWidgetMovable);
+  dock->setAllowedAreas(Qt::LeftDockWidgetArea | Qt::RightDockWidgetArea);
+  dock->setWidget(content);
+  return dock;
+}
+
+// A window-modal message box, deleted on close.
+QMessageBox* openBox(QMessageBox::Icon icon, const QString& object_name, const QString& title,
+                     const QString& text, const QString& detail, QWidget* parent,
+                     QMessageBox::StandardButtons buttons = QMessageBox::Ok) {
+  auto* box = new QMessageBox(icon, title, text, buttons, parent);
+  box->setObjectName(object_name);
+  box->setInformativeText(detail);
+  box->setAttribute(Qt::WA_DeleteOnClose);
+  box->setWindowModality(Qt::WindowModal);
+  return box;
+}
+
+}  // namespace
 
 QString droppedSessionPath(const QMimeData* mime) {
   if (mime == nullptr || !mime->hasUrls() || mime->urls().size() != 1) return QString();
@@ -34,114 +91,348 @@ QString droppedSessionPath(const QMimeData* mime) {
   return url.isLocalFile() ? url.toLocalFile() : QString();
 }
 
-MainWindow::MainWindow(SessionController* sessions, QWidget* parent)
-    : QMainWindow(parent),
-      sessions_(sessions),
-      time_window_(new TimeWindow(this)),
-      pages_(new QStackedWidget(this)),
-      start_page_(new StartPage(pages_)),
-      plots_(new TimePlotsView(time_window_, pages_)),
-      summary_(new QLabel(this)),
-      progress_(new LoadProgressWidget(this)) {
+MainWindow::MainWindow(Workbench* workbench, QWidget* parent)
+    : QMainWindow(parent), workbench_(workbench), pages_(new QStackedWidget(this)) {
   setWindowTitle(tr("Geste workbench"));
   setAcceptDrops(true);
-  pages_->addWidget(start_page_);
-  pages_->addWidget(plots_);
-  setCentralWidget(pages_);
-  statusBar()->addPermanentWidget(progress_);
-  statusBar()->addPermanentWidget(summary_);
+  workbench_->imports()->setDialogParent(this);
+  createViews();
+  createDocks();
+  createStatusBar();
   createActions();
   createMenus();
   connectSessions();
-  assembleTools();
-  assembleProcessing();
-  assembleExport();
+  connectProcessing();
+  connectExports();
+  connectProjects();
   resize(1400, 900);
 }
 
+void MainWindow::createViews() {
+  views_.start_page = new StartPage(pages_);
+  views_.plots = new TimePlotsView(workbench_->timeWindow(), pages_);
+  pages_->addWidget(views_.start_page);
+  pages_->addWidget(views_.plots);
+  setCentralWidget(pages_);
+  views_.result_plots = new ResultPlots(workbench_->processingState(), views_.plots,
+                                        workbench_->timeWindow(), this);
+  views_.cursor_charts = new CursorCharts(workbench_->tools(), this);
+  connect(views_.plots, &TimePlotsView::shownChartsChanged, views_.cursor_charts,
+          &CursorCharts::setCharts);
+}
+
+void MainWindow::createDocks() {
+  // Left: the work, in its order. Right: the values read off the plots.
+  views_.work_panel = new WorkPanel(workbench_);
+  views_.work_dock = makeDock(tr("Session, calibration and processing"),
+                              QStringLiteral("processingDock"), views_.work_panel, this);
+  addDockWidget(Qt::LeftDockWidgetArea, views_.work_dock);
+
+  views_.inspector = new InspectorPanel(workbench_->tools());
+  auto* scroll = new QScrollArea;
+  scroll->setWidget(views_.inspector);
+  scroll->setWidgetResizable(true);
+  scroll->setFrameShape(QFrame::NoFrame);
+  scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  scroll->setMinimumWidth(kInspectorMinWidthPx);
+  views_.inspector_dock = makeDock(tr("Inspector"), QStringLiteral("inspectorDock"), scroll, this);
+  addDockWidget(Qt::RightDockWidgetArea, views_.inspector_dock);
+  resizeDocks({views_.inspector_dock}, {kInspectorWidthPx}, Qt::Horizontal);
+
+  // The overview strip under the plots only: the side panels keep the bottom corners.
+  views_.overview = new OverviewStrip(workbench_->timeWindow(), workbench_->tools());
+  views_.overview_dock = new QDockWidget(tr("Overview"), this);
+  views_.overview_dock->setObjectName(QStringLiteral("overviewDock"));
+  views_.overview_dock->setFeatures(QDockWidget::NoDockWidgetFeatures);
+  views_.overview_dock->setTitleBarWidget(new QWidget(views_.overview_dock));
+  views_.overview_dock->setWidget(views_.overview);
+  setCorner(Qt::BottomLeftCorner, Qt::LeftDockWidgetArea);
+  setCorner(Qt::BottomRightCorner, Qt::RightDockWidgetArea);
+  addDockWidget(Qt::BottomDockWidgetArea, views_.overview_dock);
+}
+
+void MainWindow::createStatusBar() {
+  views_.load_progress = new ProgressStrip({tr("Stop reading this file"), 0, 200}, this);
+  views_.load_progress->setObjectName(QStringLiteral("loadProgress"));
+  views_.load_progress->follow(workbench_->sessions()->job());
+  views_.processing_progress = new ProgressStrip(
+      {tr("Stop this processing run; the curves shown stay"), 250, 160}, this);
+  views_.processing_progress->setObjectName(QStringLiteral("processingProgress"));
+  views_.processing_progress->setText(tr("Processing…"));
+  views_.processing_progress->follow(workbench_->processing()->job());
+  views_.export_progress = new ProgressStrip({tr("Stop the export: nothing is written"), 0, 160}, this);
+  views_.export_progress->setObjectName(QStringLiteral("exportProgress"));
+  views_.export_progress->follow(workbench_->exports()->job());
+  views_.summary = new QLabel(this);
+  views_.calibration_status = new QLabel(this);
+  views_.calibration_status->setObjectName(QStringLiteral("calibrationStatus"));
+  for (QWidget* w : std::initializer_list<QWidget*>{
+           views_.load_progress, views_.processing_progress, views_.export_progress,
+           views_.summary, views_.calibration_status}) {
+    statusBar()->addPermanentWidget(w);
+  }
+}
+
 void MainWindow::createActions() {
-  open_action_ =
-      new QAction(style()->standardIcon(QStyle::SP_DialogOpenButton), tr("&Open…"), this);
-  open_action_->setShortcut(QKeySequence::Open);
-  open_action_->setStatusTip(tr("Open a recorded session (NI text, LabVIEW .lvm, CSV)"));
-  connect(open_action_, &QAction::triggered, this,
-          [this] { showOpenSessionDialog(this, sessions_); });
+  Actions& a = actions_;
+  a.open = makeAction(tr("&Open…"), QKeySequence::Open,
+                      tr("Open a recorded session (NI text, LabVIEW .lvm, CSV)"), this);
+  a.open->setIcon(style()->standardIcon(QStyle::SP_DialogOpenButton));
+  a.import = makeAction(
+      tr("&Import…"), QKeySequence(Qt::CTRL | Qt::Key_I),
+      tr("Open a session after checking how its columns are read (delimiter, time, mapping)"),
+      this, QStringLiteral("importSession"));
+  a.recent = new QMenu(tr("Open &Recent"), this);
+  a.recent->setObjectName(QStringLiteral("recentMenu"));
+  a.open_project = makeAction(
+      tr("Open &Project…"), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_O),
+      tr("Reopen a saved project: its session, calibration, options, markers and view"), this);
+  a.save_project = makeAction(
+      tr("&Save Project"), QKeySequence::Save,
+      tr("Save the session's path and checksum, calibration, options, markers and view"), this);
+  a.save_project_as = makeAction(tr("Save Project &As…"), QKeySequence::SaveAs, QString(), this);
+  a.load_calibration = makeAction(tr("Load &Calibration…"), QKeySequence(Qt::CTRL | Qt::Key_L),
+                                  tr("Use a calibration file for the processing"), this,
+                                  QStringLiteral("loadCalibration"));
+  a.load_calibration->setIcon(style()->standardIcon(QStyle::SP_FileDialogStart));
+  a.export_data = makeAction(
+      tr("&Export Data…"), QKeySequence(Qt::CTRL | Qt::Key_E),
+      tr("Write chosen curves as CSV (standard or French Excel) or MATLAB .mat"), this);
+  a.export_plots = makeAction(tr("Export &Plots…"), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_E),
+                              tr("Save the plots shown as PNG, SVG or PDF"), this);
+  a.quit = makeAction(tr("&Quit"), QKeySequence::Quit, QString(), this);
+  a.quit->setMenuRole(QAction::QuitRole);
 
-  quit_action_ = new QAction(tr("&Quit"), this);
-  quit_action_->setShortcut(QKeySequence::Quit);
-  quit_action_->setMenuRole(QAction::QuitRole);
-  connect(quit_action_, &QAction::triggered, this, &QWidget::close);
+  a.zoom_in = makeAction(tr("Zoom &in"), QKeySequence::ZoomIn, QString(), this);
+  a.zoom_out = makeAction(tr("Zoom &out"), QKeySequence::ZoomOut, QString(), this);
+  a.reset_zoom = makeAction(tr("&Reset zoom"), QKeySequence(Qt::CTRL | Qt::Key_0),
+                            tr("Show the whole session"), this);
+  a.reset_zoom->setShortcuts({QKeySequence(Qt::CTRL | Qt::Key_0), QKeySequence(Qt::Key_Home)});
+  a.reset_zoom->setIcon(style()->standardIcon(QStyle::SP_BrowserReload));
 
-  zoom_in_action_ = new QAction(tr("Zoom &in"), this);
-  zoom_in_action_->setShortcut(QKeySequence::ZoomIn);
-  connect(zoom_in_action_, &QAction::triggered, time_window_, &TimeWindow::zoomIn);
-  zoom_out_action_ = new QAction(tr("Zoom &out"), this);
-  zoom_out_action_->setShortcut(QKeySequence::ZoomOut);
-  connect(zoom_out_action_, &QAction::triggered, time_window_, &TimeWindow::zoomOut);
-  reset_zoom_action_ =
-      new QAction(style()->standardIcon(QStyle::SP_BrowserReload), tr("&Reset zoom"), this);
-  reset_zoom_action_->setShortcuts(
-      {QKeySequence(Qt::CTRL | Qt::Key_0), QKeySequence(Qt::Key_Home)});
-  reset_zoom_action_->setStatusTip(tr("Show the whole session"));
-  connect(reset_zoom_action_, &QAction::triggered, time_window_, &TimeWindow::reset);
-  for (QAction* zoom : {zoom_in_action_, zoom_out_action_, reset_zoom_action_})
-    zoom->setEnabled(false);
+  a.place_cursor_a = makeAction(tr("Place cursor &A"), QKeySequence(Qt::Key_A),
+                                tr("Put cursor A under the pointer, or in the middle of the view"),
+                                this, QStringLiteral("placeCursorA"));
+  a.place_cursor_b = makeAction(tr("Place cursor &B"), QKeySequence(Qt::Key_B),
+                                tr("Put cursor B under the pointer, or in the middle of the view"),
+                                this, QStringLiteral("placeCursorB"));
+  a.select_range = makeAction(tr("Select the range between A and B"), QKeySequence(Qt::Key_R),
+                              tr("Show the statistics of every curve between the cursors"), this,
+                              QStringLiteral("selectRangeAB"));
+  a.clear_cursors = makeAction(tr("&Clear cursors and range"), QKeySequence(Qt::Key_Escape),
+                               tr("Remove cursors A and B and the selected range"), this,
+                               QStringLiteral("clearCursors"));
+  a.add_marker = makeAction(
+      tr("Add &marker"), QKeySequence(Qt::Key_M),
+      tr("Add a named event marker under the pointer, or in the middle of the view"), this,
+      QStringLiteral("addMarker"));
+  a.next_marker = makeAction(tr("&Next marker"), QKeySequence(Qt::Key_N),
+                             tr("Go to the next marker after cursor A"), this,
+                             QStringLiteral("nextMarker"));
+  a.previous_marker = makeAction(tr("&Previous marker"), QKeySequence(Qt::SHIFT | Qt::Key_N),
+                                 tr("Go to the marker before cursor A"), this,
+                                 QStringLiteral("previousMarker"));
+  a.about = new QAction(tr("&About Geste workbench"), this);
+  a.about->setMenuRole(QAction::AboutRole);
+  for (QAction* action : sessionActions()) action->setEnabled(false);
 
-  about_action_ = new QAction(tr("&About Geste workbench"), this);
-  about_action_->setMenuRole(QAction::AboutRole);
-  connect(about_action_, &QAction::triggered, this, [this] { showAbout(this); });
+  // What each action does: one call.
+  SessionController* sessions = workbench_->sessions();
+  TimeWindow* window = workbench_->timeWindow();
+  ToolsController* tools = workbench_->tools();
+  ImportController* imports = workbench_->imports();
+  ProjectController* projects = workbench_->projects();
+  ExportController* exports = workbench_->exports();
+  connect(a.open, &QAction::triggered, this, [this, sessions] { showOpenSessionDialog(this, sessions); });
+  connect(a.import, &QAction::triggered, imports, &ImportController::chooseAndImport);
+  connect(a.recent, &QMenu::aboutToShow, imports, [imports, menu = a.recent] { imports->fillRecentMenu(menu); });
+  imports->fillRecentMenu(a.recent);
+  connect(a.open_project, &QAction::triggered, this, [this, projects] { projects->showOpenDialog(this); });
+  connect(a.save_project, &QAction::triggered, this, [this, projects] { projects->saveOrAsk(this); });
+  connect(a.save_project_as, &QAction::triggered, this, [this, projects] { projects->showSaveDialog(this); });
+  connect(a.load_calibration, &QAction::triggered, views_.work_panel->calibrationPanel(),
+          &CalibrationPanel::showLoadDialog);
+  connect(a.export_data, &QAction::triggered, this, [this, exports] { exports->showCsvDialog(this); });
+  connect(a.export_plots, &QAction::triggered, this, [this, exports] {
+    exports->showPlotsDialog(this, [plots = views_.plots] {
+      const std::vector<ChannelChartView*> shown = plots->shownCharts();
+      return std::vector<QWidget*>(shown.begin(), shown.end());
+    });
+  });
+  connect(a.quit, &QAction::triggered, this, &QWidget::close);
+  connect(a.zoom_in, &QAction::triggered, window, &TimeWindow::zoomIn);
+  connect(a.zoom_out, &QAction::triggered, window, &TimeWindow::zoomOut);
+  connect(a.reset_zoom, &QAction::triggered, window, &TimeWindow::reset);
+  connect(a.place_cursor_a, &QAction::triggered, tools, [tools] { tools->placeCursorA(); });
+  connect(a.place_cursor_b, &QAction::triggered, tools, [tools] { tools->placeCursorB(); });
+  connect(a.select_range, &QAction::triggered, tools, &ToolsController::selectRangeBetweenCursors);
+  connect(a.clear_cursors, &QAction::triggered, tools, &ToolsController::clearCursors);
+  connect(a.add_marker, &QAction::triggered, tools, [tools] { tools->addMarker(); });
+  connect(a.next_marker, &QAction::triggered, tools, &ToolsController::goToNextMarker);
+  connect(a.previous_marker, &QAction::triggered, tools, &ToolsController::goToPreviousMarker);
+  connect(a.about, &QAction::triggered, this, [this] { showAboutDialog(this); });
+}
+
+std::vector<QAction*> MainWindow::sessionActions() const {
+  const Actions& a = actions_;
+  return {a.save_project,   a.save_project_as, a.export_data,   a.export_plots,
+          a.zoom_in,        a.zoom_out,        a.reset_zoom,    a.place_cursor_a,
+          a.place_cursor_b, a.select_range,    a.clear_cursors, a.add_marker,
+          a.next_marker,    a.previous_marker};
 }
 
 void MainWindow::createMenus() {
+  const Actions& a = actions_;
   QMenu* file = menuBar()->addMenu(tr("&File"));
-  file->addAction(open_action_);
+  file->addActions({a.open, a.import});
+  file->addMenu(a.recent);
   file->addSeparator();
-  file->addAction(quit_action_);
-  QMenu* view = menuBar()->addMenu(tr("&View"));
-  view->addAction(zoom_in_action_);
-  view->addAction(zoom_out_action_);
-  view->addAction(reset_zoom_action_);
-  QMenu* help = menuBar()->addMenu(tr("&Help"));
-  help->addAction(about_action_);
+  file->addActions({a.open_project, a.save_project, a.save_project_as});
+  file->addSeparator();
+  file->addAction(a.load_calibration);
+  file->addSeparator();
+  file->addActions({a.export_data, a.export_plots});
+  file->addSeparator();
+  file->addAction(a.quit);
 
-  QToolBar* tools = addToolBar(tr("Session"));
-  tools->setObjectName(QStringLiteral("sessionToolBar"));
-  tools->setMovable(false);
-  tools->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
-  tools->addAction(open_action_);
-  tools->addAction(reset_zoom_action_);
+  QMenu* view = menuBar()->addMenu(tr("&View"));
+  view->addActions({a.zoom_in, a.zoom_out, a.reset_zoom});
+  view->addSeparator();
+  auto* plots = view->addMenu(tr("&Plots"));
+  plots->setObjectName(QStringLiteral("plotsMenu"));
+  for (QAction* action : views_.result_plots->groupActions()) plots->addAction(action);
+  plots->addSeparator();
+  plots->addAction(views_.result_plots->bandsAction());
+  QAction* show_work = views_.work_dock->toggleViewAction();
+  show_work->setText(tr("&Session and processing panel"));
+  QAction* show_inspector = views_.inspector_dock->toggleViewAction();
+  show_inspector->setText(tr("&Inspector panel"));
+  show_inspector->setObjectName(QStringLiteral("showInspector"));
+  view->addActions({show_work, show_inspector});
+  view->addSeparator();
+  view->addMenu(workbench_->languages()->createMenu(view));
+
+  QMenu* cursors = menuBar()->addMenu(tr("&Cursors"));
+  cursors->addActions({a.place_cursor_a, a.place_cursor_b, a.select_range, a.clear_cursors});
+  cursors->addSeparator();
+  cursors->addActions({a.add_marker, a.next_marker, a.previous_marker});
+
+  QMenu* help = menuBar()->addMenu(tr("&Help"));
+  help->addAction(a.about);
+
+  QToolBar* toolbar = addToolBar(tr("Session"));
+  toolbar->setObjectName(QStringLiteral("sessionToolBar"));
+  toolbar->setMovable(false);
+  toolbar->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
+  toolbar->addActions({a.open, a.load_calibration, a.reset_zoom});
 }
 
 void MainWindow::connectSessions() {
-  // Loading: the progress strip follows the controller; Cancel goes back to it.
-  connect(sessions_, &SessionController::loadingStarted, progress_, &LoadProgressWidget::start);
-  connect(sessions_, &SessionController::progress, progress_, &LoadProgressWidget::setFraction);
-  connect(progress_, &LoadProgressWidget::cancelRequested, sessions_, &SessionController::cancel);
-  connect(sessions_, &SessionController::cancelled, progress_, &LoadProgressWidget::finish);
-  connect(sessions_, &SessionController::loaded, progress_, &LoadProgressWidget::finish);
-  connect(sessions_, &SessionController::failed, progress_, &LoadProgressWidget::finish);
+  SessionController* sessions = workbench_->sessions();
+  ProgressStrip* progress = views_.load_progress;
+  connect(sessions, &SessionController::loadingStarted, progress, [progress](const QString& path) {
+    progress->setText(tr("Reading %1").arg(QFileInfo(path).fileName()));
+  });
+  connect(progress, &ProgressStrip::cancelRequested, sessions, &SessionController::cancel);
 
-  // A session: the plots, the page, the status line, the title, the zoom actions.
-  connect(sessions_, &SessionController::loaded, plots_, &TimePlotsView::setSession);
-  connect(sessions_, &SessionController::loaded, this,
-          [this] { pages_->setCurrentWidget(plots_); });
-  connect(sessions_, &SessionController::loaded, summary_,
-          [this](const auto& s) { summary_->setText(sessionSummary(*s->session)); });
-  connect(sessions_, &SessionController::loaded, summary_,
-          [this](const auto& s) { summary_->setToolTip(warningsText(*s->session)); });
-  connect(sessions_, &SessionController::loaded, this,
+  // A session: the plots, the page, the status line, the title, the actions.
+  connect(sessions, &SessionController::loaded, views_.plots, &TimePlotsView::setSession);
+  connect(sessions, &SessionController::loaded, views_.overview, &OverviewStrip::setSession);
+  connect(sessions, &SessionController::loaded, pages_,
+          [this] { pages_->setCurrentWidget(views_.plots); });
+  connect(sessions, &SessionController::loaded, views_.summary, [this](const auto& s) {
+    views_.summary->setText(sessionSummary(*s->session));
+    views_.summary->setToolTip(warningsText(*s->session));
+  });
+  connect(sessions, &SessionController::loaded, this,
           [this](const auto& s) { setWindowTitle(windowTitleFor(*s->session)); });
-  for (QAction* zoom : {zoom_in_action_, zoom_out_action_, reset_zoom_action_}) {
-    connect(sessions_, &SessionController::loaded, zoom, [zoom] { zoom->setEnabled(true); });
+  for (QAction* action : sessionActions()) {
+    connect(sessions, &SessionController::loaded, action, [action] { action->setEnabled(true); });
   }
 
-  // The end of a load that gave nothing.
-  connect(sessions_, &SessionController::failed, this,
-          [this](const Error& error) { showSessionError(this, error); });
-  connect(sessions_, &SessionController::cancelled, statusBar(),
+  // The end of a load that gave nothing. A file that only lacks its rate gets the import
+  // dialog instead of the box (ImportController opens it).
+  connect(sessions, &SessionController::failed, this, [this](const Error& error) {
+    if (!ImportController::needsRate(error)) showSessionError(this, error);
+  });
+  connect(sessions, &SessionController::cancelled, statusBar(),
           [this] { statusBar()->showMessage(tr("Opening cancelled"), kStatusMessageMs); });
-  connect(start_page_, &StartPage::openRequested, open_action_, &QAction::trigger);
-  connect(start_page_, &StartPage::sampleRequested, sessions_, &SessionController::open);
+  connect(views_.start_page, &StartPage::openRequested, actions_.open, &QAction::trigger);
+  connect(views_.start_page, &StartPage::sampleRequested, sessions, &SessionController::open);
+
+  connect(workbench_->languages(), &LanguageController::languageChanged, this, [this] {
+    statusBar()->showMessage(
+        tr("Language changed: new dialogs use it now, the whole window after a restart."),
+        kStatusMessageMs);
+  });
+}
+
+void MainWindow::connectProcessing() {
+  ProcessingController* processing = workbench_->processing();
+  connect(views_.processing_progress, &ProgressStrip::cancelRequested, processing,
+          &ProcessingController::cancel);
+  // A run that cannot start ends the strip of the one it replaced, without a word there.
+  connect(processing, &ProcessingController::blocked, views_.processing_progress,
+          &ProgressStrip::finish);
+  connect(processing, &ProcessingController::failed, statusBar(), [this](const Error& error) {
+    statusBar()->showMessage(
+        tr("Processing failed: %1").arg(QString::fromStdString(error.message)), kStatusMessageMs);
+  });
+  CalibrationPanel* calibration = views_.work_panel->calibrationPanel();
+  QLabel* status = views_.calibration_status;
+  const auto say = [status](const QString& text) {
+    status->setText(tr("Calibration: %1").arg(text));
+  };
+  connect(calibration, &CalibrationPanel::summaryChanged, status, say);
+  say(calibration->summary());
+}
+
+void MainWindow::connectExports() {
+  ExportController* exports = workbench_->exports();
+  connect(views_.export_progress, &ProgressStrip::cancelRequested, exports, &ExportController::cancel);
+  connect(exports, &ExportController::finished, this, [this](const QString& path) {
+    statusBar()->showMessage(tr("Exported %1").arg(path), kStatusMessageMs);
+  });
+  connect(exports, &ExportController::cancelled, this,
+          [this] { statusBar()->showMessage(tr("Export cancelled"), kStatusMessageMs); });
+  connect(exports, &ExportController::failed, this, [this](const Error& e) {
+    openBox(QMessageBox::Warning, QStringLiteral("exportErrorBox"), tr("Export failed"),
+            tr("The file could not be written."), QString::fromStdString(e.toString()), this)
+        ->open();
+  });
+}
+
+void MainWindow::connectProjects() {
+  ProjectController* projects = workbench_->projects();
+  // A reopened project's options go back into the panel's widgets.
+  connect(projects, &ProjectController::restored, views_.work_panel->processingPanel(),
+          &ProcessingPanel::refresh);
+  connect(projects, &ProjectController::saved, this, [this](const QString& path) {
+    statusBar()->showMessage(tr("Project saved to %1").arg(path), kStatusMessageMs);
+  });
+  connect(projects, &ProjectController::restored, this, [this](const QString& path) {
+    statusBar()->showMessage(tr("Project %1 reopened").arg(path), kStatusMessageMs);
+  });
+  connect(projects, &ProjectController::failed, this, [this](const Error& e) {
+    openBox(QMessageBox::Warning, QStringLiteral("exportErrorBox"), tr("Project"),
+            tr("The project could not be saved or opened."), QString::fromStdString(e.toString()),
+            this)
+        ->open();
+  });
+  connect(projects, &ProjectController::notice, this, [this](const QString& message) {
+    openBox(QMessageBox::Information, QStringLiteral("projectNoticeBox"), tr("Project"), message,
+            QString(), this)
+        ->open();
+  });
+  connect(projects, &ProjectController::sourceChanged, this, [this, projects](const QString& message) {
+    QMessageBox* box = openBox(QMessageBox::Warning, QStringLiteral("projectSourceChangedBox"),
+                               tr("The session has changed"), message, QString(), this,
+                               QMessageBox::Cancel);
+    QPushButton* anyway = box->addButton(tr("Open &Anyway"), QMessageBox::AcceptRole);
+    box->setDefaultButton(QMessageBox::Cancel);
+    connect(anyway, &QPushButton::clicked, projects, &ProjectController::openAnyway);
+    box->open();
+  });
 }
 
 void MainWindow::dragEnterEvent(QDragEnterEvent* event) {
@@ -152,7 +443,7 @@ void MainWindow::dropEvent(QDropEvent* event) {
   const QString path = droppedSessionPath(event->mimeData());
   if (path.isEmpty()) return;
   event->acceptProposedAction();
-  sessions_->open(path);
+  workbench_->sessions()->open(path);
 }
 
 }  // namespace geste::app

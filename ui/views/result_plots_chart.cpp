@@ -58,7 +58,7 @@ QString ResultChartView::spanLabel(SpanKind kind) {
 
 ResultChartView::ResultChartView(std::shared_ptr<const ResultPlotData> data,
                                  std::size_t chart_index, TimeWindow* window, QWidget* parent)
-    : ChannelChartView(data->plotSession(), data->charts().at(chart_index).channels, window,
+    : ChannelChartView(data, data->charts().at(chart_index).channels, window,
                        parent),
       data_(std::move(data)),
       spec_(data_->charts().at(chart_index)),
@@ -149,13 +149,12 @@ void ResultChartView::setBandsVisible(bool visible) {
 
 void ResultChartView::redrawBands() {
   if (!bands_visible_ || bands_.empty()) return;
-  const LoadedSession& plot = *data_->plotSession();
   const TimeRange visible = time_window_->visible();
   for (std::size_t b = 0; b < bands_.size(); ++b) {
     const ResultChart::Band& band = spec_.bands[b];
-    decimate(plot.pyramids[band.lower], plot.session->time, visible, columns(),
+    decimate(data_->pyramid(band.lower), data_->time(), visible, columns(),
              &band_buffers_[2 * b]);
-    decimate(plot.pyramids[band.upper], plot.session->time, visible, columns(),
+    decimate(data_->pyramid(band.upper), data_->time(), visible, columns(),
              &band_buffers_[2 * b + 1]);
     bands_[b]->lowerSeries()->replace(band_buffers_[2 * b]);
     bands_[b]->upperSeries()->replace(band_buffers_[2 * b + 1]);

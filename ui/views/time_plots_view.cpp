@@ -109,6 +109,16 @@ void TimePlotsView::updateTimeTitles() {
   }
 }
 
+void TimePlotsView::publishShownCharts(const std::vector<ChannelChartView*>& shown) {
+  const bool same = std::equal(shown.begin(), shown.end(), published_.begin(), published_.end(),
+                               [](ChannelChartView* a, const QPointer<ChannelChartView>& b) {
+                                 return a == b.data();
+                               });
+  if (same) return;
+  published_.assign(shown.begin(), shown.end());
+  emit shownChartsChanged(shown);
+}
+
 void TimePlotsView::alignPlotAreas() {
   // Each chart's plot area starts after its own value labels and ends before its own legend,
   // which differ in width; extra margins pad every chart to the widest, so the time axes
@@ -116,6 +126,7 @@ void TimePlotsView::alignPlotAreas() {
   // Hidden charts are left out: their plot areas are stale and nobody sees them.
   const std::vector<ChannelChartView*> charts = shownCharts();
   updateTimeTitles();
+  publishShownCharts(charts);
   qreal left = 0.0;
   qreal right = 0.0;
   std::vector<qreal> natural_left(charts.size());

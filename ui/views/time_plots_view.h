@@ -1,6 +1,9 @@
 #pragma once
 // The central plots: one ChannelChartView per channel group, stacked, all on the shared
 // TimeWindow, their plot areas lined up so one instant sits at one x on every chart.
+// Whoever works on the charts shown (the cursors' overlays, the plot export) is told by
+// shownChartsChanged() whenever the set or its order changes, rather than searching the
+// widget tree.
 
 #include <QPointer>
 #include <QTimer>
@@ -27,27 +30,34 @@ class TimePlotsView : public QWidget {
   void setSession(std::shared_ptr<const LoadedSession> session);
   const std::vector<ChannelChartView*>& charts() const { return charts_; }
 
-  // Charts another view makes (the processing results, issue #6): laid out above the channel
+  // Charts another view makes (the processing results): laid out above the channel
   // charts, in this order, on the same time axis and lined up with them. The caller keeps
   // them (deleting one takes it out); a new call replaces the previous list in the layout.
   void setLeadingCharts(const std::vector<ChannelChartView*>& charts);
   // Shows or hides the channel charts (View > Raw voltages), for this and later sessions.
   void setChannelChartsVisible(bool visible);
   bool channelChartsVisible() const { return channel_charts_visible_; }
-  // Lines up the plot areas again soon (a leading chart was shown or hidden).
+  // Lines up the plot areas again soon, and says the charts shown if they changed (a
+  // leading chart was shown or hidden).
   void requestAlignment() { align_timer_.start(); }
+
+  // The charts shown, top to bottom: the leading charts, then the channel charts.
+  std::vector<ChannelChartView*> shownCharts() const;
+
+ signals:
+  void shownChartsChanged(const std::vector<geste::app::ChannelChartView*>& charts);
 
  private:
   void alignPlotAreas();
-  // The charts shown, top to bottom: the leading charts, then the channel charts.
-  std::vector<ChannelChartView*> shownCharts() const;
   void updateTimeTitles();
+  void publishShownCharts(const std::vector<ChannelChartView*>& shown);
 
   TimeWindow* window_;
   QWidget* content_;
   QVBoxLayout* layout_;
   std::vector<ChannelChartView*> charts_;
   std::vector<QPointer<ChannelChartView>> leading_;
+  std::vector<QPointer<ChannelChartView>> published_;  // as last said by shownChartsChanged
   bool channel_charts_visible_ = true;
   QTimer align_timer_;  // coalesces the alignments that relayouts ask for
 };

@@ -1,0 +1,72 @@
+#include "ui/workbench.h"
+
+#include "ui/controllers/calibration_controller.h"
+#include "ui/controllers/export_controller.h"
+#include "ui/controllers/import_controller.h"
+#include "ui/controllers/language_controller.h"
+#include "ui/controllers/processing_controller.h"
+#include "ui/controllers/project_controller.h"
+#include "ui/controllers/tools_controller.h"
+#include "ui/models/attitude_source.h"
+#include "ui/models/calibration_library.h"
+#include "ui/models/processing_state.h"
+#include "ui/models/time_window.h"
+
+namespace geste::app {
+
+Workbench::Workbench(QObject* parent)
+    : Workbench(
+          [](const std::string& path, const io::ReadOptions& options) {
+            return io::readSession(path, options);
+          },
+          parent) {}
+
+Workbench::Workbench(SessionController::Loader loader, QObject* parent)
+    : QObject(parent),
+      sessions_(new SessionController(std::move(loader), this)),
+      time_window_(new TimeWindow(this)),
+      tools_(new ToolsController(time_window_, this)),
+      imports_(new ImportController(sessions_, this)),
+      processing_state_(new ProcessingState(this)),
+      processing_(new ProcessingController(processing_state_, this)),
+      calibration_library_(new CalibrationLibrary(this)),
+      calibrations_(new CalibrationController(processing_state_, calibration_library_, this)),
+      exports_(new ExportController(sessions_, processing_state_, tools_->cursors(), this)),
+      projects_(new ProjectController(sessions_, processing_state_, time_window_,
+                                      tools_->cursors(), tools_->markers(), this)) {
+  connectParts();
+}
+
+// Children would go in the order they were made, the sessions first; the parts that point at
+// others go first instead, each draining its workers (its destructor waits) before what it
+// reads is deleted.
+Workbench::~Workbench() {
+  delete projects_;
+  delete exports_;
+  delete calibrations_;
+  delete calibration_library_;
+  delete processing_;
+  delete processing_state_;
+  delete imports_;
+  delete tools_;
+  delete time_window_;
+  delete sessions_;
+}
+
+LanguageController* Workbench::languages() const { return LanguageController::instance(); }
+
+void Workbench::connectParts() {
+  // A new session: the old cursors, range and markers meant its times; the calibration may
+  // change (the bundled samples bring their own); then a run on the new session.
+  connect(sessions_, &SessionController::loaded, tools_, &ToolsController::resetForNewSession);
+  connect(sessions_, &SessionController::loaded, calibrations_,
+          &CalibrationController::sessionOpened);
+  connect(sessions_, &SessionController::loaded, processing_, &ProcessingController::setSession);
+
+  // The 3-D medallion follows the result's attitude (the tools read it at the cursor).
+  connect(processing_state_, &ProcessingState::runChanged, tools_, [this](const auto& run) {
+    tools_->setAttitudeSource(run ? attitudeFromResult(run->result) : AttitudeAt());
+  });
+}
+
+}  // namespace geste::app

@@ -1,0 +1,72 @@
+#pragma once
+// Workbench: the workbench's composition root. It creates and owns every model and controller
+// (sessions, the shared time window, cursors and markers, processing, calibration, import,
+// export, projects) and wires the ones that talk to each other, so that each controller is
+// built once, with what it needs, in one place. It has no widgets: MainWindow lays views and
+// menus over it, and tests drive it directly (open a session, change an option, read the
+// result) without reaching into the window.
+//
+// Wiring done here (the order matters only where said):
+// - a loaded session resets the cursors and markers (they meant the old session's times),
+//   lets the calibration choose the bundled samples' calibration, then starts a processing run;
+// - every processing result gives the 3-D view's attitude source to the tools.
+//
+// A new feature (the live acquisition, the guided calibration, feedback) adds its controller
+// here and its views in MainWindow (docs/architecture.md).
+
+#include <QObject>
+
+#include "ui/controllers/session_controller.h"
+
+namespace geste::app {
+
+class CalibrationController;
+class CalibrationLibrary;
+class ExportController;
+class ImportController;
+class LanguageController;
+class ProcessingController;
+class ProcessingState;
+class ProjectController;
+class TimeWindow;
+class ToolsController;
+
+class Workbench : public QObject {
+  Q_OBJECT
+
+ public:
+  // Reads sessions with io::readSession.
+  explicit Workbench(QObject* parent = nullptr);
+  // Reads sessions with `loader` (tests: instant, slow, failing or by path).
+  explicit Workbench(SessionController::Loader loader, QObject* parent = nullptr);
+  ~Workbench() override;
+
+  SessionController* sessions() const { return sessions_; }
+  TimeWindow* timeWindow() const { return time_window_; }
+  ToolsController* tools() const { return tools_; }
+  ImportController* imports() const { return imports_; }
+  ProcessingState* processingState() const { return processing_state_; }
+  ProcessingController* processing() const { return processing_; }
+  CalibrationLibrary* calibrationLibrary() const { return calibration_library_; }
+  CalibrationController* calibrations() const { return calibrations_; }
+  ExportController* exports() const { return exports_; }
+  ProjectController* projects() const { return projects_; }
+  // The application's language (one per process: it installs the translators).
+  LanguageController* languages() const;
+
+ private:
+  void connectParts();
+
+  SessionController* sessions_;
+  TimeWindow* time_window_;
+  ToolsController* tools_;
+  ImportController* imports_;
+  ProcessingState* processing_state_;
+  ProcessingController* processing_;
+  CalibrationLibrary* calibration_library_;
+  CalibrationController* calibrations_;
+  ExportController* exports_;
+  ProjectController* projects_;
+};
+
+}  // namespace geste::app
