@@ -56,6 +56,7 @@ int main(int argc, char** argv) {
     }
     return QApplication::exec();
   }
+  window.restoreLayout();
   window.show();
   if (!options->file.isEmpty()) sessions->openWith(options->file, options->read);
   return QApplication::exec();

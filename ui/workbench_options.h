@@ -1,7 +1,7 @@
 #pragma once
 // The command line of geste-workbench:
 //   geste-workbench [--rate HZ] [--columns SPEC] [FILE]
-// --rate and --columns mean what they mean for `geste` (interfaces.md). A hidden
+// --rate and --columns mean what they mean for `geste` (docs/cli.md, "Session input"). A hidden
 // --screenshot OUT.png [--size WxH] renders the window offscreen once FILE is loaded and
 // exits: how docs/screenshots/ are regenerated.
 

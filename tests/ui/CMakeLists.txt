@@ -41,7 +41,7 @@ foreach(source IN LISTS suites)
   set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${include_file}")
 endforeach()
 
-# Export tests ("wbexport") compare the workbench's files with the CLI's byte for byte: they
+# Export tests compare the workbench's files with the CLI's byte for byte: they
 # run the geste binary built here, so it is built first and its path compiled in.
 if(TARGET geste)
   foreach(suite geste_app_export_csv_test geste_app_workbench_e2e_test)

@@ -1,5 +1,5 @@
 #pragma once
-// Shared by the export, project and end-to-end suites ("wbexport"): a sample session read and
+// Shared by the export, project and end-to-end suites: a sample session read and
 // processed through the workbench's own controllers (SessionController, ProcessingState,
 // ProcessingController: the GUI's path, not a shortcut to the pipeline), and the CLI run on
 // the same file with the same options, so a test can compare the two files byte for byte.

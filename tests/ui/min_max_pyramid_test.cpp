@@ -114,7 +114,7 @@ void MinMaxPyramidTest::shortChannelsNeedNoLevels() {
 }
 
 void MinMaxPyramidTest::memoryIsHalfTheChannel() {
-  // One hour at 1 kHz: the pyramid must not double the session's memory (issue #2: ≤ ~2×
+  // One hour at 1 kHz: the pyramid must not double the session's memory (the goal: ≤ ~2×
   // of one channel); by construction (blocks of 8, 32, 128, ...) it is ≈ 0.35×.
   const std::size_t n = 3'600'000;
   std::vector<double> v(n);

@@ -1,5 +1,5 @@
 // attitudeFromResult: the 3-D view's attitude at a time is the pipeline's quaternion at the
-// nearest sample, consistent with the result's own roll/pitch/yaw (interfaces.md's Z-Y-X
+// nearest sample, consistent with the result's own roll/pitch/yaw (docs/cli.md's Z-Y-X
 // convention, checked through attitudeFromEulerDeg on every 50th sample of a real run), and
 // none outside the session, where the pipeline had no attitude, or without a quaternion.
 #include "ui/models/attitude_source.h"

@@ -111,7 +111,7 @@ void ProcessingPanelTest::seedGravityIsNotGivenAsTheCliDoes() {
   QCOMPARE(state.options().earth.inclination_deg.value_or(0.0), 61.5);
   QVERIFY(!state.options().earth.site.has_value());
   QVERIFY(site->derivedLabel()->text().contains(QStringLiteral("9.8055")));
-  // Back to the seed's values: "not given", as `geste attitude` without the flags.
+  // Back to the report's values: "not given", as `geste attitude` without the flags.
   site->gravityBox()->setValue(kSeedGravity_mps2);
   site->inclinationBox()->setValue(kSeedInclination_deg);
   QVERIFY(!state.options().earth.gravity_mps2.has_value());

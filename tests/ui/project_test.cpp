@@ -20,6 +20,15 @@ using namespace geste::app::test;
 
 namespace {
 
+// Saves on the controller's worker and waits for the outcome: true once saved.
+bool saveAndWait(ProjectController& projects, const QString& path) {
+  QSignalSpy saved(&projects, &ProjectController::saved);
+  QSignalSpy failed(&projects, &ProjectController::failed);
+  projects.save(path);
+  QTest::qWaitFor([&] { return !saved.isEmpty() || !failed.isEmpty(); }, kFixtureWaitMs);
+  return !saved.isEmpty();
+}
+
 bool writeText(const QString& path, const QByteArray& bytes) {
   QFile f(path);
   return f.open(QIODevice::WriteOnly | QIODevice::Truncate) && f.write(bytes) == bytes.size();
@@ -67,6 +76,7 @@ class ProjectTest : public QObject {
   void saveAndReopenGivesTheSameView();
   void changedSourceIsOpenedOnlyWhenAsked();
   void missingSourceFailsAndRestoresNothing();
+  void theSourceIsHashedOffTheGuiThread();
 };
 
 void ProjectTest::documentRoundTripsEveryField() {
@@ -222,9 +232,7 @@ void ProjectTest::saveAndReopenGivesTheSameView() {
     markers.add(7.42, QStringLiteral("Release"));
     markers.add(2.0, QStringLiteral("Raise"));
     ProjectController projects(&f.sessions, &f.state, &window, &cursors, &markers);
-    QSignalSpy saved(&projects, &ProjectController::saved);
-    QVERIFY(projects.save(project).ok());
-    QCOMPARE(saved.size(), 1);
+    QVERIFY(saveAndWait(projects, project));
     QCOMPARE(projects.currentPath(), project);
   }
   ProcessedFixture f;
@@ -267,7 +275,7 @@ void ProjectTest::changedSourceIsOpenedOnlyWhenAsked() {
     ProcessedFixture f;
     QVERIFY(f.open(session));
     ProjectController projects(&f.sessions, &f.state, nullptr);
-    QVERIFY(projects.save(project).ok());
+    QVERIFY(saveAndWait(projects, project));
   }
   QFile edit(session);
   QVERIFY(edit.open(QIODevice::Append));
@@ -278,7 +286,7 @@ void ProjectTest::changedSourceIsOpenedOnlyWhenAsked() {
   QSignalSpy changed(&projects, &ProjectController::sourceChanged);
   QSignalSpy started(&f.sessions, &SessionController::loadingStarted);
   projects.open(project);
-  QCOMPARE(changed.size(), 1);
+  QTRY_COMPARE_WITH_TIMEOUT(changed.size(), 1, kFixtureWaitMs);
   QVERIFY(changed.first().first().toString().contains(session));
   QCOMPARE(started.size(), 0);  // not opened behind the user's back
   QVERIFY(projects.hasPendingChangedSource());
@@ -297,7 +305,7 @@ void ProjectTest::missingSourceFailsAndRestoresNothing() {
     ProcessedFixture f;
     QVERIFY(f.open(session, QString()));
     ProjectController projects(&f.sessions, &f.state, nullptr);
-    QVERIFY(projects.save(project).ok());
+    QVERIFY(saveAndWait(projects, project));
   }
   QVERIFY(QFile::remove(session));
   ProcessedFixture f;
@@ -305,16 +313,41 @@ void ProjectTest::missingSourceFailsAndRestoresNothing() {
   QSignalSpy failed(&projects, &ProjectController::failed);
   QSignalSpy started(&f.sessions, &SessionController::loadingStarted);
   projects.open(project);
-  QCOMPARE(failed.size(), 1);
+  QTRY_COMPARE_WITH_TIMEOUT(failed.size(), 1, kFixtureWaitMs);
   const std::string message = failed.first().first().value<Error>().toString();
   QVERIFY2(message.find("poses.txt is missing") != std::string::npos, message.c_str());
   QCOMPARE(started.size(), 0);
   // Saving without a session is refused.
-  QVERIFY(!projects.save(dir.filePath(QStringLiteral("x.geste"))).ok());
+  QVERIFY(!saveAndWait(projects, dir.filePath(QStringLiteral("x.geste"))));
   // A file that is not a project.
   projects.open(sampleCalibration());
-  QCOMPARE(failed.size(), 3);
+  QTRY_COMPARE_WITH_TIMEOUT(failed.size(), 3, kFixtureWaitMs);
   QVERIFY(failed.last().first().value<Error>().toString().find("format") != std::string::npos);
+}
+
+// Save and Open return at once: the SHA-256 of the source (half a second for a 1-hour file)
+// is computed on a worker, with progress, and the end is said by a signal.
+void ProjectTest::theSourceIsHashedOffTheGuiThread() {
+  QTemporaryDir dir;
+  ProcessedFixture f;
+  QVERIFY(f.open(sampleFile("static-poses.txt")));
+  ProjectController projects(&f.sessions, &f.state, nullptr);
+  QSignalSpy saved(&projects, &ProjectController::saved);
+  QSignalSpy progress(projects.job(), &BackgroundJob::progress);
+  const QString project = dir.filePath(QStringLiteral("p.geste"));
+  projects.save(project);
+  QVERIFY(projects.isBusy());
+  QCOMPARE(saved.count(), 0);  // not yet: the worker hashes
+  QVERIFY(saved.wait(kFixtureWaitMs));
+  QVERIFY(!projects.isBusy());
+  QVERIFY(!progress.isEmpty());
+  QCOMPARE(progress.last().first().toDouble(), 1.0);
+  QSignalSpy restored(&projects, &ProjectController::restored);
+  QSignalSpy started(&f.sessions, &SessionController::loadingStarted);
+  projects.open(project);
+  QVERIFY(projects.isBusy());
+  QCOMPARE(started.count(), 0);  // the source is checked first, on the worker
+  QVERIFY(restored.wait(kFixtureWaitMs));
 }
 
 QTEST_MAIN(ProjectTest)

@@ -1,5 +1,5 @@
-// The start page's bundled samples (ux.md): one button per sample session found in data/, in
-// ux.md's order, none for a folder without them, and a click opens that session in the window.
+// The start page's bundled samples (docs/workbench.md, "The first minute"): one button per sample session found in data/, in
+// that order, none for a folder without them, and a click opens that session in the window.
 #include "ui/views/start_page.h"
 
 #include <QDir>

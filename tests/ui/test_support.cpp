@@ -1,5 +1,8 @@
 #include "test_support.h"
 
+#include <QPushButton>
+#include <QTest>
+
 #include <QApplication>
 #include <chrono>
 #include <cmath>
@@ -112,6 +115,15 @@ QMessageBox* visibleMessageBox(const QString& object_name) {
     if (box != nullptr && box->isVisible() && box->objectName() == object_name) return box;
   }
   return nullptr;
+}
+
+bool answerUnsavedWork(QMessageBox::StandardButton button, int timeout_ms) {
+  QMessageBox* box = nullptr;
+  QTest::qWaitFor([&] { return (box = visibleMessageBox(QStringLiteral("unsavedWorkBox"))); },
+                  timeout_ms);
+  if (box == nullptr || box->button(button) == nullptr) return false;
+  box->button(button)->click();
+  return true;
 }
 
 int closeMessageBoxes() {

@@ -44,6 +44,9 @@ SessionController::Loader pathLoader(std::vector<std::pair<std::string, Session>
 
 // The visible session-error box, if one is open (null otherwise).
 QMessageBox* visibleMessageBox(const QString& object_name);
+// Clicks `button` of the window's unsaved-work question (Save / Discard / Cancel) once it
+// shows; false if it did not show within the time.
+bool answerUnsavedWork(QMessageBox::StandardButton button, int timeout_ms = 20000);
 // Closes every visible QMessageBox; returns how many there were.
 int closeMessageBoxes();
 

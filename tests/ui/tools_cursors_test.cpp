@@ -375,6 +375,7 @@ void ToolsCursorsTest::newSessionClearsCursorsRangeAndMarkers() {
   bool loaded = false;
   QObject::connect(&w.controller, &SessionController::loaded, [&loaded] { loaded = true; });
   w.controller.open(sampleFile("archery-draw.txt"));
+  QVERIFY(test::answerUnsavedWork(QMessageBox::Discard));  // the window asks first
   QTRY_VERIFY_WITH_TIMEOUT(loaded, kWaitMs);
   QVERIFY(!w.tools()->cursors()->cursorAS());
   QVERIFY(!w.tools()->cursors()->cursorBS());

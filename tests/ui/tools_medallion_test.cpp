@@ -1,5 +1,5 @@
 // The 3-D medallion: the quaternion rotation against Z-Y-X matrices built here
-// (C = Rz(yaw)·Ry(pitch)·Rx(roll), interfaces.md), the projection of known poses (from above,
+// (C = Rz(yaw)·Ry(pitch)·Rx(roll), docs/cli.md "Euler angles"), the projection of known poses (from above,
 // north is up and west is left on screen; yaw 90° turns x to the west, so to the screen's
 // left), the widget painting its axes where the projection says, and the attitude read from a
 // pipeline result at the nearest sample, none where it is flagged.

@@ -172,7 +172,9 @@ void WorkbenchE2eTest::coachOpensFiltersReadsExportsAndReopens() {
     workbench.timeWindow()->setVisible({8.0, 16.0});
     view_saved = workbench.timeWindow()->visible();
     roll_saved = roll_after;
-    QVERIFY(workbench.projects()->save(project).ok());
+    QSignalSpy saved(workbench.projects(), &ProjectController::saved);
+    workbench.projects()->save(project);
+    QVERIFY(saved.wait(kFixtureWaitMs));
   }
 
   // 6. Reopen it in a new window: the same session, filter, curves, markers, cursors, view.

@@ -19,7 +19,7 @@
 // file's namespaces or hand-editing contexts after each lupdate.
 //
 // Numbers in the window use the system locale whatever the language (a French user reading
-// English labels still writes 9,81); files always follow interfaces.md.
+// English labels still writes 9,81); files always follow docs/cli.md.
 
 #include <QObject>
 #include <QString>

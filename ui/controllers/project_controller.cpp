@@ -3,6 +3,7 @@
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QTimer>
+#include <utility>
 
 #include "ui/controllers/session_controller.h"
 #include "ui/models/cursors.h"
@@ -25,8 +26,15 @@ ProjectController::ProjectController(SessionController* sessions, ProcessingStat
       window_(window),
       cursors_(cursors),
       markers_(markers) {
-  qRegisterMetaType<Error>();
-  connect(sessions_, &SessionController::loaded, this, [this] { onLoaded(); });
+  connect(&job_, &BackgroundJob::failed, this, [this](const Error& error) {
+    after_save_ = {};
+    emit failed(error);
+  });
+  connect(&job_, &BackgroundJob::cancelled, this, [this] { after_save_ = {}; });
+  connect(sessions_, &SessionController::loaded, this, [this] {
+    baseline_.reset();  // a new session: its own work starts once it has settled
+    onLoaded();
+  });
   connect(sessions_, &SessionController::failed, this, [this] { pending_.reset(); });
   connect(sessions_, &SessionController::cancelled, this, [this] { pending_.reset(); });
 }
@@ -55,46 +63,73 @@ ProjectDocument ProjectController::snapshot() const {
   return d;
 }
 
-Status ProjectController::save(const QString& path) {
-  if (!canSave()) {
-    Error e = Error::usage(tr("Open a session before saving a project.").toStdString());
-    emit failed(e);
-    return e;
-  }
+bool ProjectController::hasUnsavedChanges() const {
+  return canSave() && baseline_.has_value() && workState() != *baseline_;
+}
+
+std::string ProjectController::workState() const {
   ProjectDocument d = snapshot();
-  Status status = fingerprintSource(d, d.source_path);
-  if (status) status = writeProjectFile(path.toStdString(), d);
-  if (!status) {
-    emit failed(status.error());
-    return status;
+  d.source_path.clear();
+  d.view.reset();
+  return projectToJson(d, std::string());
+}
+
+void ProjectController::save(const QString& path) {
+  if (!canSave()) {
+    after_save_ = {};
+    emit failed(Error::usage(tr("Open a session before saving a project.").toStdString()));
+    return;
   }
-  path_ = path;
-  emit saved(path);
-  return {};
+  // The snapshot is taken now, on the GUI thread; the worker fingerprints and writes it.
+  const std::string state = workState();
+  job_.start<QString>(
+      [document = snapshot(), path](const ProgressCallback& progress) mutable -> Result<QString> {
+        if (Status s = fingerprintSource(document, document.source_path, progress); !s) {
+          return s.error();
+        }
+        if (Status s = writeProjectFile(path.toStdString(), document); !s) return s.error();
+        return path;
+      },
+      [this, state](QString written) {
+        path_ = written;
+        baseline_ = state;
+        emit saved(written);
+        if (auto then = std::exchange(after_save_, {})) then();
+      },
+      {"save the project", "saving the project failed", path.toStdString()});
 }
 
 void ProjectController::open(const QString& path) {
+  // Asked first (the project replaces the work shown), then read and checked, then opened.
+  sessions_->whenAllowedToOpen([this, path] { readAndCheck(path); });
+}
+
+void ProjectController::readAndCheck(const QString& path) {
   changed_.reset();
-  auto document = readProjectFile(path.toStdString());
-  if (!document) {
-    emit failed(document.error());
-    return;
-  }
-  auto check = checkSource(*document, path.toStdString());
-  if (!check) {
-    emit failed(check.error());
-    return;
-  }
-  Pending pending{std::move(*document), path, check->path};
+  job_.start<Checked>(
+      [path = path.toStdString()](const ProgressCallback& progress) -> Result<Checked> {
+        auto document = readProjectFile(path);
+        if (!document) return document.error();
+        auto check = checkSource(*document, path, progress);
+        if (!check) return check.error();
+        return Checked{std::move(*document), std::move(*check)};
+      },
+      [this, path](Checked checked) { onChecked(path, std::move(checked)); },
+      {"open the project", "opening the project failed", path.toStdString()});
+}
+
+void ProjectController::onChecked(const QString& path, Checked checked) {
+  const SourceCheck& check = checked.check;
+  Pending pending{std::move(checked.document), path, check.path};
   const QString saved_source = QString::fromStdString(pending.document.source_path);
-  switch (check->state) {
+  switch (check.state) {
     case SourceCheck::State::kSame:
       startLoading(std::move(pending));
       return;
     case SourceCheck::State::kMoved:
       emit notice(tr("The session %1 was not at its saved place; the same file (same "
                      "SHA-256) was found at %2 and is used.")
-                      .arg(saved_source, QString::fromStdString(check->path)));
+                      .arg(saved_source, QString::fromStdString(check.path)));
       startLoading(std::move(pending));
       return;
     case SourceCheck::State::kChanged:
@@ -103,7 +138,7 @@ void ProjectController::open(const QString& path) {
           tr("The session %1 has changed since the project was saved (its SHA-256 differs): "
              "the curves would not be the saved ones. Open it anyway only if you know why it "
              "changed.")
-              .arg(QString::fromStdString(check->path)));
+              .arg(QString::fromStdString(check.path)));
       return;
     case SourceCheck::State::kMissing:
       emit failed(Error::io(
@@ -127,11 +162,16 @@ void ProjectController::startLoading(Pending pending) {
   const QString source = QString::fromStdString(pending.source_path);
   const io::ReadOptions options = pending.document.readOptions();
   pending_ = std::move(pending);
-  sessions_->openWith(source, options);
+  sessions_->openWith(source, options, SessionController::Ask::kAlreadyAsked);
 }
 
 void ProjectController::onLoaded() {
-  if (!pending_) return;
+  if (!pending_) {
+    // A plain open: the work to keep starts from what the session came with, once every
+    // other slot of `loaded` has run (the tools clear, a sample brings its calibration).
+    QTimer::singleShot(0, this, [this] { markSaved(); });
+    return;
+  }
   const auto loaded = sessions_->current();
   if (!loaded || loaded->session->source_path != pending_->source_path) {
     pending_.reset();  // another file was opened meanwhile: the project is not restored
@@ -160,6 +200,7 @@ void ProjectController::restoreView(const Pending& pending) {
   }
   if (window_ && d.view) window_->setVisible(*d.view);
   path_ = pending.project_path;
+  markSaved();
   emit restored(path_);
 }
 
@@ -169,7 +210,8 @@ void ProjectController::showSaveDialog(QWidget* parent) {
   dialog->setDefaultSuffix(QStringLiteral("geste"));
   dialog->setAttribute(Qt::WA_DeleteOnClose);
   dialog->setWindowModality(Qt::WindowModal);
-  connect(dialog, &QFileDialog::fileSelected, this, [this](const QString& p) { (void)save(p); });
+  connect(dialog, &QFileDialog::fileSelected, this, [this](const QString& p) { save(p); });
+  connect(dialog, &QFileDialog::rejected, this, [this] { after_save_ = {}; });
   dialog->open();
 }
 
@@ -183,11 +225,12 @@ void ProjectController::showOpenDialog(QWidget* parent) {
   dialog->open();
 }
 
-void ProjectController::saveOrAsk(QWidget* parent) {
+void ProjectController::saveOrAsk(QWidget* parent, std::function<void()> then) {
+  after_save_ = std::move(then);
   if (path_.isEmpty()) {
     showSaveDialog(parent);
   } else {
-    (void)save(path_);  // failed() reports it
+    save(path_);  // failed() reports it
   }
 }
 

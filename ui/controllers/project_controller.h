@@ -11,16 +11,22 @@
 // would no longer be the saved ones); a missing source is an error that says where it was
 // looked for. Never silently.
 //
-// Hashing runs on the GUI thread: SHA-256 with nettle reads ~500 MB/s, a 1-hour 1 kHz NI text
-// file (~250 MB) takes about half a second — tolerable for a Save or an Open, which the user
-// waits for anyway; a worker would have been the alternative at the cost of a project state
-// machine spread over threads.
+// Hashing the source (SHA-256 with nettle, ~500 MB/s: half a second for a 1-hour 1 kHz NI text
+// file) runs as a BackgroundJob, with progress: the window never freezes on a Save or an Open.
+//
+// Unsaved work: what a save would keep (calibration, options, markers, cursors and range; not
+// the view, which every zoom changes) is compared with what was last saved, opened, or found
+// once a session had loaded; hasUnsavedChanges() says whether they differ, so the window can
+// ask before that work is dropped.
 
 #include <QObject>
 #include <QPointer>
 #include <QString>
+#include <functional>
 #include <optional>
+#include <string>
 
+#include "ui/controllers/background_job.h"
 #include "ui/models/project_document.h"
 #include "core/common/error.h"
 #include "core/common/result.h"
@@ -51,11 +57,20 @@ class ProjectController : public QObject {
 
   // What would be saved now (no fingerprint: see save()).
   ProjectDocument snapshot() const;
-  // Saves to `path` (fingerprinting the source). saved(path) or failed(error).
-  Status save(const QString& path);
-  // Reads `path`, checks the source and opens it; the view is restored after the load
-  // (restored(path)). failed(error) when the file is bad or the source missing;
-  // sourceChanged(message) when its bytes changed (openAnyway() then opens it).
+  // True when the calibration, options, markers, cursors or range differ from the state last
+  // saved, opened, or reached once the session loaded.
+  bool hasUnsavedChanges() const;
+  // The running fingerprint (Save) or source check (Open), for a progress strip.
+  const BackgroundJob* job() const { return &job_; }
+  bool isBusy() const { return job_.isRunning(); }
+  // Stops the running fingerprint or source check: nothing is written, nothing opened.
+  void cancel() { job_.cancel(); }
+
+  // Saves to `path`, fingerprinting the source on a worker: saved(path) or failed(error).
+  void save(const QString& path);
+  // Reads `path` and checks its source on a worker, then opens the session; the view is
+  // restored after the load (restored(path)). failed(error) when the file is bad or the
+  // source missing; sourceChanged(message) when its bytes changed (openAnyway() opens it).
   void open(const QString& path);
   void openAnyway();
   bool hasPendingChangedSource() const { return changed_.has_value(); }
@@ -63,8 +78,9 @@ class ProjectController : public QObject {
   // The menu's dialogs (window-modal, open() not exec()).
   void showSaveDialog(QWidget* parent);
   void showOpenDialog(QWidget* parent);
-  // Save Project: to currentPath() when there is one, else the dialog.
-  void saveOrAsk(QWidget* parent);
+  // Save Project: to currentPath() when there is one, else the dialog. `then` (optional) is
+  // called once the project is saved, not if the save fails or the dialog is cancelled.
+  void saveOrAsk(QWidget* parent, std::function<void()> then = {});
 
  signals:
   void saved(const QString& path);
@@ -79,9 +95,18 @@ class ProjectController : public QObject {
     QString project_path;
     std::string source_path;  // the file actually opened
   };
+  struct Checked {
+    ProjectDocument document;
+    SourceCheck check;
+  };
+  void readAndCheck(const QString& path);
+  void onChecked(const QString& project_path, Checked checked);
   void startLoading(Pending pending);
   void onLoaded();
   void restoreView(const Pending& pending);
+  // What hasUnsavedChanges() compares: the project's JSON without the source and the view.
+  std::string workState() const;
+  void markSaved() { baseline_ = workState(); }
 
   SessionController* sessions_;
   QPointer<ProcessingState> processing_;
@@ -91,6 +116,10 @@ class ProjectController : public QObject {
   QString path_;
   std::optional<Pending> pending_;  // waiting for its session to load
   std::optional<Pending> changed_;  // waiting for "Open anyway"
+  std::function<void()> after_save_;  // saveOrAsk's `then`, until saved() or failed()
+  // workState() when last saved, opened or settled after a load; none in between.
+  std::optional<std::string> baseline_;
+  BackgroundJob job_;
 };
 
 // The name filter of the project dialogs.

@@ -26,8 +26,25 @@ SessionController::~SessionController() = default;
 
 void SessionController::open(const QString& path) { openWith(path, {}); }
 
-void SessionController::openWith(const QString& path, io::ReadOptions options) {
+void SessionController::whenAllowedToOpen(std::function<void()> proceed) {
+  if (guard_) {
+    guard_(std::move(proceed));
+  } else {
+    proceed();
+  }
+}
+
+void SessionController::openWith(const QString& path, io::ReadOptions options, Ask ask) {
   options.progress = {};
+  if (ask == Ask::kAlreadyAsked) {
+    start(path, std::move(options));
+    return;
+  }
+  whenAllowedToOpen(
+      [this, path, options = std::move(options)]() mutable { start(path, std::move(options)); });
+}
+
+void SessionController::start(const QString& path, io::ReadOptions options) {
   io::ReadOptions kept = options;
   emit loadingStarted(path);
   const std::string file = path.toStdString();

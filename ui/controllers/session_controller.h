@@ -43,9 +43,20 @@ class SessionController : public QObject {
   // the project file records them.
   const io::ReadOptions& currentReadOptions() const { return current_options_; }
 
-  // Starts reading `path`; a load already running is abandoned silently (the new file wins).
+  // Asked before every open: the window uses it to offer saving the work that opening another
+  // session would drop. It calls `proceed` to open, or does not, to cancel the open. Without a
+  // guard every open proceeds at once.
+  using OpenGuard = std::function<void(std::function<void()> proceed)>;
+  void setOpenGuard(OpenGuard guard) { guard_ = std::move(guard); }
+  // Runs `proceed` once the guard allows opening another session (at once without one): for
+  // callers with work of their own before the open (a project's checks).
+  void whenAllowedToOpen(std::function<void()> proceed);
+
+  // Starts reading `path` once the guard allows it; a load already running is abandoned
+  // silently (the new file wins). kAlreadyAsked: the caller went through whenAllowedToOpen.
+  enum class Ask { kGuard, kAlreadyAsked };
   void open(const QString& path);
-  void openWith(const QString& path, io::ReadOptions options);
+  void openWith(const QString& path, io::ReadOptions options, Ask ask = Ask::kGuard);
   // Stops the running load: cancelled() at once, and its result, if it comes, is dropped.
   void cancel();
 
@@ -57,7 +68,10 @@ class SessionController : public QObject {
   void cancelled();
 
  private:
+  void start(const QString& path, io::ReadOptions options);
+
   Loader loader_;
+  OpenGuard guard_;
   std::shared_ptr<const LoadedSession> current_;
   io::ReadOptions current_options_;  // of current_
   BackgroundJob job_;

@@ -1,5 +1,5 @@
 #pragma once
-// ToolsController: navigation and reading values (issue #6, "wbtools"). It owns the cursors
+// ToolsController: navigation and reading values. It owns the cursors
 // (crosshair, A, B, range) and the event markers, knows the visible curves through a
 // CurveProvider, and answers what the right panel and the charts' overlays show: each
 // curve's value at A, at B and their difference, the values under the crosshair, the range

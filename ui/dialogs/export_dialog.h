@@ -1,6 +1,6 @@
 #pragma once
 // File > Export data…: which curves (the CLI's columns ticked by default), over the whole
-// session or the selected range, in which format (CSV as interfaces.md, CSV for a French
+// session or the selected range, in which format (CSV as docs/cli.md, CSV for a French
 // Excel, MATLAB .mat), with or without the description of the run, to which file. The dialog
 // only collects the choice; ExportController writes.
 

@@ -25,7 +25,7 @@ struct CsvExportRequest {
   std::string path;                  // the file to write (replaced atomically)
   std::vector<std::string> columns;  // ExportCurve::column values; written in ExportCurves order
   std::optional<TimeRange> range;    // session time [s]; nullopt = the whole session
-  io::CsvDialect dialect;            // io::standardCsvDialect() = interfaces.md
+  io::CsvDialect dialect;            // io::standardCsvDialect() = docs/cli.md, "Output CSV"
   // `# key: value` lines first (the pipeline's describeRun, plus the range when there is one).
   std::vector<std::pair<std::string, std::string>> metadata;
 

@@ -55,7 +55,7 @@ class ExportCurves {
   std::vector<ExportCurve> curves_;
 };
 
-// The unit of a pipeline column from its name (interfaces.md puts units in names): "deg",
+// The unit of a pipeline column from its name (docs/cli.md, "Output CSV", puts units in names): "deg",
 // "m/s^2", "m/s", "m", "N", "W"; "1" for quaternions and 0/1 flags; "|Ht|" for the calibrated
 // field, which is expressed in units of the reference field's norm.
 std::string columnUnit(const std::string& column);

@@ -1,6 +1,6 @@
 #pragma once
 // The attitude the 3-D medallion view shows, as a function of time: the pipeline's result
-// (ProcessingState's run, by "wbproc") gives it once a session is processed; before that
+// (ProcessingState's run) gives it once a session is processed; before that
 // there is none and the view says "no attitude yet". The view never computes an attitude.
 
 #include <functional>
@@ -30,7 +30,7 @@ using AttitudeAt = std::function<std::optional<Attitude>(double t_s)>;
 // An empty function when the result has no quaternion.
 AttitudeAt attitudeFromResult(std::shared_ptr<const pipeline::ProcessingResult> result);
 
-// Z-Y-X Euler angles (interfaces.md: C = Rz(yaw)·Ry(pitch)·Rx(roll)) as a quaternion, for
+// Z-Y-X Euler angles (docs/cli.md, "Euler angles": C = Rz(yaw)·Ry(pitch)·Rx(roll)) as a quaternion, for
 // tests and for showing a known pose.
 Attitude attitudeFromEulerDeg(double roll_deg, double pitch_deg, double yaw_deg);
 

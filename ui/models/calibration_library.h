@@ -1,5 +1,5 @@
 #pragma once
-// The calibration library: a folder of calibration files (interfaces.md's geste-calibration
+// The calibration library: a folder of calibration files (docs/cli.md's geste-calibration
 // JSON), listed with their date, method and verdict so the operator picks "yesterday's
 // ellipsoid, good" instead of hunting for a file. By default the folder is
 // QStandardPaths::AppDataLocation/calibrations; the user can choose another (remembered in

@@ -48,7 +48,7 @@ std::pair<std::size_t, std::size_t> samplesIn(const TimeBase& time, TimeRange ra
 // ends with in parentheses ("" when none).
 QString unitOfAxisTitle(const QString& title);
 
-// How the reading tools write numbers, in the user's locale (files use interfaces.md's
+// How the reading tools write numbers, in the user's locale (files use docs/cli.md's
 // contracts, never this): a value with `digits` significant digits ("2.50123", "-0.000412"),
 // a time in seconds with millisecond digits ("12.345").
 QString formatReading(double value, int digits = 6);

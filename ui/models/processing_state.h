@@ -25,7 +25,7 @@
 namespace geste::app {
 
 // Where the calibration in use came from: shown in the panel and the status bar, written
-// into the project file (wbexport).
+// into the project file.
 struct CalibrationSource {
   enum class Kind {
     kNone,      // no calibration chosen
@@ -94,7 +94,7 @@ class ProcessingState : public QObject {
   void clearRun() { setRun(nullptr); }
 
   // The Earth references the options give (the site's g, inclination and declination, or the
-  // explicit / seed values), as the pipeline will resolve them. The magnetic model is read once.
+  // explicit / the report's values), as the pipeline will resolve them. The magnetic model is read once.
   Result<earth::EarthReferences> resolvedReferences() const;
   Result<earth::EarthReferences> resolveReferences(
       const earth::EarthReferenceOptions& earth) const;

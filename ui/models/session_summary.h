@@ -1,5 +1,5 @@
 #pragma once
-// The one-line description of a loaded session the status bar shows (ux.md):
+// The one-line description of a loaded session the status bar shows (docs/workbench.md):
 // "NI text · 200 Hz · 1 h 02 min · 7 channels".
 
 #include <QString>

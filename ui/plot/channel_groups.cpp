@@ -30,7 +30,7 @@ bool isMedallionName(std::string_view name) {
 }
 
 // The unit a channel is plotted in. The medallion's channels are ratiometric voltages under
-// the default profile (interfaces.md: --profile medallion), so a file that does not state a
+// the default profile (docs/cli.md, "--profile medallion|generic"), so a file that does not state a
 // unit for them still plots volts; any other channel without a unit plots a plain "Value".
 QString plotUnit(const Channel& channel) {
   if (!channel.unit.empty()) return QString::fromStdString(channel.unit);

@@ -1,7 +1,7 @@
 #pragma once
 // Which channels share a chart and how they look: the medallion's accelerometer (ax ay az),
 // magnetometer (hx hy hz) and supply (vcc) each get one chart, any other channel its own.
-// Colours follow ux.md everywhere: x red, y green, z blue, scalars and norms dark grey.
+// Colours follow docs/workbench.md everywhere: x red, y green, z blue, scalars and norms dark grey.
 
 #include <QColor>
 #include <QString>

@@ -1,6 +1,6 @@
 #pragma once
 // A min/max pyramid over one channel, so a plot can draw any time range of a long session at
-// a cost that depends on its pixel width, not on the number of samples (issue #2: a 1-hour
+// a cost that depends on its pixel width, not on the number of samples (a 1-hour
 // 1 kHz session stays fluid). Each level holds the min and max of aligned blocks of samples,
 // 8, 32, 128, ... (×4 per level); a range query combines O(log n) blocks plus a few raw
 // samples at the edges.

@@ -1,5 +1,5 @@
 #pragma once
-// Which charts show a processing result and how they look (ux.md): attitude (roll, pitch, yaw,
+// Which charts show a processing result and how they look (docs/workbench.md): attitude (roll, pitch, yaw,
 // or θ about the free axis), the calibrated acceleration with |G| against g and the field with
 // |H| against its reference (references dashed), the earth-frame acceleration, velocity and
 // position, force and power. x red, y green, z blue; norms dark grey.

@@ -1,5 +1,5 @@
 #pragma once
-// The stretches of a processing result that the plots shade (ux.md: "what is uncertain looks
+// The stretches of a processing result that the plots shade (docs/workbench.md: "what is uncertain looks
 // uncertain"): the still periods the pipeline found, and the runs of samples it flagged as
 // moving, magnetically disturbed, unconstrained (dynamic mode) or without an attitude. Computed
 // once per result on the worker thread; a chart then only draws the spans it can see.

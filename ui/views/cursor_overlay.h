@@ -1,17 +1,17 @@
 #pragma once
-// What the reading tools draw over one chart, and the mouse gestures that drive them (issue
-// #6, "wbtools"): the crosshair (a dotted line under the pointer and a box with the values of
+// What the reading tools draw over one chart, and the mouse gestures that drive them: the
+// crosshair (a dotted line under the pointer and a box with the values of
 // this chart's curves there), cursors A and B (solid lines, draggable), the selected range
 // (shaded), and the event markers (dashed lines with their names).
 //
 // A transparent child of the chart's viewport rather than code in ChannelChartView: the
-// result charts (a subclass, by "wbproc") already paint their shading in drawForeground, and
+// result charts (a subclass) already paint their shading in drawForeground, and
 // one overlay class serves both kinds without touching either. The overlay never takes the
 // mouse itself (WA_TransparentForMouseEvents); an event filter on the viewport sees every
 // event first and takes only its own gestures, so the chart's zoom and pan keep working:
 // - a click (no drag) places cursor A, Ctrl+click places cursor B;
 // - a press within kGrabPx of cursor A or B drags it;
-// - Shift+drag selects a range (it used to pan; right or middle drag still pans);
+// - Shift+drag selects a range (right or middle drag pans);
 // - moving the pointer moves the crosshair; leaving the chart hides it.
 
 #include <QPointer>

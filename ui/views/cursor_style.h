@@ -1,6 +1,6 @@
 #pragma once
 // The reading tools' colours, the same on the charts and in the right panel: none of them is
-// an axis colour (x red, y green, z blue are the curves', ux.md), so a cursor is never taken
+// an axis colour (x red, y green, z blue are the curves', docs/workbench.md), so a cursor is never taken
 // for a curve.
 
 #include <QColor>

@@ -1,5 +1,5 @@
 #pragma once
-// The right panel (ux.md): Cursor A / B (their times, Δt, each visible curve's value at A and
+// The right panel (docs/workbench.md, "The main window"): Cursor A / B (their times, Δt, each visible curve's value at A and
 // B and the difference), Range stats (mean, σ, min, max, RMS of every visible curve over the
 // selected range), the 3-D medallion at the focus time, and the event markers (add at the
 // cursor, rename in place, delete, go to). It shows what the ToolsController answers and

@@ -1,6 +1,7 @@
 #include "ui/views/main_window.h"
 
 #include <QAction>
+#include <QCloseEvent>
 #include <QDockWidget>
 #include <QDragEnterEvent>
 #include <QDropEvent>
@@ -12,6 +13,7 @@
 #include <QMimeData>
 #include <QPushButton>
 #include <QScrollArea>
+#include <QSettings>
 #include <QStackedWidget>
 #include <QStatusBar>
 #include <QStyle>
@@ -48,6 +50,8 @@ namespace geste::app {
 namespace {
 
 constexpr int kStatusMessageMs = 6000;
+const QString kGeometryKey = QStringLiteral("window/geometry");
+const QString kDockStateKey = QStringLiteral("window/state");
 // Room for a curve name and five numbers of six digits; the plots keep the rest.
 constexpr int kInspectorWidthPx = 420;
 constexpr int kInspectorMinWidthPx = 300;
@@ -96,6 +100,8 @@ MainWindow::MainWindow(Workbench* workbench, QWidget* parent)
   setWindowTitle(tr("Geste workbench"));
   setAcceptDrops(true);
   workbench_->imports()->setDialogParent(this);
+  workbench_->sessions()->setOpenGuard(
+      [this](std::function<void()> proceed) { askToKeepWork(std::move(proceed)); });
   createViews();
   createDocks();
   createStatusBar();
@@ -163,12 +169,17 @@ void MainWindow::createStatusBar() {
   views_.export_progress = new ProgressStrip({tr("Stop the export: nothing is written"), 0, 160}, this);
   views_.export_progress->setObjectName(QStringLiteral("exportProgress"));
   views_.export_progress->follow(workbench_->exports()->job());
+  views_.project_progress = new ProgressStrip(
+      {tr("Stop: the project is neither saved nor opened"), 250, 160}, this);
+  views_.project_progress->setObjectName(QStringLiteral("projectProgress"));
+  views_.project_progress->setText(tr("Checking the session's fingerprint…"));
+  views_.project_progress->follow(workbench_->projects()->job());
   views_.summary = new QLabel(this);
   views_.calibration_status = new QLabel(this);
   views_.calibration_status->setObjectName(QStringLiteral("calibrationStatus"));
   for (QWidget* w : std::initializer_list<QWidget*>{
            views_.load_progress, views_.processing_progress, views_.export_progress,
-           views_.summary, views_.calibration_status}) {
+           views_.project_progress, views_.summary, views_.calibration_status}) {
     statusBar()->addPermanentWidget(w);
   }
 }
@@ -404,6 +415,8 @@ void MainWindow::connectExports() {
 
 void MainWindow::connectProjects() {
   ProjectController* projects = workbench_->projects();
+  connect(views_.project_progress, &ProgressStrip::cancelRequested, projects,
+          &ProjectController::cancel);
   // A reopened project's options go back into the panel's widgets.
   connect(projects, &ProjectController::restored, views_.work_panel->processingPanel(),
           &ProcessingPanel::refresh);
@@ -433,6 +446,58 @@ void MainWindow::connectProjects() {
     connect(anyway, &QPushButton::clicked, projects, &ProjectController::openAnyway);
     box->open();
   });
+}
+
+void MainWindow::askToKeepWork(std::function<void()> then) {
+  ProjectController* projects = workbench_->projects();
+  if (!projects->hasUnsavedChanges()) {
+    then();
+    return;
+  }
+  QMessageBox* box = openBox(
+      QMessageBox::Question, QStringLiteral("unsavedWorkBox"), tr("Unsaved changes"),
+      tr("Save the markers, cursors, calibration and options of this session as a project?"),
+      tr("Without saving they are lost."), this,
+      QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);
+  box->setDefaultButton(QMessageBox::Save);
+  connect(box, &QMessageBox::finished, this, [this, box, projects, then = std::move(then)] {
+    switch (box->standardButton(box->clickedButton())) {
+      case QMessageBox::Save:
+        projects->saveOrAsk(this, then);
+        break;
+      case QMessageBox::Discard:
+        then();
+        break;
+      default:
+        break;  // Cancel, Escape: the work stays
+    }
+  });
+  box->open();
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+  if (!closing_confirmed_ && workbench_->projects()->hasUnsavedChanges()) {
+    event->ignore();
+    askToKeepWork([this] {
+      closing_confirmed_ = true;
+      close();
+    });
+    return;
+  }
+  saveLayout();
+  QMainWindow::closeEvent(event);
+}
+
+void MainWindow::saveLayout() const {
+  QSettings settings;
+  settings.setValue(kGeometryKey, saveGeometry());
+  settings.setValue(kDockStateKey, saveState());
+}
+
+void MainWindow::restoreLayout() {
+  const QSettings settings;
+  if (settings.contains(kGeometryKey)) restoreGeometry(settings.value(kGeometryKey).toByteArray());
+  if (settings.contains(kDockStateKey)) restoreState(settings.value(kDockStateKey).toByteArray());
 }
 
 void MainWindow::dragEnterEvent(QDragEnterEvent* event) {

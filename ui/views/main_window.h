@@ -7,6 +7,8 @@
 // made in one place, so nothing looks another part up by its title or name.
 
 #include <QMainWindow>
+#include <functional>
+#include <vector>
 
 #include "core/common/error.h"
 
@@ -48,6 +50,7 @@ class MainWindow : public QMainWindow {
     ProgressStrip* load_progress = nullptr;
     ProgressStrip* processing_progress = nullptr;
     ProgressStrip* export_progress = nullptr;
+    ProgressStrip* project_progress = nullptr;
     QLabel* summary = nullptr;             // format · rate · duration · channels
     QLabel* calibration_status = nullptr;  // "Calibration: …"
     QDockWidget* work_dock = nullptr;
@@ -82,7 +85,15 @@ class MainWindow : public QMainWindow {
   const Views& views() const { return views_; }
   const Actions& actions() const { return actions_; }
 
+  // Runs `then` once the work shown may be dropped: at once when nothing is unsaved, else
+  // after the user chose Save (and it saved) or Discard in a window-modal box; Cancel drops
+  // `then`. Every open and the window's close go through it.
+  void askToKeepWork(std::function<void()> then);
+  // The window's size, position and docks as last closed (QSettings), if any.
+  void restoreLayout();
+
  protected:
+  void closeEvent(QCloseEvent* event) override;
   void dragEnterEvent(QDragEnterEvent* event) override;
   void dropEvent(QDropEvent* event) override;
 
@@ -99,8 +110,11 @@ class MainWindow : public QMainWindow {
   // The actions that need a session, enabled once one is shown.
   std::vector<QAction*> sessionActions() const;
 
+  void saveLayout() const;
+
   Workbench* workbench_;
   QStackedWidget* pages_;
+  bool closing_confirmed_ = false;
   Views views_;
   Actions actions_;
 };

@@ -1,5 +1,5 @@
 #pragma once
-// The small 3-D view of the medallion (ux.md's right panel): the 34 × 20 × 10 mm box in the
+// The small 3-D view of the medallion (the right panel, docs/workbench.md): the 34 × 20 × 10 mm box in the
 // attitude the pipeline computed at the focus time (cursor A, or the crosshair while over a
 // chart), with its sensor axes x red, y green, z blue, over a faint ground disc that names
 // north and west. QPainter only: an orthographic projection and the painter's algorithm over
@@ -41,7 +41,7 @@ class MedallionView : public QWidget {
   Q_OBJECT
 
  public:
-  // The medallion's outer size [mm] (seed-methods.md): x the long side, z the thickness.
+  // The medallion's outer size [mm] (docs/method.md §1): x the long side, z the thickness.
   static constexpr double kLengthXMm = 34.0;
   static constexpr double kWidthYMm = 20.0;
   static constexpr double kThicknessZMm = 10.0;

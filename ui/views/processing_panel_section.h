@@ -1,5 +1,5 @@
 #pragma once
-// A section of the left panel (ux.md): a header that says the section's state in one line and
+// A section of the left panel (docs/workbench.md, "The main window"): a header that says the section's state in one line and
 // folds the content away when clicked ("Each section says its state in one line when
 // collapsed"). The summary shows under the title while the section is folded; open, the
 // content itself says it (and the header's tooltip).

@@ -76,7 +76,7 @@ SiteEditor::SiteEditor(ProcessingState* state, QWidget* parent)
   date_->setDisplayFormat(QLocale().dateFormat(QLocale::ShortFormat));
   date_->setToolTip(tr("Date of the session: the magnetic field changes over the years "
                        "(WMM2025 covers 2025 to 2030)"));
-  gravity_->setToolTip(tr("Gravity at the site (the seed's 9.81 m/s² by default)"));
+  gravity_->setToolTip(tr("Gravity at the site (the report's 9.81 m/s² by default)"));
   inclination_->setToolTip(tr("Magnetic inclination: the field's dip below the horizontal "
                               "(64° in Paris)"));
   north_->addItem(tr("Magnetic north"));
@@ -150,7 +150,7 @@ earth::EarthReferenceOptions SiteEditor::earthFromWidgets() const {
     e.site = site;
     return e;
   }
-  // The seed's values are the pipeline's defaults: stored as "not given", exactly what
+  // The report's values are the pipeline's defaults: stored as "not given", exactly what
   // `geste attitude` without --gravity / --inclination runs with.
   if (gravity_->value() != kSeedGravity_mps2) e.gravity_mps2 = gravity_->value();
   if (inclination_->value() != kSeedInclination_deg) e.inclination_deg = inclination_->value();

@@ -1,7 +1,7 @@
 #pragma once
 // One chart of a processing result: a ChannelChartView over the result's curves (same
 // decimation, zoom, pan, legend and time axis as the channel charts) plus what a result needs
-// on top (ux.md):
+// on top (docs/workbench.md, "The main window"):
 // - a dashed reference line (g under |G|, the reference |H| under |H|);
 // - shaded spans: still periods, and the samples flagged moving, disturbed, unconstrained or
 //   without an attitude, painted over the plot area in the chart's foreground, each kind in

@@ -18,7 +18,7 @@ struct Sample {
   const char* purpose;  // the button's tooltip
 };
 
-// ux.md's three, then the calibration tumble an operator starts from.
+// docs/workbench.md's three ("The first minute"), then the calibration tumble an operator starts from.
 constexpr Sample kSamples[] = {
     {"archery-draw.txt", QT_TRANSLATE_NOOP("geste::app::StartPage", "Archery draw"),
      QT_TRANSLATE_NOOP("geste::app::StartPage",

@@ -1,6 +1,6 @@
 #pragma once
 // What the window shows before a session is open: how to open one, and the bundled sample
-// sessions (data/, ux.md: "Archery draw", "Static poses", "Guided lift") one click away, so a
+// sessions (data/, docs/workbench.md "The first minute": "Archery draw", "Static poses", "Guided lift") one click away, so a
 // new user sees curves before they have a file of their own.
 
 #include <QString>
@@ -18,7 +18,7 @@ class StartPage : public QWidget {
   // `sample_dir` is where the sample sessions are looked for; empty = sampleDataDirectory().
   explicit StartPage(QWidget* parent = nullptr, const QString& sample_dir = {});
   QPushButton* openButton() const { return open_; }
-  // One button per sample found, in ux.md's order; their objectName is "sample-<file stem>".
+  // One button per sample found, in that order; their objectName is "sample-<file stem>".
   const QList<QPushButton*>& sampleButtons() const { return samples_; }
 
   // The data/ folder next to the build (build/geste-workbench -> data/), else the source tree's

@@ -12,6 +12,7 @@
 #include "ui/views/calibration_panel.h"
 #include "ui/views/processing_panel.h"
 #include "ui/views/processing_panel_section.h"
+#include "ui/views/wheel_guard.h"
 #include "ui/workbench.h"
 
 namespace geste::app {
@@ -61,6 +62,7 @@ WorkPanel::WorkPanel(Workbench* workbench, QWidget* parent)
   // without a horizontal scroll bar a narrower dock clips them at its right edge.
   const int scroll_bar_px = style()->pixelMetric(QStyle::PM_ScrollBarExtent);
   setMinimumWidth(std::max(kMinimumWidthPx, content->minimumSizeHint().width() + scroll_bar_px));
+  (new WheelGuard(this))->guardChildrenOf(content);
 
   SessionController* sessions = workbench->sessions();
   connect(sessions, &SessionController::loaded, session_label_,
