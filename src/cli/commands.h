@@ -24,4 +24,8 @@ void registerAttitudeCommand(CLI::App& app, int& exit_status);
 
 void registerDynamicCommand(CLI::App& app, int& exit_status);
 
+void registerOrientationCommand(CLI::App& app, int& exit_status);
+
+void registerEvaluateCommand(CLI::App& app, int& exit_status);
+
 }  // namespace geste::cli

@@ -19,6 +19,8 @@ const RegisterCommand kCommands[] = {
     registerCalibrateCommand,
     registerAttitudeCommand,
     registerDynamicCommand,
+    registerOrientationCommand,
+    registerEvaluateCommand,
     nullptr,
 };
 }  // namespace geste::cli

@@ -65,7 +65,7 @@ std::optional<std::string> recogniseChannelName(std::string_view header) {
   const char axis = s.back();
   if (axis != 'x' && axis != 'y' && axis != 'z') return std::nullopt;
   const std::string_view stem = std::string_view(s).substr(0, s.size() - 1);
-  // Not "g": gx/gy/gz are a gyroscope's channels in most IMU logs.
+  // Not "g" for the accelerometer: gx/gy/gz are a gyroscope's channels in most IMU logs.
   static const std::array<std::string_view, 7> kAccStems = {
       "a", "acc", "accel", "accelero", "accelerometer", "acceleration", "ac"};
   static const std::array<std::string_view, 9> kMagStems = {
@@ -75,6 +75,11 @@ std::optional<std::string> recogniseChannelName(std::string_view header) {
   }
   if (std::find(kMagStems.begin(), kMagStems.end(), stem) != kMagStems.end()) {
     return std::string("h") + axis;
+  }
+  static const std::array<std::string_view, 8> kGyroStems = {
+      "g", "gyr", "gyro", "gyroscope", "omega", "w", "angvel", "angularrate"};
+  if (std::find(kGyroStems.begin(), kGyroStems.end(), stem) != kGyroStems.end()) {
+    return std::string("g") + axis;
   }
   return std::nullopt;
 }

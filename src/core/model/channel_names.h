@@ -12,7 +12,7 @@
 
 namespace geste {
 
-// The canonical name ("ax" ... "hz", "vcc") a header stands for, or nullopt. Case, spaces,
+// The canonical name ("ax" ... "hz", "gx" "gy" "gz" for a gyroscope, "vcc") a header stands for, or nullopt. Case, spaces,
 // '_' '-' '.', a trailing unit in () or [] and a "Dev1/" style prefix do not matter.
 std::optional<std::string> recogniseChannelName(std::string_view header);
 

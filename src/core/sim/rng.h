@@ -18,6 +18,7 @@ enum class RngStream : std::uint64_t {
   kDevice = 1,    // per-session calibration truth (O, S, K, b)
   kScenario = 2,  // trajectory layout: wander phases, push directions, tremor, disturbances
   kNoise = 3,     // output noise: Vcc, accelerometer, magnetometer
+  kGyro = 4,      // the gyroscope's noise and bias random walk (gyroscope.h)
 };
 
 class Rng {

@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <utility>
+#include <vector>
+
 namespace geste {
 namespace {
 
@@ -19,9 +22,20 @@ TEST(RecogniseChannelName, KnownSpellings) {
 }
 
 TEST(RecogniseChannelName, RefusesNamesThatDoNotSayTheAxis) {
-  for (const char* header : {"Dev1/ai0", "Voltage_0", "Voltage", "x", "", "gx", "Untitled 1",
+  for (const char* header : {"Dev1/ai0", "Voltage_0", "Voltage", "x", "", "Untitled 1",
                              "Excitation (Trigger)"}) {
     EXPECT_FALSE(recogniseChannelName(header).has_value()) << header;
+  }
+}
+
+TEST(RecogniseChannelName, GyroscopeChannels) {
+  // A 9-axis IMU log: the rate channels are gx gy gz (never the accelerometer's "g" stem).
+  for (const auto& [header, expected] :
+       std::vector<std::pair<const char*, const char*>>{{"gx", "gx"}, {"Gyr_Y (deg/s)", "gy"},
+                                                        {"gyro_z", "gz"}, {"omega_x", "gx"}}) {
+    const auto got = recogniseChannelName(header);
+    ASSERT_TRUE(got.has_value()) << header;
+    EXPECT_EQ(*got, expected) << header;
   }
 }
 

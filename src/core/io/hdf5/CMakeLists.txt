@@ -1,0 +1,11 @@
+# The HDF5 readers are their own small library so libhdf5 (Debian's libhdf5-dev, C++ API)
+# reaches only what reads HDF5 files: the CLI and the tests, not the rest of the core.
+find_package(HDF5 REQUIRED COMPONENTS CXX)
+add_library(geste_io_hdf5 STATIC broad_reader.cpp)
+target_include_directories(geste_io_hdf5 PUBLIC "${PROJECT_SOURCE_DIR}/src")
+target_link_libraries(geste_io_hdf5 PUBLIC geste_model geste_common PRIVATE ${HDF5_LIBRARIES})
+target_include_directories(geste_io_hdf5 PRIVATE ${HDF5_INCLUDE_DIRS})
+target_compile_definitions(geste_io_hdf5 PRIVATE ${HDF5_DEFINITIONS})
+target_compile_features(geste_io_hdf5 PUBLIC cxx_std_20)
+set_target_properties(geste_io_hdf5 PROPERTIES POSITION_INDEPENDENT_CODE ON)
+geste_set_warnings(geste_io_hdf5)
