@@ -2,12 +2,13 @@
 
 #include <iostream>
 
+#include "core/io/hdf5/broad_reader.h"
 #include "core/io/session_reader.h"
 
 namespace geste::cli {
 
 void addSessionInputOptions(CLI::App* command, SessionInput& input) {
-  command->add_option("FILE", input.file, "session file: NI text (.txt), LabVIEW .lvm or CSV")
+  command->add_option("FILE", input.file, "session file: NI text (.txt), LabVIEW .lvm, CSV, or HDF5 (BROAD layout)")
       ->required();
   command->add_option("--rate", input.rate_hz,
                       "sample rate [Hz], required when the file has no time column")
@@ -26,6 +27,12 @@ void addSessionInputOptions(CLI::App* command, SessionInput& input) {
 }
 
 Result<Session> loadSession(const SessionInput& input) {
+  // An HDF5 file in the BROAD layout is a 9-axis session like any other.
+  if (io::looksLikeHdf5(input.file)) {
+    auto trial = io::readBroadTrial(input.file);
+    if (!trial) return trial.error();
+    return io::sessionFromBroadTrial(*trial);
+  }
   io::ReadOptions options;
   options.rate_hz = input.rate_hz;
   options.threads = input.threads;

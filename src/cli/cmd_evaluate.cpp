@@ -4,6 +4,8 @@
 // (Rz(+90°), nothing fitted), the error quaternion in the earth frame, total / heading /
 // inclination RMSE over the `movement` samples that have an optical orientation. A 6D estimate
 // has an arbitrary heading: it is judged on inclination (total and heading are null).
+// The estimate is the pipeline's fusion mode with the options `geste orientation` takes (the
+// same defaults), so the file `geste orientation TRIAL.hdf5` writes is the one scored here.
 
 #include <iomanip>
 #include <iostream>
@@ -16,6 +18,7 @@
 #include "core/fusion/evaluation.h"
 #include "core/fusion/orientation_filter.h"
 #include "core/io/hdf5/broad_reader.h"
+#include "core/pipeline/process.h"
 
 namespace geste::cli {
 namespace {
@@ -23,6 +26,7 @@ namespace {
 struct EvaluateCommandOptions {
   std::string file;
   FusionCliOptions fusion;
+  std::string gyro_calibration = "bias";  // --gyro-calibration none|bias|full
   bool json = false;
 };
 
@@ -37,10 +41,26 @@ int runEvaluate(const EvaluateCommandOptions& o) {
   if (!options) return reportError(options.error());
   auto trial = io::readBroadTrial(o.file);
   if (!trial) return reportError(trial.error());
-  auto series = fusion::estimateOrientation(trial->imu, *options);
-  if (!series) return reportError(series.error());
-  std::vector<fusion::Quaternion> enu(series->quaternion.size());
-  for (std::size_t i = 0; i < enu.size(); ++i) enu[i] = fusion::nwuToEnu(series->quaternion[i]);
+  pipeline::ProcessingOptions processing;
+  processing.profile = SensorProfile::generic();
+  processing.mode = pipeline::Mode::kFusion;
+  processing.fusion.filter = *options;
+  processing.fusion.gyro_calibration =
+      o.gyro_calibration == "none"   ? pipeline::GyroCalibrationMode::kNone
+      : o.gyro_calibration == "full" ? pipeline::GyroCalibrationMode::kFull
+                                     : pipeline::GyroCalibrationMode::kBias;
+  processing.contents.calibrated = false;
+  auto result = pipeline::process(io::sessionFromBroadTrial(*trial), processing);
+  if (!result) return reportError(result.error());
+  if (result->size() != trial->opt_quat_enu.size()) {
+    return reportError(Error::processing("the estimate has " + std::to_string(result->size()) +
+                                         " samples, the trial " +
+                                         std::to_string(trial->opt_quat_enu.size())));
+  }
+  std::vector<fusion::Quaternion> enu(result->size());
+  for (std::size_t i = 0; i < enu.size(); ++i) {
+    enu[i] = fusion::nwuToEnu({result->q_w[i], result->q_x[i], result->q_y[i], result->q_z[i]});
+  }
   auto errors = fusion::scoreOrientation(enu, trial->opt_quat_enu, trial->movement);
   if (!errors) {
     Error e = errors.error();
@@ -90,6 +110,10 @@ void registerEvaluateCommand(CLI::App& app, int& exit_status) {
                                           "opt_quat, movement, sampling_rate)")
       ->required();
   addFusionOptions(cmd, options->fusion);
+  cmd->add_option("--gyro-calibration", options->gyro_calibration,
+                  "gyro calibration from the recording: none, bias (default), full")
+      ->check(CLI::IsMember({"none", "bias", "full"}))
+      ->capture_default_str();
   cmd->add_flag("--json", options->json, "One JSON object on stdout");
   cmd->callback([options, &exit_status] { exit_status = runEvaluate(*options); });
 }

@@ -1,121 +1,90 @@
-// geste orientation FILE --filter vqf|vqf-offline|madgwick|mahony [--6d] -o OUT.csv
-// Free 3-D orientation of a 9-axis (or 6-axis) recording: a session with gx gy gz channels
-// (CSV/TSV, NI text, LVM: units from the headers or --acc-unit/--gyr-unit/--mag-unit) or an HDF5
-// file in the BROAD layout. Writes time_s,qw,qx,qy,qz,roll_deg,pitch_deg,yaw_deg: the quaternion
-// maps sensor → earth (NWU, magnetic north; with --6d the heading is the gyro's own, arbitrary),
-// the angles are Z-Y-X of the same rotation (docs/cli.md, docs/fusion.md).
+// geste orientation FILE --filter vqf|vqf-offline|madgwick|mahony [--6d] [--calibration CAL.json]
+//                   [--gyro-calibration none|bias|full] [--with-acceleration [--kinematics]]
+//                   [--with-bias] [--with-flags] [--with-calibrated] [--with-metadata] [--json]
+//                   -o OUT.csv
+// Free 3-D orientation of a 9-axis (or, --6d, 6-axis) recording through the pipeline's fusion
+// mode (the workbench runs the same code with the same options): a session with gx gy gz
+// channels (CSV/TSV, NI text, LVM; units from the headers or --acc-unit/--gyr-unit/--mag-unit)
+// or an HDF5 file in the BROAD layout. Writes time_s,qw,qx,qy,qz,roll_deg,pitch_deg,yaw_deg: the
+// quaternion maps sensor → earth (NWU, magnetic north; with --6d the heading is the gyroscope's
+// own), the angles are Z-Y-X of the same rotation (docs/fusion.md).
 
-#include <iostream>
 #include <memory>
-#include <string>
-#include <vector>
 
-#include "cli/cli_common.h"
 #include "cli/commands.h"
 #include "cli/fusion_cli.h"
-#include "core/attitude/rotation.h"
-#include "core/fusion/imu_from_session.h"
-#include "core/fusion/orientation_filter.h"
-#include "core/io/csv_writer.h"
-#include "core/io/hdf5/broad_reader.h"
+#include "cli/pipeline_cli.h"
 
 namespace geste::cli {
 namespace {
 
 struct OrientationCommandOptions {
-  SessionInput input;
+  PipelineCommandOptions common;
   FusionCliOptions fusion;
   fusion::ImuUnitOptions units;
-  std::string output;
-  bool with_bias = false;   // --with-bias
-  bool with_flags = false;  // --with-flags
+  std::string gyro_calibration = "bias";  // --gyro-calibration none|bias|full
+  bool kinematics = false;                // --kinematics
+  bool no_zupt = false;                   // --no-zupt
 };
 
-Result<ImuSeries> loadImu(const OrientationCommandOptions& o) {
-  if (io::looksLikeHdf5(o.input.file)) {
-    auto trial = io::readBroadTrial(o.input.file);
-    if (!trial) return trial.error();
-    return std::move(trial->imu);
-  }
-  auto session = loadSession(o.input);
-  if (!session) return session.error();
-  auto imu = fusion::imuSeriesFromSession(*session, o.units);
-  if (!imu) return imu.error();
-  for (const std::string& w : session->warnings) imu->warnings.insert(imu->warnings.begin(), w);
-  return imu;
-}
-
 int runOrientation(const OrientationCommandOptions& o) {
-  auto options = toFusionOptions(o.fusion);
-  if (!options) return reportError(options.error());
-  auto imu = loadImu(o);
-  if (!imu) return reportError(imu.error());
-  for (const std::string& w : imu->warnings) std::cerr << "geste: warning: " << w << '\n';
-  auto series = fusion::estimateOrientation(*imu, *options);
-  if (!series) {
-    Error e = series.error();
-    if (e.file.empty()) e.file = o.input.file;
-    return reportError(e);
+  if (o.common.lowpass_hz > 0.0) {
+    return reportError(Error::usage("--lowpass filters the static and dynamic modes' outputs; "
+                                    "the fusion filters are tuned by --tau-acc / --tau-mag "
+                                    "(use --prefilter to low-pass the input channels)"));
   }
-  const std::size_t n = imu->size();
-  std::vector<std::vector<double>> cols(8 + (o.with_bias ? 3 : 0) + (o.with_flags ? 2 : 0),
-                                        std::vector<double>(n));
-  for (std::size_t i = 0; i < n; ++i) {
-    const fusion::Quaternion& q = series->quaternion[i];
-    cols[0][i] = q.w;
-    cols[1][i] = q.x;
-    cols[2][i] = q.y;
-    cols[3][i] = q.z;
-    const auto e = attitude::eulerFromQuaternion(fusion::toEigen(q));
-    cols[4][i] = e.roll_deg;
-    cols[5][i] = e.pitch_deg;
-    cols[6][i] = e.yaw_deg;
+  if (o.kinematics && !o.common.export_options.acceleration) {
+    return reportError(Error::usage("--kinematics adds velocity and position to the "
+                                    "acceleration columns: add --with-acceleration"));
   }
-  std::vector<std::string> names = {"qw", "qx", "qy", "qz", "roll_deg", "pitch_deg", "yaw_deg"};
-  std::size_t next = 7;
-  if (o.with_bias) {
-    for (int c = 0; c < 3; ++c) {
-      for (std::size_t i = 0; i < n; ++i) cols[next][i] = series->gyro_bias_rps[i][c];
-      names.push_back(std::string("gyro_bias_") + "xyz"[c] + "_rps");
-      ++next;
-    }
-  }
-  if (o.with_flags) {
-    for (std::size_t i = 0; i < n; ++i) {
-      cols[next][i] = series->rest[i];
-      cols[next + 1][i] = series->mag_disturbed[i];
-    }
-    names.push_back("rest");
-    names.push_back("mag_disturbed");
-    next += 2;
-  }
-  std::vector<io::CsvColumn> columns;
-  for (std::size_t c = 0; c < next; ++c) columns.push_back({names[c], cols[c]});
-  io::CsvWriteOptions write;
-  write.threads = o.input.threads;
-  auto status = io::writeCsv(o.output, TimeBase::explicitTimes(imu->time_s), columns, write);
-  if (!status) return reportError(status.error());
-  return kExitOk;
+  pipeline::ProcessingOptions processing;
+  processing.mode = pipeline::Mode::kFusion;
+  auto filter = toFusionOptions(o.fusion);
+  if (!filter) return reportError(filter.error());
+  processing.fusion.filter = *filter;
+  processing.fusion.units = o.units;
+  processing.fusion.gyro_calibration =
+      o.gyro_calibration == "none"   ? pipeline::GyroCalibrationMode::kNone
+      : o.gyro_calibration == "full" ? pipeline::GyroCalibrationMode::kFull
+                                     : pipeline::GyroCalibrationMode::kBias;
+  processing.fusion.kinematics = o.kinematics;
+  processing.fusion.zero_velocity_updates = !o.no_zupt;
+  processing.contents.quaternions = true;
+  return runPipelineCommand("orientation", o.common, std::move(processing));
 }
 
 }  // namespace
 
 void registerOrientationCommand(CLI::App& app, int& exit_status) {
   auto options = std::make_shared<OrientationCommandOptions>();
+  options->common.input.profile = "generic";  // a digital IMU's readings are physical already
   CLI::App* cmd = app.add_subcommand(
-      "orientation", "Free 3-D orientation from gyroscope + accelerometer (+ magnetometer)");
-  addSessionInputOptions(cmd, options->input);
+      "orientation", "Free 3-D orientation from gyroscope + accelerometer (+ magnetometer): "
+                     "VQF, Madgwick or Mahony, 9D or 6D");
+  addPipelineOptions(cmd, options->common);
   addFusionOptions(cmd, options->fusion);
   cmd->add_option("--acc-unit", options->units.acc_unit,
-                  "Accelerometer unit when the file does not say (or to override): m/s^2, g");
+                  "accelerometer unit when the file does not say (or to override): m/s^2, g");
   cmd->add_option("--gyr-unit", options->units.gyr_unit,
-                  "Gyroscope unit when the file does not say (or to override): rad/s, deg/s");
+                  "gyroscope unit when the file does not say (or to override): rad/s, deg/s");
   cmd->add_option("--mag-unit", options->units.mag_unit,
-                  "Magnetometer unit: uT, nT, gauss, mG, counts (only direction and relative norm "
-                  "matter)");
-  cmd->add_option("-o,--output", options->output, "Output CSV")->required();
-  cmd->add_flag("--with-bias", options->with_bias, "Add the gyro bias estimate (rad/s)");
-  cmd->add_flag("--with-flags", options->with_flags, "Add the rest and magnetic-disturbance flags");
+                  "magnetometer unit: uT, nT, gauss, mG, counts (only the field's direction and "
+                  "relative norm matter)");
+  cmd->add_option("--max-jitter", options->units.max_jitter,
+                  "sample-time jitter tolerated before resampling, fraction of the step")
+      ->capture_default_str();
+  cmd->add_option("--gyro-calibration", options->gyro_calibration,
+                  "gyro calibration from the recording: none, bias (mean rate at rest), full "
+                  "(bias + scale and misalignment from >= 6 still poses)")
+      ->check(CLI::IsMember({"none", "bias", "full"}))
+      ->capture_default_str();
+  cmd->add_flag("--with-acceleration", options->common.export_options.acceleration,
+                "add the earth-frame acceleration, gravity removed (ax_mps2, ay_mps2, az_mps2)");
+  cmd->add_flag("--kinematics", options->kinematics,
+                "with --with-acceleration: velocity and position (ZUPT at the still periods)");
+  cmd->add_flag("--no-zupt", options->no_zupt, "no zero-velocity updates (plain integration)");
+  cmd->add_flag("--with-bias", options->common.export_options.gyro_bias,
+                "add the filter's gyro bias estimate (rad/s)");
   cmd->callback([options, &exit_status] { exit_status = runOrientation(*options); });
 }
 

@@ -35,6 +35,19 @@ nlohmann::json summaryJson(const char* command, const PipelineCommandOptions& o,
   j["disturbed"] = s.disturbed;
   if (r.mode == pipeline::Mode::kStatic) {
     j["moving"] = s.moving;
+  } else if (r.mode == pipeline::Mode::kFusion) {
+    std::size_t rest = 0;
+    for (std::uint8_t f : r.flags) rest += (f & pipeline::kFlagRest) ? 1 : 0;
+    j["rest"] = rest;
+    if (r.gyro_calibration) {
+      const auto& c = r.gyro_calibration->calibration;
+      j["gyro_calibration"] = {{"bias_rps", c.bias_rps},
+                               {"scale_error", c.scale_error},
+                               {"misalignment_rad", c.misalignment_rad},
+                               {"still_periods", r.gyro_calibration->still_periods},
+                               {"scale_estimated", r.gyro_calibration->scale_estimated}};
+    }
+    if (!r.vel_x_mps.empty()) j["max_residual_drift_mps2"] = s.max_residual_drift_mps2;
   } else {
     if (r.static_interval) {
       j["static_interval"] = {{"start_s", r.static_interval->start_s},

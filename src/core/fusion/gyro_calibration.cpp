@@ -190,27 +190,41 @@ Result<GyroCalibrationReport> calibrateGyro(const ImuSeries& imu,
   return report;
 }
 
-Result<std::vector<analysis::SampleRange>> detectStillPeriods(
-    const ImuSeries& imu, const analysis::StaticPeriodOptions& options) {
+std::vector<analysis::SampleRange> detectStillPeriods(const ImuSeries& imu,
+                                                      const VqfParams& params) {
   const std::size_t n = imu.size();
-  std::vector<Vec3> acc(n), field;
-  for (std::size_t i = 0; i < n; ++i) acc[i] = Vec3(imu.acc_mps2[i][0], imu.acc_mps2[i][1], imu.acc_mps2[i][2]);
-  analysis::StaticPeriodOptions o = options;
-  if (imu.hasMagnetometer() && n > 0) {
-    std::vector<double> norms(n);
-    for (std::size_t i = 0; i < n; ++i) norms[i] = norm(imu.mag[i]);
-    std::nth_element(norms.begin(), norms.begin() + n / 2, norms.end());
-    const double scale = norms[n / 2] > 0.0 ? 1.0 / norms[n / 2] : 1.0;
-    field.resize(n);
-    for (std::size_t i = 0; i < n; ++i) {
-      field[i] = scale * Vec3(imu.mag[i][0], imu.mag[i][1], imu.mag[i][2]);
+  std::vector<analysis::SampleRange> out;
+  if (n == 0 || !(imu.sample_rate_hz > 0.0)) return out;
+  const double ts = 1.0 / imu.sample_rate_hz;
+  const LowPassCoefficients c = LowPassCoefficients::design(params.rest_filter_tau_s, ts);
+  LowPassState<3> gyr_lp, acc_lp;
+  const double th_gyr = params.rest_threshold_gyr_dps * M_PI / 180.0;
+  const double th_acc = params.rest_threshold_acc_mps2;
+  const double clip = params.bias_clip_dps * M_PI / 180.0;
+  const auto min_samples = static_cast<std::size_t>(std::ceil(params.rest_min_s / ts));
+  std::size_t run_begin = 0;
+  bool in_run = false;
+  for (std::size_t i = 0; i <= n; ++i) {
+    bool still = false;
+    if (i < n) {
+      const Vec3d& g = imu.gyr_rps[i];
+      const Vec3d& a = imu.acc_mps2[i];
+      const Vec3d gl = lowPassStep(c, &gyr_lp, g);
+      const Vec3d al = lowPassStep(c, &acc_lp, a);
+      const Vec3d dg = {g[0] - gl[0], g[1] - gl[1], g[2] - gl[2]};
+      const Vec3d da = {a[0] - al[0], a[1] - al[1], a[2] - al[2]};
+      still = dot(dg, dg) < th_gyr * th_gyr && dot(da, da) < th_acc * th_acc &&
+              std::max({std::abs(gl[0]), std::abs(gl[1]), std::abs(gl[2])}) <= clip;
     }
-  } else {
-    o.use_field = false;
+    if (still && !in_run) {
+      run_begin = i;
+      in_run = true;
+    } else if (!still && in_run) {
+      if (i - run_begin >= min_samples) out.push_back({run_begin, i});
+      in_run = false;
+    }
   }
-  auto periods = analysis::detectStaticPeriods(acc, field, TimeBase::explicitTimes(imu.time_s), o);
-  if (!periods) return periods.error();
-  return analysis::sampleRanges(*periods);
+  return out;
 }
 
 ImuSeries applyGyroCalibration(const ImuSeries& imu, const GyroCalibration& calibration) {

@@ -20,6 +20,7 @@
 #include "core/analysis/static_periods.h"
 #include "core/common/result.h"
 #include "core/fusion/quaternion.h"
+#include "core/fusion/vqf.h"
 #include "core/model/imu_series.h"
 
 namespace geste::fusion {
@@ -57,11 +58,15 @@ Result<GyroCalibrationReport> calibrateGyro(const ImuSeries& imu,
                                             std::span<const analysis::SampleRange> still,
                                             const GyroCalibrationOptions& options = {});
 
-// The still periods of a recording (analysis::detectStaticPeriods on the accelerometer and,
-// when there is one, the field normalised to its median norm, so a turn about the vertical is
-// not taken for rest; the thresholds are the options' for a unit field).
-Result<std::vector<analysis::SampleRange>> detectStillPeriods(
-    const ImuSeries& imu, const analysis::StaticPeriodOptions& options = {});
+// The still periods of a recording, by VQF's rest criteria (so the fusion, its bias and its
+// zero-velocity updates agree on what rest is): the gyro rate and the specific force each stay
+// within their threshold of their own low-pass (time constant rest_filter_tau_s), and the
+// low-passed rate under bias_clip_dps, for at least rest_min_s. Unlike the static mode's
+// detector (analysis::detectStaticPeriods, whose thresholds suit the medallion's noise), the
+// gyro sees every turn whatever the sensor's noise. Each run is returned whole (from the first
+// sample meeting the criteria).
+std::vector<analysis::SampleRange> detectStillPeriods(const ImuSeries& imu,
+                                                      const VqfParams& params = {});
 
 // The series with every rate sample calibrated.
 ImuSeries applyGyroCalibration(const ImuSeries& imu, const GyroCalibration& calibration);

@@ -69,11 +69,105 @@ Result<double> fieldScale(const std::string& unit) {
   return unknownUnit("magnetic field", unit, "uT, nT, gauss, mG or counts");
 }
 
-Result<ImuSeries> imuSeriesFromSession(const Session& session, const ImuUnitOptions& options) {
-  std::string why;
-  if (!options.isValid(&why)) return Error::usage(why);
+Result<std::optional<Session>> uniformTimeBase(const Session& session, double max_jitter,
+                                               std::vector<std::string>* warnings) {
   const std::size_t n = session.rows();
   if (n < 2) return Error::input(session.source_path + ": fewer than 2 samples");
+  if (session.time.isUniform()) return std::optional<Session>{};
+  const std::vector<double>& t_in = session.time.explicitTimesS();
+
+  // Samples kept: the first of each run of equal times.
+  std::vector<std::size_t> keep;
+  keep.reserve(n);
+  keep.push_back(0);
+  std::size_t repeated = 0;
+  for (std::size_t i = 1; i < n; ++i) {
+    if (t_in[i] < t_in[keep.back()]) {
+      std::ostringstream os;
+      os << "the time goes backwards at sample " << i + 1 << " (" << t_in[i] << " s after "
+         << t_in[keep.back()] << " s)";
+      Error e = Error::input(os.str());
+      e.file = session.source_path;
+      return e;
+    }
+    if (t_in[i] == t_in[keep.back()]) {
+      ++repeated;
+      continue;
+    }
+    keep.push_back(i);
+  }
+  if (keep.size() < 2) {
+    Error e = Error::input("all samples have the same time");
+    e.file = session.source_path;
+    return e;
+  }
+  std::vector<double> steps(keep.size() - 1);
+  for (std::size_t k = 1; k < keep.size(); ++k) steps[k - 1] = t_in[keep[k]] - t_in[keep[k - 1]];
+  std::vector<double> sorted = steps;
+  std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
+  const double median_step = sorted[sorted.size() / 2];
+  double worst = 0.0;
+  for (double s : steps) worst = std::max(worst, std::abs(s - median_step) / median_step);
+  const bool resample = worst > max_jitter;
+  if (repeated == 0 && !resample) return std::optional<Session>{};
+
+  Session out;
+  out.source_path = session.source_path;
+  out.format = session.format;
+  out.time_column = session.time_column;
+  out.metadata = session.metadata;
+  out.warnings = session.warnings;
+  out.channels.reserve(session.channels.size());
+  for (const Channel& c : session.channels) out.channels.push_back({c.name, c.unit, c.source_name, {}});
+  if (repeated > 0 && warnings) {
+    warnings->push_back(std::to_string(repeated) +
+                        " repeated samples (same time as the previous one) were dropped");
+  }
+  if (!resample) {
+    std::vector<double> times;
+    times.reserve(keep.size());
+    for (std::size_t i : keep) times.push_back(t_in[i]);
+    for (std::size_t c = 0; c < session.channels.size(); ++c) {
+      auto& v = out.channels[c].values;
+      v.reserve(keep.size());
+      for (std::size_t i : keep) v.push_back(session.channels[c].values[i]);
+    }
+    out.time = TimeBase::explicitTimes(std::move(times));
+    return std::optional<Session>(std::move(out));
+  }
+  if (warnings) {
+    std::ostringstream os;
+    os << "sample times jitter by up to " << worst * 100.0
+       << " % of the median step: every channel resampled linearly at " << 1.0 / median_step
+       << " Hz";
+    warnings->push_back(os.str());
+  }
+  const double t0 = t_in[keep.front()];
+  const double t1 = t_in[keep.back()];
+  const auto m = static_cast<std::size_t>(std::floor((t1 - t0) / median_step + 1e-9)) + 1;
+  for (auto& c : out.channels) c.values.resize(m);
+  std::size_t k = 0;
+  for (std::size_t j = 0; j < m; ++j) {
+    const double t = t0 + static_cast<double>(j) * median_step;
+    while (k + 2 < keep.size() && t_in[keep[k + 1]] < t) ++k;
+    const std::size_t a = keep[k], b = keep[k + 1];
+    const double f = std::clamp((t - t_in[a]) / (t_in[b] - t_in[a]), 0.0, 1.0);
+    for (std::size_t c = 0; c < session.channels.size(); ++c) {
+      const auto& v = session.channels[c].values;
+      out.channels[c].values[j] = v[a] + f * (v[b] - v[a]);
+    }
+  }
+  out.time = TimeBase::uniform(1.0 / median_step, t0, m);
+  return std::optional<Session>(std::move(out));
+}
+
+Result<ImuSeries> imuSeriesFromSession(const Session& original, const ImuUnitOptions& options) {
+  std::string why;
+  if (!options.isValid(&why)) return Error::usage(why);
+  ImuSeries imu;
+  auto uniform = uniformTimeBase(original, options.max_jitter, &imu.warnings);
+  if (!uniform) return uniform.error();
+  const Session& session = *uniform ? **uniform : original;
 
   struct Triple {
     const Channel* c[3] = {nullptr, nullptr, nullptr};
@@ -89,14 +183,14 @@ Result<ImuSeries> imuSeriesFromSession(const Session& session, const ImuUnitOpti
   const Triple mag = find3("h");
   auto complete = [](const Triple& t) { return t.c[0] && t.c[1] && t.c[2]; };
   if (!complete(acc) || !complete(gyr)) {
-    return Error::input(session.source_path +
-                        ": an orientation needs the channels ax ay az (accelerometer) and gx gy gz "
-                        "(gyroscope); found " +
-                        [&] {
-                          std::string names;
-                          for (const auto& c : session.channels) names += (names.empty() ? "" : " ") + c.name;
-                          return names.empty() ? std::string("none") : names;
-                        }() + " (name the columns with --columns, e.g. time,ax,ay,az,gx,gy,gz,hx,hy,hz)");
+    std::string names;
+    for (const auto& c : session.channels) names += (names.empty() ? "" : " ") + c.name;
+    Error e = Error::input(
+        "an orientation needs the channels ax ay az (accelerometer) and gx gy gz (gyroscope); "
+        "found " + (names.empty() ? std::string("none") : names) +
+        " (name the columns with --columns, e.g. time,ax,ay,az,gx,gy,gz,hx,hy,hz)");
+    e.file = session.source_path;
+    return e;
   }
   const bool has_mag = complete(mag);
 
@@ -118,88 +212,27 @@ Result<ImuSeries> imuSeriesFromSession(const Session& session, const ImuUnitOpti
     mag_scale = *s;
   }
 
-  ImuSeries imu;
+  const std::size_t n = session.rows();
   imu.source_path = session.source_path;
-  const std::vector<double> t_in = session.time.materialize();
-
-  // Samples kept: the first of each run of equal times.
-  std::vector<std::size_t> keep;
-  keep.reserve(n);
-  keep.push_back(0);
-  std::size_t repeated = 0;
-  for (std::size_t i = 1; i < n; ++i) {
-    if (t_in[i] < t_in[keep.back()]) {
-      std::ostringstream os;
-      os << session.source_path << ": the time goes backwards at sample " << i + 1 << " ("
-         << t_in[i] << " s after " << t_in[keep.back()] << " s)";
-      return Error::input(os.str());
-    }
-    if (t_in[i] == t_in[keep.back()]) {
-      ++repeated;
-      continue;
-    }
-    keep.push_back(i);
+  imu.time_s = session.time.materialize();
+  if (const auto rate = session.time.rateHz()) {
+    imu.sample_rate_hz = *rate;
+  } else {
+    imu.sample_rate_hz = (n - 1) / (imu.time_s.back() - imu.time_s.front());
   }
-  if (keep.size() < 2) return Error::input(session.source_path + ": all samples have the same time");
-  if (repeated > 0) {
-    imu.warnings.push_back(std::to_string(repeated) +
-                           " repeated samples (same time as the previous one) were dropped");
-  }
-  std::vector<double> steps(keep.size() - 1);
-  for (std::size_t k = 1; k < keep.size(); ++k) steps[k - 1] = t_in[keep[k]] - t_in[keep[k - 1]];
-  std::vector<double> sorted = steps;
-  std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
-  const double median_step = sorted[sorted.size() / 2];
-  double worst = 0.0;
-  for (double s : steps) worst = std::max(worst, std::abs(s - median_step) / median_step);
-  const bool resample = worst > options.max_jitter;
-
-  auto sampleAt = [&](const Triple& t, double scale, std::size_t i) {
+  auto sampleAt = [](const Triple& t, double scale, std::size_t i) {
     return std::array<double, 3>{t.c[0]->values[i] * scale, t.c[1]->values[i] * scale,
                                  t.c[2]->values[i] * scale};
   };
-  if (!resample) {
-    imu.sample_rate_hz = session.time.rateHz().value_or(1.0 / median_step);
-    if (!session.time.rateHz() || repeated > 0) {
-      const double mean_step = (t_in[keep.back()] - t_in[keep.front()]) / (keep.size() - 1);
-      imu.sample_rate_hz = 1.0 / mean_step;
-    }
-    for (std::size_t i : keep) {
-      imu.time_s.push_back(t_in[i]);
-      imu.acc_mps2.push_back(sampleAt(acc, *acc_scale, i));
-      imu.gyr_rps.push_back(sampleAt(gyr, *gyr_scale, i));
-      if (has_mag) imu.mag.push_back(sampleAt(mag, mag_scale, i));
-    }
-  } else {
-    std::ostringstream os;
-    os << "sample times jitter by up to " << worst * 100.0
-       << " % of the median step: resampled linearly at " << 1.0 / median_step << " Hz";
-    imu.warnings.push_back(os.str());
-    imu.sample_rate_hz = 1.0 / median_step;
-    const double t0 = t_in[keep.front()];
-    const double t1 = t_in[keep.back()];
-    const auto m = static_cast<std::size_t>(std::floor((t1 - t0) / median_step + 1e-9)) + 1;
-    std::size_t k = 0;
-    for (std::size_t j = 0; j < m; ++j) {
-      const double t = t0 + static_cast<double>(j) * median_step;
-      while (k + 2 < keep.size() && t_in[keep[k + 1]] < t) ++k;
-      const std::size_t a = keep[k], b = keep[k + 1];
-      const double f = std::clamp((t - t_in[a]) / (t_in[b] - t_in[a]), 0.0, 1.0);
-      auto lerp = [&](const Triple& tr, double scale) {
-        const auto va = sampleAt(tr, scale, a), vb = sampleAt(tr, scale, b);
-        return std::array<double, 3>{va[0] + f * (vb[0] - va[0]), va[1] + f * (vb[1] - va[1]),
-                                     va[2] + f * (vb[2] - va[2])};
-      };
-      imu.time_s.push_back(t);
-      imu.acc_mps2.push_back(lerp(acc, *acc_scale));
-      imu.gyr_rps.push_back(lerp(gyr, *gyr_scale));
-      if (has_mag) imu.mag.push_back(lerp(mag, mag_scale));
-    }
-  }
-
+  imu.acc_mps2.resize(n);
+  imu.gyr_rps.resize(n);
+  if (has_mag) imu.mag.resize(n);
   double max_rate = 0.0;
-  for (const auto& g : imu.gyr_rps) {
-    max_rate = std::max({max_rate, std::abs(g[0]), std::abs(g[1]), std::abs(g[2])});
+  for (std::size_t i = 0; i < n; ++i) {
+    imu.acc_mps2[i] = sampleAt(acc, *acc_scale, i);
+    imu.gyr_rps[i] = sampleAt(gyr, *gyr_scale, i);
+    if (has_mag) imu.mag[i] = sampleAt(mag, mag_scale, i);
+    for (double g : imu.gyr_rps[i]) max_rate = std::max(max_rate, std::abs(g));
   }
   if (max_rate > 40.0) {  // 2300 °/s: beyond any body motion, typical of deg/s read as rad/s
     std::ostringstream os;

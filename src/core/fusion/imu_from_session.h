@@ -14,7 +14,9 @@
 // resampled linearly onto a uniform grid at the median rate (the filters assume one step). Each
 // of these is a warning in the result.
 
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "core/common/result.h"
 #include "core/model/imu_series.h"
@@ -34,6 +36,14 @@ struct ImuUnitOptions {
 Result<double> accelerationScale(const std::string& unit);  // → m/s²
 Result<double> rateScale(const std::string& unit);          // → rad/s
 Result<double> fieldScale(const std::string& unit);         // → µT
+
+// The session on a uniform time base, per the rules above: nullopt when it already is one
+// (uniform, or explicit times without repeats whose jitter is within max_jitter), else a copy
+// with the repeated samples dropped and, when the jitter is too large, every channel resampled
+// linearly onto the median step's grid. Warnings say what was done. Errors: fewer than 2
+// samples, times that go backwards, all samples at one time.
+Result<std::optional<Session>> uniformTimeBase(const Session& session, double max_jitter,
+                                               std::vector<std::string>* warnings);
 
 // Errors: a missing ax ay az or gx gy gz channel (hx hy hz are optional), an unknown unit, fewer
 // than 2 samples, times that go backwards.

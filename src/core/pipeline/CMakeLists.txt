@@ -1,1 +1,1 @@
-geste_add_core_module(pipeline DEPENDS geste_common geste_model geste_io geste_dsp geste_earth geste_attitude geste_analysis)
+geste_add_core_module(pipeline DEPENDS geste_common geste_model geste_io geste_dsp geste_earth geste_attitude geste_analysis geste_fusion)

@@ -32,8 +32,66 @@ std::vector<std::string> ExportTable::names() const {
   return out;
 }
 
+// Fusion mode (`geste orientation`): time_s,qw,qx,qy,qz,roll_deg,pitch_deg,yaw_deg, then what
+// was asked. (A friend of ExportTable, declared there.)
+Result<ExportTable> exportFusion(const ProcessingResult& r, const ExportOptions& o,
+                                 ExportTable t) {
+  auto& c = t.columns_;
+  if (!view(c, "qw", r.q_w) || !view(c, "qx", r.q_x) || !view(c, "qy", r.q_y) ||
+      !view(c, "qz", r.q_z) || !view(c, "roll_deg", r.roll_deg) ||
+      !view(c, "pitch_deg", r.pitch_deg) || !view(c, "yaw_deg", r.yaw_deg)) {
+    return missing("orientation");
+  }
+  if (o.angle) return Error::usage("the angle about a free axis exists in dynamic mode only");
+  if (o.acceleration) {
+    if (!view(c, "ax_mps2", r.acc_earth_x_mps2)) return missing("earth-frame acceleration");
+    view(c, "ay_mps2", r.acc_earth_y_mps2);
+    view(c, "az_mps2", r.acc_earth_z_mps2);
+    if (view(c, "vx_mps", r.vel_x_mps)) {
+      view(c, "vy_mps", r.vel_y_mps);
+      view(c, "vz_mps", r.vel_z_mps);
+      view(c, "px_m", r.pos_x_m);
+      view(c, "py_m", r.pos_y_m);
+      view(c, "pz_m", r.pos_z_m);
+    }
+  }
+  if (o.gyro_bias) {
+    if (!view(c, "gyro_bias_x_rps", r.gyro_bias_x_rps)) return missing("gyro bias estimate");
+    view(c, "gyro_bias_y_rps", r.gyro_bias_y_rps);
+    view(c, "gyro_bias_z_rps", r.gyro_bias_z_rps);
+  }
+  if (o.flags) {
+    const std::pair<const char*, std::uint8_t> bits[] = {{"rest", kFlagRest},
+                                                         {"mag_disturbed", kFlagDisturbed}};
+    t.owned_.reserve(2);
+    for (const auto& [name, bit] : bits) {
+      std::vector<double>& values = t.owned_.emplace_back(r.flags.size());
+      for (std::size_t i = 0; i < r.flags.size(); ++i) values[i] = (r.flags[i] & bit) ? 1 : 0;
+      c.push_back({name, values});
+    }
+  }
+  if (o.calibrated) {
+    if (!view(c, "gyr_x_rps", r.gyr_x_rps)) return missing("calibrated readings");
+    view(c, "gyr_y_rps", r.gyr_y_rps);
+    view(c, "gyr_z_rps", r.gyr_z_rps);
+    view(c, "acc_x_mps2", r.acc_x_mps2);
+    view(c, "acc_y_mps2", r.acc_y_mps2);
+    view(c, "acc_z_mps2", r.acc_z_mps2);
+    view(c, "acc_norm_mps2", r.acc_norm_mps2);
+    view(c, "field_x", r.field_x);
+    view(c, "field_y", r.field_y);
+    view(c, "field_z", r.field_z);
+    view(c, "field_norm", r.field_norm);
+  }
+  return t;
+}
+
 Result<ExportTable> exportTable(const ProcessingResult& r, const ExportOptions& o) {
   ExportTable t;
+  if (r.mode == Mode::kFusion) return exportFusion(r, o, std::move(t));
+  if (o.acceleration || o.gyro_bias) {
+    return Error::usage("--with-acceleration and --with-bias belong to the fusion mode");
+  }
   auto& c = t.columns_;
   const bool dynamic = r.mode == Mode::kDynamic;
   if (!dynamic) {
@@ -126,7 +184,18 @@ std::vector<std::pair<std::string, std::string>> describeRun(const Session& sess
   m.emplace_back("source", session.source_path);
   m.emplace_back("profile", o.profile.name);
   m.emplace_back("calibration", calibration.empty() ? "none" : std::string(calibration));
-  if (r.mode == Mode::kStatic) {
+  if (r.mode == Mode::kFusion) {
+    m.emplace_back("mode", "fusion");
+    m.emplace_back("fusion_filter", std::string(fusion::filterName(o.fusion.filter.filter)) +
+                                 (o.fusion.filter.use_magnetometer ? " 9D" : " 6D"));
+    m.emplace_back("gyro_calibration",
+                   o.fusion.gyro_calibration_values
+                       ? std::string("given")
+                       : std::string(gyroCalibrationModeName(o.fusion.gyro_calibration)));
+    m.emplace_back("earth_frame", o.fusion.filter.use_magnetometer
+                                      ? "NWU, magnetic north"
+                                      : "z up, heading from the start (6D)");
+  } else if (r.mode == Mode::kStatic) {
     m.emplace_back("mode", "static");
     m.emplace_back("method", std::string(attitude::staticMethodName(o.method)));
   } else {

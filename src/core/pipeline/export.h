@@ -28,6 +28,8 @@ struct ExportOptions {
   bool flags = false;       // --with-flags: 0/1 flag columns (+ static mode's confidence numbers)
   bool calibrated = false;  // --with-calibrated: the calibrated sensor-frame readings, norms
   bool angle = false;       // --with-angle (dynamic): θ about the free axis [deg]
+  bool acceleration = false;  // --with-acceleration (fusion): earth-frame a (and v, p if computed)
+  bool gyro_bias = false;     // --with-bias (fusion): the filter's gyro bias estimate [rad/s]
 };
 
 // The columns after time_s. Flag columns are converted to 0/1 doubles and owned here; every
@@ -45,6 +47,8 @@ class ExportTable {
 
  private:
   friend Result<ExportTable> exportTable(const ProcessingResult&, const ExportOptions&);
+  friend Result<ExportTable> exportFusion(const ProcessingResult&, const ExportOptions&,
+                                          ExportTable);
   std::vector<io::CsvColumn> columns_;
   std::vector<std::vector<double>> owned_;
 };

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "core/common/huge_pages.h"
+#include "core/fusion/imu_from_session.h"
 #include "core/pipeline/calibrated_blocks.h"
 #include "core/pipeline/series_ops.h"
 #include "core/pipeline/steps.h"
@@ -104,9 +105,33 @@ void countFlags(ProcessingResult& r) {
 
 }  // namespace
 
+namespace {
+
+Result<ProcessingResult> processUniform(const Session& session, const ProcessingOptions& options);
+
+}  // namespace
+
 Result<ProcessingResult> process(const Session& session, const ProcessingOptions& options) {
   std::string why;
   if (!options.isValid(&why)) return Error::usage(why);
+  if (options.mode == Mode::kFusion) {
+    // The filters step at one rate: repeated samples go, jittery times are resampled.
+    std::vector<std::string> notes;
+    auto uniform = fusion::uniformTimeBase(session, options.fusion.units.max_jitter, &notes);
+    if (!uniform) return uniform.error();
+    if (*uniform) {
+      auto r = processUniform(**uniform, options);
+      if (r) r->warnings.insert(r->warnings.begin(), notes.begin(), notes.end());
+      return r;
+    }
+  }
+  return processUniform(session, options);
+}
+
+namespace {
+
+Result<ProcessingResult> processUniform(const Session& session, const ProcessingOptions& options) {
+  std::string why;
   const ProgressCallback& progress = options.progress;
   if (!reportProgress(progress, 0.0)) return Error::cancelled();
   const std::size_t n = session.rows();
@@ -142,6 +167,15 @@ Result<ProcessingResult> process(const Session& session, const ProcessingOptions
     return Error::input("the Earth references cannot give an attitude: " + why);
   }
 
+  if (options.mode == Mode::kFusion && !session.find("hx") && !options.calibration) {
+    // 6D from a gyro + accelerometer session: nothing to calibrate but the units.
+    Status s = detail::runFusion(session, nullptr, options, r, progress);
+    if (!s) return s.error();
+    countFlags(r);
+    if (!reportProgress(progress, 1.0)) return Error::cancelled();
+    return r;
+  }
+
   const Calibration none;  // generic readings used as they are
   auto blocks = CalibratedBlocks::create(
       session, options.calibration ? *options.calibration : none, options.profile, options.apply);
@@ -150,7 +184,7 @@ Result<ProcessingResult> process(const Session& session, const ProcessingOptions
 
   // The static mode streams the calibration block by block unless something needs the whole
   // calibrated series: the prefilter, the kept curves, the still periods.
-  const bool whole_series = options.mode == Mode::kDynamic || options.filter.prefilter_hz > 0.0 ||
+  const bool whole_series = options.mode != Mode::kStatic || options.filter.prefilter_hz > 0.0 ||
                             options.contents.calibrated || options.contents.static_periods;
   std::optional<analysis::CalibratedSeries> series;
   if (whole_series) {
@@ -174,11 +208,14 @@ Result<ProcessingResult> process(const Session& session, const ProcessingOptions
   Status s = options.mode == Mode::kStatic
                  ? detail::runStatic(session, *blocks, series ? &*series : nullptr, options, r,
                                      rest)
-                 : detail::runDynamic(session, *series, options, r, rest);
+             : options.mode == Mode::kDynamic ? detail::runDynamic(session, *series, options, r, rest)
+                                              : detail::runFusion(session, &*series, options, r, rest);
   if (!s) return s.error();
   countFlags(r);
   if (!reportProgress(progress, 1.0)) return Error::cancelled();
   return r;
 }
+
+}  // namespace
 
 }  // namespace geste::pipeline

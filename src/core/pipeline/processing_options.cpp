@@ -19,7 +19,33 @@ bool prefixed(std::string* why, const char* prefix, bool ok, const std::string& 
 
 }  // namespace
 
-std::string_view modeName(Mode mode) { return mode == Mode::kStatic ? "static" : "dynamic"; }
+std::string_view modeName(Mode mode) {
+  switch (mode) {
+    case Mode::kStatic: return "static";
+    case Mode::kDynamic: return "dynamic";
+    case Mode::kFusion: return "fusion";
+  }
+  return "static";
+}
+
+std::string_view gyroCalibrationModeName(GyroCalibrationMode mode) {
+  switch (mode) {
+    case GyroCalibrationMode::kNone: return "none";
+    case GyroCalibrationMode::kBias: return "bias";
+    case GyroCalibrationMode::kFull: return "full";
+  }
+  return "bias";
+}
+
+bool FusionModeOptions::isValid(std::string* why) const {
+  std::string reason;
+  if (!filter.isValid(&reason)) return fail(why, "fusion: " + reason);
+  if (!units.isValid(&reason)) return fail(why, "fusion: " + reason);
+  if (gyro_calibration_values && !gyro_calibration_values->isValid(&reason)) {
+    return fail(why, "fusion: " + reason);
+  }
+  return true;
+}
 
 bool FilterOptions::isValid(std::string* why) const {
   if (!std::isfinite(lowpass_hz) || lowpass_hz < 0.0) {
@@ -63,6 +89,7 @@ bool ProcessingOptions::isValid(std::string* why) const {
   if (!prefixed(why, "", apply.isValid(&reason), reason)) return false;
   if (!prefixed(why, "", noise.isValid(&reason), reason)) return false;
   if (!prefixed(why, "dynamic mode: ", dynamic.isValid(&reason), reason)) return false;
+  if (!prefixed(why, "", fusion.isValid(&reason), reason)) return false;
   if (!prefixed(why, "", earth.isValid(&reason), reason)) return false;
   if (north == earth::NorthReference::kTrue && !earth.site) {
     return fail(why, "yaw from true north needs the site (--site LAT,LON[,ALT_M[,DATE]]) "

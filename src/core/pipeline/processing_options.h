@@ -21,6 +21,9 @@
 #include "core/attitude/static_attitude.h"
 #include "core/common/progress.h"
 #include "core/earth/site.h"
+#include "core/fusion/gyro_calibration.h"
+#include "core/fusion/imu_from_session.h"
+#include "core/fusion/orientation_filter.h"
 #include "core/model/calibration.h"
 #include "core/model/sensor_profile.h"
 
@@ -29,8 +32,9 @@ namespace geste::pipeline {
 enum class Mode : std::uint8_t {
   kStatic,   // inclinometer: only gravity acts, the attitude of every sample (seed-methods §5)
   kDynamic,  // one free rotation axis, the earth-frame motion acceleration (§6)
+  kFusion,   // free 3-D motion: gyroscope + accelerometer (+ field) fusion (docs/fusion.md)
 };
-std::string_view modeName(Mode mode);  // "static" | "dynamic"
+std::string_view modeName(Mode mode);  // "static" | "dynamic" | "fusion"
 
 // The Butterworth filters of a run. Both are off by default (cut-off 0).
 struct FilterOptions {
@@ -73,6 +77,32 @@ struct DynamicOptions {
   bool isValid(std::string* why) const;
 };
 
+// How the gyroscope is calibrated before the fusion.
+enum class GyroCalibrationMode : std::uint8_t {
+  kNone,   // the rates as read (the filter's own bias estimation still runs)
+  kBias,   // bias at rest: the mean rate over the still periods (default)
+  kFull,   // bias, plus scale and misalignment from the poses (≥ 6 still periods)
+};
+std::string_view gyroCalibrationModeName(GyroCalibrationMode mode);  // "none" | "bias" | "full"
+
+// Fusion mode (Mode::kFusion): the session needs gx gy gz next to ax ay az (hx hy hz for 9D).
+struct FusionModeOptions {
+  fusion::FusionOptions filter;  // VQF (default), vqf-offline, Madgwick, Mahony; 9D or 6D
+  // Units of the gyro (and, without a calibration, accelerometer and field) channels when the
+  // session does not give them; the time base's jitter tolerance before resampling.
+  fusion::ImuUnitOptions units;
+  GyroCalibrationMode gyro_calibration = GyroCalibrationMode::kBias;
+  // A gyro calibration from elsewhere (e.g. a calibration session): used instead of
+  // gyro_calibration's estimate when set.
+  std::optional<fusion::GyroCalibration> gyro_calibration_values;
+  // Velocity and position in the earth frame (ZUPT at the still periods when
+  // zero_velocity_updates); the earth-frame acceleration is always computed.
+  bool kinematics = false;
+  bool zero_velocity_updates = true;
+
+  bool isValid(std::string* why) const;
+};
+
 // Which optional curves to keep (a 1-hour 1 kHz session costs 29 MB per curve): the workbench
 // keeps everything, the CLI only what it writes.
 struct ResultContents {
@@ -94,6 +124,7 @@ struct ProcessingOptions {
   attitude::StaticMethod method = attitude::StaticMethod::kTriad;
   attitude::ObservationNoise noise;  // Wahba's weights
   DynamicOptions dynamic;
+  FusionModeOptions fusion;  // Mode::kFusion
 
   // --site / --gravity / --inclination, resolved by earth::resolveEarthReferences (the
   // magnetic model is loaded only when a site is given).

@@ -16,6 +16,7 @@
 #include "core/attitude/references.h"
 #include "core/common/math_types.h"
 #include "core/earth/site.h"
+#include "core/fusion/gyro_calibration.h"
 #include "core/model/session.h"
 #include "core/pipeline/processing_options.h"
 
@@ -37,10 +38,12 @@ struct StaticInterval {
 // Per-sample flag bits (ProcessingResult::flags).
 enum SampleFlag : std::uint8_t {
   kFlagMoving = 1 << 0,         // |G| off g: an acceleration (static mode's confidence)
-  kFlagDisturbed = 1 << 1,      // field norm or dip off: metal, soft iron (static mode)
+  kFlagDisturbed = 1 << 1,      // field norm or dip off: metal, soft iron (static mode; fusion:
+                                // VQF's magnetic disturbance detection)
   kFlagNoAttitude = 1 << 2,     // no attitude could be computed here: the value is
                                 // interpolated (static) or θ held (dynamic)
   kFlagUnconstrained = 1 << 3,  // dynamic: the field along the free axis moved (constraint)
+  kFlagRest = 1 << 4,           // fusion: the filter detected rest (VQF's rest detection)
 };
 
 struct ProcessingSummary {
@@ -59,14 +62,14 @@ struct ProcessingSummary {
 
 struct ProcessingResult {
   Mode mode = Mode::kStatic;
-  TimeBase time;              // the session's
+  TimeBase time;              // the session's (fusion: made uniform first, see process.h)
   double sample_rate_hz = 0;  // the filters' and integrals' rate (1 / mean step if irregular)
 
-  // Attitude, sensor → earth, Z-Y-X (static mode) [deg]: roll and yaw in (−180, 180], pitch
-  // in [−90, 90]. Filtered when FilterOptions::lowpass_hz is set.
+  // Attitude, sensor → earth, Z-Y-X (static and fusion modes) [deg]: roll and yaw in
+  // (−180, 180], pitch in [−90, 90]. Filtered when FilterOptions::lowpass_hz is set (static).
   std::vector<double> roll_deg, pitch_deg, yaw_deg;
   // The same attitude as a unit quaternion (Hamilton, w ≥ 0): static mode, of the output
-  // angles (so filtered with them); dynamic mode, C(t) = M·R(t)ᵀ.
+  // angles (so filtered with them); dynamic mode, C(t) = M·R(t)ᵀ; fusion mode, the filter's.
   std::vector<double> q_w, q_x, q_y, q_z;
 
   // Calibrated readings, sensor frame, after the prefilter when there is one.
@@ -85,6 +88,12 @@ struct ProcessingResult {
   std::vector<double> vel_x_mps, vel_y_mps, vel_z_mps;
   std::vector<double> pos_x_m, pos_y_m, pos_z_m;
   std::vector<double> force_x_N, force_y_N, force_z_N, power_W;
+  // Fusion mode: the calibrated angular rate, sensor frame [rad/s] (kept with the calibrated
+  // readings), and the filter's running gyro bias estimate [rad/s] (after the calibration's).
+  std::vector<double> gyr_x_rps, gyr_y_rps, gyr_z_rps;
+  std::vector<double> gyro_bias_x_rps, gyro_bias_y_rps, gyro_bias_z_rps;
+  // Fusion mode: the gyro calibration applied (estimated from the still periods, or given).
+  std::optional<fusion::GyroCalibrationReport> gyro_calibration;
 
   std::vector<std::uint8_t> flags;  // SampleFlag bits, one per sample (always present)
 

@@ -1,5 +1,5 @@
 #pragma once
-// The pipeline's two modes, behind process() (process.cpp does what they share: options,
+// The pipeline's three modes, behind process() (process.cpp does what they share: options,
 // references, rate, calibration, prefilter). Internal to the module.
 
 #include "core/analysis/calibrated_series.h"
@@ -21,6 +21,10 @@ Status runStatic(const Session& session, const CalibratedBlocks& blocks,
 Status runDynamic(const Session& session, const analysis::CalibratedSeries& series,
                   const ProcessingOptions& options, ProcessingResult& result,
                   const ProgressCallback& progress);
+// `series` is null for a session without field channels (6D, generic readings).
+Status runFusion(const Session& session, const analysis::CalibratedSeries* series,
+                 const ProcessingOptions& options, ProcessingResult& result,
+                 const ProgressCallback& progress);
 
 // Sizes a curve of the result, asking for transparent huge pages first: a 20-minute 1 kHz
 // curve is 9.6 MB, 2 300 page faults at 4 KiB, 5 at 2 MiB (the io reader does the same for

@@ -47,10 +47,9 @@ TEST(GyroCalibration, RecoversSimulatedBiasScaleAndMisalignment) {
   g.acc_noise_mps2 = 0.005;
   g.mag_noise_uT = 0.05;
   const ImuSeries imu = simulatedPoses(g);
-  auto still = detectStillPeriods(imu);
-  ASSERT_TRUE(still.ok());
-  EXPECT_EQ(still->size(), 8u);
-  auto report = calibrateGyro(imu, *still);
+  const auto still = detectStillPeriods(imu);
+  EXPECT_EQ(still.size(), 8u);
+  auto report = calibrateGyro(imu, still);
   ASSERT_TRUE(report.ok()) << report.error().message;
   const GyroCalibration& c = report->calibration;
   for (int i = 0; i < 3; ++i) {

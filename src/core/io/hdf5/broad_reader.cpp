@@ -59,6 +59,29 @@ std::vector<std::array<double, 3>> rows3(const Table& t) {
 
 }  // namespace
 
+Session sessionFromBroadTrial(const BroadTrial& trial) {
+  Session s;
+  s.source_path = trial.imu.source_path;
+  s.format = "hdf5";
+  const std::size_t n = trial.imu.size();
+  s.time = TimeBase::uniform(trial.imu.sample_rate_hz, 0.0, n);
+  auto add = [&](const char* prefix, const char* unit, const std::vector<std::array<double, 3>>& v) {
+    for (int c = 0; c < 3; ++c) {
+      Channel ch;
+      ch.name = std::string(prefix) + "xyz"[c];
+      ch.unit = unit;
+      ch.values.resize(n);
+      for (std::size_t i = 0; i < n; ++i) ch.values[i] = v[i][c];
+      s.channels.push_back(std::move(ch));
+    }
+  };
+  add("a", "m/s^2", trial.imu.acc_mps2);
+  add("g", "rad/s", trial.imu.gyr_rps);
+  if (trial.imu.hasMagnetometer()) add("h", "uT", trial.imu.mag);
+  if (!trial.info.empty()) s.metadata.emplace_back("info", trial.info);
+  return s;
+}
+
 bool looksLikeHdf5(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   char sig[8] = {};

@@ -17,6 +17,7 @@
 
 #include "core/common/result.h"
 #include "core/model/imu_series.h"
+#include "core/model/session.h"
 
 namespace geste::io {
 
@@ -31,6 +32,11 @@ struct BroadTrial {
 // Errors name the file and what is missing or malformed ("no dataset 'imu_gyr'", "imu_mag has
 // 3 columns × 1000 rows, expected 58412 rows", "not an HDF5 file").
 Result<BroadTrial> readBroadTrial(const std::string& path);
+
+// The trial's IMU as a session, so every command and the pipeline read it like any other file:
+// channels ax ay az (m/s^2), gx gy gz (rad/s), hx hy hz (uT), uniform time base at the trial's
+// rate from 0, format "hdf5", the trial's info as metadata.
+Session sessionFromBroadTrial(const BroadTrial& trial);
 
 // True when the file starts with the HDF5 signature (what the CLI uses to pick the reader).
 bool looksLikeHdf5(const std::string& path);
