@@ -187,7 +187,10 @@ Status runFusion(const Session& session, const analysis::CalibratedSeries* serie
     k.zero_velocity_updates = f.zero_velocity_updates;
     k.mass_kg.reset();
     k.gravity_earth_mps2 = Vec3(0.0, 0.0, gravity_mps2);
-    auto out = analysis::integrateKinematics(acc_earth, r.sample_rate_hz, still, k);
+    fusion::VqfParams stops = f.filter.vqf;
+    stops.rest_min_s = f.zupt_min_still_s;
+    const std::vector<analysis::SampleRange> zupt = fusion::detectStillPeriods(imu, stops);
+    auto out = analysis::integrateKinematics(acc_earth, r.sample_rate_hz, zupt, k);
     if (!out) {
       Error e = out.error();
       e.file = session.source_path;
@@ -206,7 +209,7 @@ Status runFusion(const Session& session, const analysis::CalibratedSeries* serie
     }
     r.zupt_segments = std::move(out->segments);
     r.summary.max_residual_drift_mps2 = out->max_residual_drift_mps2;
-    if (still.empty() && f.zero_velocity_updates) {
+    if (zupt.empty() && f.zero_velocity_updates) {
       r.warnings.push_back("no still period: velocity and position are not corrected by "
                            "zero-velocity updates and drift");
     }

@@ -44,6 +44,9 @@ bool FusionModeOptions::isValid(std::string* why) const {
   if (gyro_calibration_values && !gyro_calibration_values->isValid(&reason)) {
     return fail(why, "fusion: " + reason);
   }
+  if (!(std::isfinite(zupt_min_still_s) && zupt_min_still_s > 0.0)) {
+    return fail(why, "fusion: the shortest still period for the ZUPT must be > 0 s");
+  }
   return true;
 }
 

@@ -99,6 +99,10 @@ struct FusionModeOptions {
   // zero_velocity_updates); the earth-frame acceleration is always computed.
   bool kinematics = false;
   bool zero_velocity_updates = true;
+  // Still periods for the zero-velocity updates: VQF's rest criteria held this long [s] (the
+  // filter's own rest_min_s, 1.5 s, is for the bias and would miss the short stops of a
+  // movement).
+  double zupt_min_still_s = 0.3;
 
   bool isValid(std::string* why) const;
 };
