@@ -26,7 +26,7 @@ namespace {
 struct EvaluateCommandOptions {
   std::string file;
   FusionCliOptions fusion;
-  std::string gyro_calibration = "bias";  // --gyro-calibration none|bias|full
+  std::string gyro_calibration = "none";  // --gyro-calibration none|bias|full
   bool json = false;
 };
 
@@ -111,7 +111,7 @@ void registerEvaluateCommand(CLI::App& app, int& exit_status) {
       ->required();
   addFusionOptions(cmd, options->fusion);
   cmd->add_option("--gyro-calibration", options->gyro_calibration,
-                  "gyro calibration from the recording: none, bias (default), full")
+                  "gyro calibration from the recording: none (the rates as read), bias, full")
       ->check(CLI::IsMember({"none", "bias", "full"}))
       ->capture_default_str();
   cmd->add_flag("--json", options->json, "One JSON object on stdout");

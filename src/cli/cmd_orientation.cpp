@@ -22,7 +22,7 @@ struct OrientationCommandOptions {
   PipelineCommandOptions common;
   FusionCliOptions fusion;
   fusion::ImuUnitOptions units;
-  std::string gyro_calibration = "bias";  // --gyro-calibration none|bias|full
+  std::string gyro_calibration = "none";  // --gyro-calibration none|bias|full
   bool kinematics = false;                // --kinematics
   bool no_zupt = false;                   // --no-zupt
 };
@@ -74,8 +74,8 @@ void registerOrientationCommand(CLI::App& app, int& exit_status) {
                   "sample-time jitter tolerated before resampling, fraction of the step")
       ->capture_default_str();
   cmd->add_option("--gyro-calibration", options->gyro_calibration,
-                  "gyro calibration from the recording: none, bias (mean rate at rest), full "
-                  "(bias + scale and misalignment from >= 6 still poses)")
+                  "gyro calibration from the recording: none (the rates as read), bias (mean rate "
+                  "at rest), full (bias + scale and misalignment from >= 6 still poses)")
       ->check(CLI::IsMember({"none", "bias", "full"}))
       ->capture_default_str();
   cmd->add_flag("--with-acceleration", options->common.export_options.acceleration,

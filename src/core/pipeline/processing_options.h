@@ -79,8 +79,8 @@ struct DynamicOptions {
 
 // How the gyroscope is calibrated before the fusion.
 enum class GyroCalibrationMode : std::uint8_t {
-  kNone,   // the rates as read (the filter's own bias estimation still runs)
-  kBias,   // bias at rest: the mean rate over the still periods (default)
+  kNone,   // the rates as read, the benchmark's way (VQF and Mahony estimate the bias anyway)
+  kBias,   // bias at rest: the mean rate over the still periods
   kFull,   // bias, plus scale and misalignment from the poses (≥ 6 still periods)
 };
 std::string_view gyroCalibrationModeName(GyroCalibrationMode mode);  // "none" | "bias" | "full"
@@ -91,7 +91,7 @@ struct FusionModeOptions {
   // Units of the gyro (and, without a calibration, accelerometer and field) channels when the
   // session does not give them; the time base's jitter tolerance before resampling.
   fusion::ImuUnitOptions units;
-  GyroCalibrationMode gyro_calibration = GyroCalibrationMode::kBias;
+  GyroCalibrationMode gyro_calibration = GyroCalibrationMode::kNone;
   // A gyro calibration from elsewhere (e.g. a calibration session): used instead of
   // gyro_calibration's estimate when set.
   std::optional<fusion::GyroCalibration> gyro_calibration_values;
