@@ -8,6 +8,9 @@ foreach(source IN LISTS bench_sources)
   target_link_libraries(${name} PRIVATE geste_core benchmark::benchmark)
   geste_set_warnings(${name})
 endforeach()
+# The fusion bench reads the BROAD trials of tests/data/broad (HDF5).
+target_link_libraries(bench_fusion PRIVATE geste_io_hdf5)
+target_compile_definitions(bench_fusion PRIVATE GESTE_TEST_DATA_DIR="${GESTE_TEST_DATA_DIR}")
 
 # The workbench's benchmark needs Qt: only with GESTE_BUILD_APP (bench/workbench/).
 if(TARGET geste_app)

@@ -13,6 +13,7 @@ packages=(
   libeigen3-dev libceres-dev libcli11-dev nlohmann-json3-dev libfast-float-dev libdragonbox-dev
   libgeographiclib-dev libmatio-dev libusb-1.0-0-dev
   nettle-dev  # SHA-256 of a calibration's source session (src/core/calibration/source_checksum.h)
+  libhdf5-dev  # HDF5 C++ API: BROAD benchmark trials and other HDF5 IMU files (src/core/io/hdf5)
   # workbench: Qt 6 Widgets, Charts, SerialPort, Multimedia, SVG, translations
   qt6-base-dev qt6-charts-dev qt6-serialport-dev qt6-multimedia-dev qt6-svg-dev
   qt6-tools-dev qt6-tools-dev-tools qt6-l10n-tools qt6-qpa-plugins libgl-dev libxkbcommon-dev fonts-dejavu-core
@@ -20,6 +21,7 @@ packages=(
   # the reference scripts (the C++ tests never need Python)
   libgtest-dev libgmock-dev libbenchmark-dev xvfb xauth hyperfine
   python3-scipy python3-numpy python3-pandas
+  python3-tables  # HDF5 for the Python reference of the VQF filter (bench/fusion)
 )
 
 missing=()

@@ -236,10 +236,14 @@ def main():
         rate = float(f.root._v_attrs.sampling_rate)
     if args.samples:
         gyr, acc, mag = gyr[:args.samples], acc[:args.samples], mag[:args.samples]
-    t0 = time.perf_counter()
+    # CPU time, as Google Benchmark's items_per_second (a loaded machine stretches wall time).
+    t0 = time.process_time()
+    w0 = time.perf_counter()
     q = vqf9d(gyr, acc, mag, 1.0 / rate)
-    dt = time.perf_counter() - t0
-    print(f'{len(gyr)} samples in {dt:.3f} s: {len(gyr) / dt:.0f} samples/s', file=sys.stderr)
+    dt = time.process_time() - t0
+    wall = time.perf_counter() - w0
+    print(f'{len(gyr)} samples in {dt:.3f} s CPU ({wall:.3f} s wall): '
+          f'{len(gyr) / dt:.0f} samples/s', file=sys.stderr)
     if args.out:
         np.savetxt(args.out, q, delimiter=',', fmt='%.17g', header='qw,qx,qy,qz', comments='')
 
