@@ -76,9 +76,12 @@ Status runFusion(const Session& session, const analysis::CalibratedSeries* serie
   if (series) {
     imu.acc_mps2.resize(n);
     imu.mag.resize(n);
+    // The filters take the field itself (+B, pointing north and down here): the medallion's
+    // channels report −B (docs/method.md), which would turn the heading by 180°.
+    const double polarity = o.profile.field_polarity == FieldPolarity::kMinusB ? -1.0 : 1.0;
     for (std::size_t i = 0; i < n; ++i) {
       const Vec3& a = series->acc_sensor_mps2[i];
-      const Vec3& h = series->field_sensor_unit[i];
+      const Vec3 h = polarity * series->field_sensor_unit[i];
       imu.acc_mps2[i] = {a.x(), a.y(), a.z()};
       imu.mag[i] = {h.x(), h.y(), h.z()};
     }

@@ -10,6 +10,7 @@
 #include "core/fusion/orientation_filter.h"
 #include "core/pipeline/export.h"
 #include "core/pipeline/process.h"
+#include "core/sim/device.h"
 #include "core/sim/gyroscope.h"
 #include "core/sim/simulator.h"
 
@@ -102,7 +103,9 @@ TEST(ProcessFusion, GyroBiasAtRestIsTheSimulatedOne) {
   gyro.bias_rps = Vec3(1.0, -0.7, 0.4) * kDeg;
   gyro.noise_rps = 0.05 * kDeg;
   const SimRun run = simulate(sim::Scenario::kStatic, gyro);
-  auto r = process(imuSession(run.imu), fusionOptions());
+  ProcessingOptions o = fusionOptions();
+  o.fusion.gyro_calibration = GyroCalibrationMode::kBias;
+  auto r = process(imuSession(run.imu), o);
   ASSERT_TRUE(r.ok());
   ASSERT_TRUE(r->gyro_calibration.has_value());
   for (int c = 0; c < 3; ++c) {
@@ -179,6 +182,34 @@ TEST(ProcessFusion, ExportWritesTheOrientationContract) {
   auto wide = exportTable(*r, e);
   ASSERT_TRUE(wide.ok());
   EXPECT_EQ(wide->names().size(), 8u + 3u + 3u + 2u);
+}
+
+// The medallion with an added gyro: its voltages through its calibration (−B field channels)
+// next to gx gy gz; the heading must come out right, not 180° off.
+TEST(ProcessFusion, MedallionWithAGyroscope) {
+  sim::GyroOptions gyro;
+  gyro.noise_rps = 0.02 * kDeg;
+  SimRun run = simulate(sim::Scenario::kCalibration, gyro);
+  Session s = run.sim.session;  // ax ay az hx hy hz vcc [V]
+  const Session imu = imuSession(run.imu);
+  for (const char* name : {"gx", "gy", "gz"}) s.channels.push_back(*imu.find(name));
+  ProcessingOptions o;
+  o.mode = Mode::kFusion;
+  o.calibration = sim::trueCalibration(run.sim.truth.device, run.sim.truth.gravity_mps2);
+  auto r = process(s, o);
+  ASSERT_TRUE(r.ok()) << r.error().toString();
+  double sum = 0.0;
+  std::size_t n = 0;
+  for (std::size_t i = r->size() / 5; i < r->size(); ++i) {
+    const auto& t = run.sim.truth.series[i].q_sensor_to_earth;
+    const double e = fusion::errorAngles({r->q_w[i], r->q_x[i], r->q_y[i], r->q_z[i]},
+                                         {t.w(), t.x(), t.y(), t.z()})
+                         .total_rad /
+                     kDeg;
+    sum += e * e;
+    ++n;
+  }
+  EXPECT_LT(std::sqrt(sum / n), 2.0);
 }
 
 TEST(ProcessFusion, MissingGyroChannelsAreNamed) {
