@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Sets up a fresh Debian 12 machine for Geste: installs the packages it needs (as root, or
-# through sudo), then configures and builds the Release tree in build/.
-#   ./scripts/setup.sh              install + build
+# through sudo), then configures the Release tree in build/ and builds what the README's first
+# command runs, `geste` and `geste-workbench`, so the window opens as soon as they are built;
+# the tests and benchmarks are built by ./scripts/test.sh.
+#   ./scripts/setup.sh              install + build the two programs
 #   ./scripts/setup.sh --deps-only  install only (CI, or to build by hand)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -39,5 +41,5 @@ fi
 [ "${1:-}" = "--deps-only" ] && exit 0
 
 cmake --preset release
-cmake --build --preset release
+cmake --build --preset release --target geste geste-workbench
 echo "setup: built. Open the workbench with ./build/geste-workbench data/archery-draw.txt"

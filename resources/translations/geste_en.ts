@@ -22,12 +22,7 @@
 <context>
     <name>QObject</name>
     <message>
-        <location filename="../../ui/views/inspector_panel.cpp" line="+54"/>
-        <source>%1 (%2)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+13"/>
+        <location filename="../../ui/views/inspector_panel.cpp" line="+103"/>
         <source>—</source>
         <translation type="unfinished"></translation>
     </message>
@@ -239,7 +234,7 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location line="+121"/>
+        <location line="+126"/>
         <source>Angle (deg)</source>
         <translation type="unfinished"></translation>
     </message>
@@ -754,8 +749,19 @@ Correct the file, or load, compute or choose another calibration.</source>
 <context>
     <name>geste::app::ChannelChartView</name>
     <message>
-        <location filename="../../ui/views/channel_chart_view.cpp" line="+54"/>
+        <location filename="../../ui/views/channel_chart_view.cpp" line="+57"/>
+        <location line="+120"/>
         <source>Time (s)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Time (min:s)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Time (h:min:s)</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -1167,6 +1173,179 @@ Correct the file, or load, compute or choose another calibration.</source>
     </message>
 </context>
 <context>
+    <name>geste::app::GesturesDialog</name>
+    <message>
+        <location filename="../../ui/dialogs/gestures_dialog.cpp" line="+19"/>
+        <source>Mouse wheel over a chart</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Zoom the time axis around the pointer (every chart follows)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Shift + mouse wheel</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Zoom this chart&apos;s value axis around the pointer</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Left drag on a chart</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Zoom into the span drawn</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Right or middle drag</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Pan the time axis</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Horizontal wheel, trackpad swipe</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Pan</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Click on a chart</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Place cursor A there</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Ctrl + click</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Place cursor B there</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Drag a cursor</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Move it</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Shift + left drag</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Select a range (its statistics in the Inspector)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Click a legend entry</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Hide or show that curve</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Left, Right (on a chart)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Pan by a tenth of the view</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>+, − (on a chart)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Zoom in, out</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Drag in the overview strip</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Move the view; a press outside the frame centres it there</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Wheel over the overview strip</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Zoom</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Drop a file on the window</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Open it</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Keyboard and mouse</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source> or </source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Gesture or key</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>What it does</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>geste::app::ImportController</name>
     <message>
         <location filename="../../ui/controllers/import_controller.cpp" line="+31"/>
@@ -1449,7 +1628,17 @@ Correct the file, or load, compute or choose another calibration.</source>
 <context>
     <name>geste::app::InspectorPanel</name>
     <message>
-        <location filename="../../ui/views/inspector_panel.cpp" line="+47"/>
+        <location filename="../../ui/views/inspector_panel.cpp" line="-47"/>
+        <source>%1 (%2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>%1 — %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+96"/>
         <source>Cursors A / B</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1461,18 +1650,18 @@ Correct the file, or load, compute or choose another calibration.</source>
     </message>
     <message>
         <location line="-27"/>
-        <location line="+126"/>
+        <location line="+125"/>
         <source>A</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location line="-126"/>
-        <location line="+127"/>
+        <location line="-125"/>
+        <location line="+126"/>
         <source>B</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location line="-127"/>
+        <location line="-126"/>
         <source>B − A</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1567,7 +1756,7 @@ Correct the file, or load, compute or choose another calibration.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+10"/>
         <source>Add</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1618,7 +1807,7 @@ Correct the file, or load, compute or choose another calibration.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location line="+21"/>
+        <location line="+24"/>
         <source>Shift+drag on a chart, or place A and B and press Select A–B.</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1631,7 +1820,7 @@ Correct the file, or load, compute or choose another calibration.</source>
         </translation>
     </message>
     <message>
-        <location line="+25"/>
+        <location line="+36"/>
         <source>No attitude yet: process the session to see the medallion.</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1654,7 +1843,12 @@ Correct the file, or load, compute or choose another calibration.</source>
 <context>
     <name>geste::app::LanguageController</name>
     <message>
-        <location filename="../../ui/controllers/language_controller.cpp" line="+97"/>
+        <location filename="../../ui/controllers/language_controller.cpp" line="+108"/>
+        <source>Geste workbench</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+5"/>
         <source>&amp;Language</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1667,12 +1861,17 @@ Correct the file, or load, compute or choose another calibration.</source>
 <context>
     <name>geste::app::MainWindow</name>
     <message>
-        <location filename="../../ui/views/main_window.cpp" line="+96"/>
+        <location filename="../../ui/views/main_window.cpp" line="+119"/>
         <source>Geste workbench</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location line="+31"/>
+        <location line="+34"/>
+        <source>Language: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+42"/>
         <source>Session, calibration and processing</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1707,7 +1906,17 @@ Correct the file, or load, compute or choose another calibration.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location line="+15"/>
+        <location line="+4"/>
+        <source>Stop: the project is neither saved nor opened</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Checking the session&apos;s fingerprint…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+14"/>
         <source>&amp;Open…</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1808,11 +2017,26 @@ Correct the file, or load, compute or choose another calibration.</source>
     </message>
     <message>
         <location line="+1"/>
-        <source>Show the whole session</source>
+        <source>Show the whole session, every value axis fitted</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+237"/>
+        <source>Unsaved changes</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Save the markers, cursors, calibration and options of this session as a project?</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Without saving they are lost.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="-235"/>
         <source>Place cursor &amp;A</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1883,11 +2107,21 @@ Correct the file, or load, compute or choose another calibration.</source>
     </message>
     <message>
         <location line="+2"/>
+        <source>&amp;Keyboard and mouse</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Every gesture of the plots and every shortcut</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+2"/>
         <source>&amp;About Geste workbench</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location line="+51"/>
+        <location line="+63"/>
         <source>&amp;File</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1932,17 +2166,12 @@ Correct the file, or load, compute or choose another calibration.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location line="+25"/>
+        <location line="+14"/>
         <source>Opening cancelled</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location line="+6"/>
-        <source>Language changed: new dialogs use it now, the whole window after a restart.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+14"/>
+        <location line="+15"/>
         <source>Processing failed: %1</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1972,7 +2201,7 @@ Correct the file, or load, compute or choose another calibration.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+13"/>
         <source>Project saved to %1</source>
         <translation type="unfinished"></translation>
     </message>
@@ -2315,17 +2544,17 @@ Correct the file, or load, compute or choose another calibration.</source>
 <context>
     <name>geste::app::ProjectController</name>
     <message>
-        <location filename="../../ui/controllers/project_controller.cpp" line="+16"/>
+        <location filename="../../ui/controllers/project_controller.cpp" line="+17"/>
         <source>Geste projects (*.geste);;All files (*)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location line="+44"/>
+        <location line="+63"/>
         <source>Open a session before saving a project.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location line="+35"/>
+        <location line="+50"/>
         <source>The session %1 was not at its saved place; the same file (same SHA-256) was found at %2 and is used.</source>
         <translation type="unfinished"></translation>
     </message>
@@ -2340,12 +2569,12 @@ Correct the file, or load, compute or choose another calibration.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location line="+56"/>
+        <location line="+62"/>
         <source>Save project</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+11"/>
         <source>Open project</source>
         <translation type="unfinished"></translation>
     </message>
@@ -2378,7 +2607,7 @@ Correct the file, or load, compute or choose another calibration.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location line="+42"/>
+        <location line="+41"/>
         <source>Eq. 9 uncertainty</source>
         <translation type="unfinished"></translation>
     </message>
@@ -2444,13 +2673,13 @@ Correct the file, or load, compute or choose another calibration.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+4"/>
         <source>Date of the session: the magnetic field changes over the years (WMM2025 covers 2025 to 2030)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
         <location line="+2"/>
-        <source>Gravity at the site (the seed&apos;s 9.81 m/s² by default)</source>
+        <source>Gravity at the site (the report&apos;s 9.81 m/s² by default)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -2512,7 +2741,7 @@ Correct the file, or load, compute or choose another calibration.</source>
 <context>
     <name>geste::app::StartPage</name>
     <message>
-        <location filename="../../ui/views/start_page.cpp" line="+23"/>
+        <location filename="../../ui/views/start_page.cpp" line="+24"/>
         <source>Archery draw</source>
         <translation type="unfinished"></translation>
     </message>
@@ -2543,6 +2772,26 @@ Correct the file, or load, compute or choose another calibration.</source>
     </message>
     <message>
         <location line="+2"/>
+        <source>Pushes on a table</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The dynamic mode: free about z, pushed and stopped — earth-frame acceleration, velocity and position</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Metal nearby</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Holds with the field disturbed up to 2×: what the disturbance shading and the refused calibration look like</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+3"/>
         <source>Calibration tumble</source>
         <translation type="unfinished"></translation>
     </message>
@@ -2575,7 +2824,7 @@ Correct the file, or load, compute or choose another calibration.</source>
 <context>
     <name>geste::app::WorkPanel</name>
     <message>
-        <location filename="../../ui/views/work_panel.cpp" line="+25"/>
+        <location filename="../../ui/views/work_panel.cpp" line="+26"/>
         <source>%1
 %2</source>
         <translation type="unfinished"></translation>

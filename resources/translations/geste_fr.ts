@@ -22,12 +22,7 @@
 <context>
     <name>QObject</name>
     <message>
-        <location filename="../../ui/views/inspector_panel.cpp" line="+54"/>
-        <source>%1 (%2)</source>
-        <translation>%1 (%2)</translation>
-    </message>
-    <message>
-        <location line="+13"/>
+        <location filename="../../ui/views/inspector_panel.cpp" line="+103"/>
         <source>—</source>
         <translation>—</translation>
     </message>
@@ -239,7 +234,7 @@
         <translation>Force et puissance</translation>
     </message>
     <message>
-        <location line="+121"/>
+        <location line="+126"/>
         <source>Angle (deg)</source>
         <translation>Angle (°)</translation>
     </message>
@@ -755,9 +750,20 @@ Corrigez le fichier, ou chargez, calculez ou choisissez un autre étalonnage.</t
 <context>
     <name>geste::app::ChannelChartView</name>
     <message>
-        <location filename="../../ui/views/channel_chart_view.cpp" line="+54"/>
+        <location filename="../../ui/views/channel_chart_view.cpp" line="+57"/>
+        <location line="+120"/>
         <source>Time (s)</source>
         <translation>Temps (s)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Time (min:s)</source>
+        <translation>Temps (min:s)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Time (h:min:s)</source>
+        <translation>Temps (h:min:s)</translation>
     </message>
 </context>
 <context>
@@ -1168,6 +1174,179 @@ Corrigez le fichier, ou chargez, calculez ou choisissez un autre étalonnage.</t
     </message>
 </context>
 <context>
+    <name>geste::app::GesturesDialog</name>
+    <message>
+        <location filename="../../ui/dialogs/gestures_dialog.cpp" line="+19"/>
+        <source>Mouse wheel over a chart</source>
+        <translation>Molette sur un graphique</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Zoom the time axis around the pointer (every chart follows)</source>
+        <translation>Zoomer l’axe du temps autour du pointeur (tous les graphiques suivent)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Shift + mouse wheel</source>
+        <translation>Maj + molette</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Zoom this chart&apos;s value axis around the pointer</source>
+        <translation>Zoomer l’axe des valeurs de ce graphique autour du pointeur</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Left drag on a chart</source>
+        <translation>Glisser avec le bouton gauche</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Zoom into the span drawn</source>
+        <translation>Zoomer sur l’intervalle tracé</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Right or middle drag</source>
+        <translation>Glisser avec le bouton droit ou du milieu</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Pan the time axis</source>
+        <translation>Déplacer l’axe du temps</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Horizontal wheel, trackpad swipe</source>
+        <translation>Molette horizontale, balayage du pavé tactile</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Pan</source>
+        <translation>Déplacer</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Click on a chart</source>
+        <translation>Clic sur un graphique</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Place cursor A there</source>
+        <translation>Y placer le curseur A</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Ctrl + click</source>
+        <translation>Ctrl + clic</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Place cursor B there</source>
+        <translation>Y placer le curseur B</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Drag a cursor</source>
+        <translation>Glisser un curseur</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Move it</source>
+        <translation>Le déplacer</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Shift + left drag</source>
+        <translation>Maj + glisser à gauche</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Select a range (its statistics in the Inspector)</source>
+        <translation>Sélectionner un intervalle (ses statistiques dans l’inspecteur)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Click a legend entry</source>
+        <translation>Clic sur une entrée de la légende</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Hide or show that curve</source>
+        <translation>Masquer ou afficher cette courbe</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Left, Right (on a chart)</source>
+        <translation>Gauche, Droite (sur un graphique)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Pan by a tenth of the view</source>
+        <translation>Déplacer d’un dixième de la vue</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>+, − (on a chart)</source>
+        <translation>+, − (sur un graphique)</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Zoom in, out</source>
+        <translation>Zoomer, dézoomer</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Drag in the overview strip</source>
+        <translation>Glisser dans la bande d’aperçu</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Move the view; a press outside the frame centres it there</source>
+        <translation>Déplacer la vue ; un clic hors du cadre l’y centre</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Wheel over the overview strip</source>
+        <translation>Molette sur la bande d’aperçu</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Zoom</source>
+        <translation>Zoomer</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Drop a file on the window</source>
+        <translation>Déposer un fichier sur la fenêtre</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Open it</source>
+        <translation>L’ouvrir</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Keyboard and mouse</source>
+        <translation>Clavier et souris</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source> or </source>
+        <translation> ou </translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Gesture or key</source>
+        <translation>Geste ou touche</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>What it does</source>
+        <translation>Effet</translation>
+    </message>
+</context>
+<context>
     <name>geste::app::ImportController</name>
     <message>
         <location filename="../../ui/controllers/import_controller.cpp" line="+31"/>
@@ -1450,7 +1629,17 @@ Corrigez le fichier, ou chargez, calculez ou choisissez un autre étalonnage.</t
 <context>
     <name>geste::app::InspectorPanel</name>
     <message>
-        <location filename="../../ui/views/inspector_panel.cpp" line="+47"/>
+        <location filename="../../ui/views/inspector_panel.cpp" line="-47"/>
+        <source>%1 (%2)</source>
+        <translation>%1 (%2)</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>%1 — %2</source>
+        <translation>%1 — %2</translation>
+    </message>
+    <message>
+        <location line="+96"/>
         <source>Cursors A / B</source>
         <translation>Curseurs A / B</translation>
     </message>
@@ -1462,18 +1651,18 @@ Corrigez le fichier, ou chargez, calculez ou choisissez un autre étalonnage.</t
     </message>
     <message>
         <location line="-27"/>
-        <location line="+126"/>
+        <location line="+125"/>
         <source>A</source>
         <translation>A</translation>
     </message>
     <message>
-        <location line="-126"/>
-        <location line="+127"/>
+        <location line="-125"/>
+        <location line="+126"/>
         <source>B</source>
         <translation>B</translation>
     </message>
     <message>
-        <location line="-127"/>
+        <location line="-126"/>
         <source>B − A</source>
         <translation>B − A</translation>
     </message>
@@ -1568,7 +1757,7 @@ Corrigez le fichier, ou chargez, calculez ou choisissez un autre étalonnage.</t
         <translation>Repères</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+10"/>
         <source>Add</source>
         <translation>Ajouter</translation>
     </message>
@@ -1619,7 +1808,7 @@ Corrigez le fichier, ou chargez, calculez ou choisissez un autre étalonnage.</t
         <translation>Δt %1 s</translation>
     </message>
     <message>
-        <location line="+21"/>
+        <location line="+24"/>
         <source>Shift+drag on a chart, or place A and B and press Select A–B.</source>
         <translation>Maj+glisser sur un graphique, ou placez A et B puis appuyez sur Sélectionner A–B.</translation>
     </message>
@@ -1632,7 +1821,7 @@ Corrigez le fichier, ou chargez, calculez ou choisissez un autre étalonnage.</t
         </translation>
     </message>
     <message>
-        <location line="+25"/>
+        <location line="+36"/>
         <source>No attitude yet: process the session to see the medallion.</source>
         <translation>Pas encore d’attitude : calculez la session pour voir le médaillon.</translation>
     </message>
@@ -1655,7 +1844,12 @@ Corrigez le fichier, ou chargez, calculez ou choisissez un autre étalonnage.</t
 <context>
     <name>geste::app::LanguageController</name>
     <message>
-        <location filename="../../ui/controllers/language_controller.cpp" line="+97"/>
+        <location filename="../../ui/controllers/language_controller.cpp" line="+108"/>
+        <source>Geste workbench</source>
+        <translation>Atelier Geste</translation>
+    </message>
+    <message>
+        <location line="+5"/>
         <source>&amp;Language</source>
         <translation>&amp;Langue</translation>
     </message>
@@ -1668,12 +1862,17 @@ Corrigez le fichier, ou chargez, calculez ou choisissez un autre étalonnage.</t
 <context>
     <name>geste::app::MainWindow</name>
     <message>
-        <location filename="../../ui/views/main_window.cpp" line="+96"/>
+        <location filename="../../ui/views/main_window.cpp" line="+119"/>
         <source>Geste workbench</source>
         <translation>Atelier Geste</translation>
     </message>
     <message>
-        <location line="+31"/>
+        <location line="+34"/>
+        <source>Language: %1</source>
+        <translation>Langue : %1</translation>
+    </message>
+    <message>
+        <location line="+42"/>
         <source>Session, calibration and processing</source>
         <translation>Session, étalonnage et calcul</translation>
     </message>
@@ -1708,7 +1907,17 @@ Corrigez le fichier, ou chargez, calculez ou choisissez un autre étalonnage.</t
         <translation>Arrêter l’export : rien n’est écrit</translation>
     </message>
     <message>
-        <location line="+15"/>
+        <location line="+4"/>
+        <source>Stop: the project is neither saved nor opened</source>
+        <translation>Arrêter : le projet n’est ni enregistré ni ouvert</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Checking the session&apos;s fingerprint…</source>
+        <translation>Vérification de l’empreinte de la session…</translation>
+    </message>
+    <message>
+        <location line="+14"/>
         <source>&amp;Open…</source>
         <translation>&amp;Ouvrir…</translation>
     </message>
@@ -1809,11 +2018,26 @@ Corrigez le fichier, ou chargez, calculez ou choisissez un autre étalonnage.</t
     </message>
     <message>
         <location line="+1"/>
-        <source>Show the whole session</source>
-        <translation>Afficher toute la session</translation>
+        <source>Show the whole session, every value axis fitted</source>
+        <translation>Afficher toute la session, chaque axe des valeurs ajusté</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+237"/>
+        <source>Unsaved changes</source>
+        <translation>Modifications non enregistrées</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Save the markers, cursors, calibration and options of this session as a project?</source>
+        <translation>Enregistrer les repères, curseurs, l’étalonnage et les options de cette session dans un projet ?</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Without saving they are lost.</source>
+        <translation>Sans enregistrement, ils sont perdus.</translation>
+    </message>
+    <message>
+        <location line="-235"/>
         <source>Place cursor &amp;A</source>
         <translation>Placer le curseur &amp;A</translation>
     </message>
@@ -1884,11 +2108,21 @@ Corrigez le fichier, ou chargez, calculez ou choisissez un autre étalonnage.</t
     </message>
     <message>
         <location line="+2"/>
+        <source>&amp;Keyboard and mouse</source>
+        <translation>&amp;Clavier et souris</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Every gesture of the plots and every shortcut</source>
+        <translation>Tous les gestes des graphiques et tous les raccourcis</translation>
+    </message>
+    <message>
+        <location line="+2"/>
         <source>&amp;About Geste workbench</source>
         <translation>À &amp;propos de l’atelier Geste</translation>
     </message>
     <message>
-        <location line="+51"/>
+        <location line="+63"/>
         <source>&amp;File</source>
         <translation>&amp;Fichier</translation>
     </message>
@@ -1933,17 +2167,12 @@ Corrigez le fichier, ou chargez, calculez ou choisissez un autre étalonnage.</t
         <translation>Lecture de %1</translation>
     </message>
     <message>
-        <location line="+25"/>
+        <location line="+14"/>
         <source>Opening cancelled</source>
         <translation>Ouverture annulée</translation>
     </message>
     <message>
-        <location line="+6"/>
-        <source>Language changed: new dialogs use it now, the whole window after a restart.</source>
-        <translation>Langue changée : les nouvelles fenêtres l’utilisent dès maintenant, toute la fenêtre après un redémarrage.</translation>
-    </message>
-    <message>
-        <location line="+14"/>
+        <location line="+15"/>
         <source>Processing failed: %1</source>
         <translation>Le calcul a échoué : %1</translation>
     </message>
@@ -1973,7 +2202,7 @@ Corrigez le fichier, ou chargez, calculez ou choisissez un autre étalonnage.</t
         <translation>Le fichier n’a pas pu être écrit.</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+13"/>
         <source>Project saved to %1</source>
         <translation>Projet enregistré dans %1</translation>
     </message>
@@ -2316,17 +2545,17 @@ Corrigez le fichier, ou chargez, calculez ou choisissez un autre étalonnage.</t
 <context>
     <name>geste::app::ProjectController</name>
     <message>
-        <location filename="../../ui/controllers/project_controller.cpp" line="+16"/>
+        <location filename="../../ui/controllers/project_controller.cpp" line="+17"/>
         <source>Geste projects (*.geste);;All files (*)</source>
         <translation>Projets Geste (*.geste);;Tous les fichiers (*)</translation>
     </message>
     <message>
-        <location line="+44"/>
+        <location line="+63"/>
         <source>Open a session before saving a project.</source>
         <translation>Ouvrez une session avant d’enregistrer un projet.</translation>
     </message>
     <message>
-        <location line="+35"/>
+        <location line="+50"/>
         <source>The session %1 was not at its saved place; the same file (same SHA-256) was found at %2 and is used.</source>
         <translation>La session %1 n’était pas à l’emplacement enregistré ; le même fichier (même SHA-256) a été trouvé en %2 et il est utilisé.</translation>
     </message>
@@ -2341,12 +2570,12 @@ Corrigez le fichier, ou chargez, calculez ou choisissez un autre étalonnage.</t
         <translation>la session %1 est introuvable (cherchée aussi à côté du projet). Remettez le fichier en place, ou placez-le à côté du fichier projet, puis rouvrez le projet.</translation>
     </message>
     <message>
-        <location line="+56"/>
+        <location line="+62"/>
         <source>Save project</source>
         <translation>Enregistrer le projet</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+11"/>
         <source>Open project</source>
         <translation>Ouvrir un projet</translation>
     </message>
@@ -2379,7 +2608,7 @@ Corrigez le fichier, ou chargez, calculez ou choisissez un autre étalonnage.</t
         <translation>pas d’attitude</translation>
     </message>
     <message>
-        <location line="+42"/>
+        <location line="+41"/>
         <source>Eq. 9 uncertainty</source>
         <translation>Incertitude (éq. 9)</translation>
     </message>
@@ -2445,14 +2674,14 @@ Corrigez le fichier, ou chargez, calculez ou choisissez un autre étalonnage.</t
         <translation>Hauteur au-dessus de l’ellipsoïde WGS 84</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+4"/>
         <source>Date of the session: the magnetic field changes over the years (WMM2025 covers 2025 to 2030)</source>
         <translation>Date de la session : le champ magnétique change au fil des ans (WMM2025 couvre 2025 à 2030)</translation>
     </message>
     <message>
         <location line="+2"/>
-        <source>Gravity at the site (the seed&apos;s 9.81 m/s² by default)</source>
-        <translation>Pesanteur au lieu (9,81 m/s² du rapport par défaut)</translation>
+        <source>Gravity at the site (the report&apos;s 9.81 m/s² by default)</source>
+        <translation>Pesanteur sur le site (9,81 m/s² du rapport par défaut)</translation>
     </message>
     <message>
         <location line="+1"/>
@@ -2513,7 +2742,7 @@ Corrigez le fichier, ou chargez, calculez ou choisissez un autre étalonnage.</t
 <context>
     <name>geste::app::StartPage</name>
     <message>
-        <location filename="../../ui/views/start_page.cpp" line="+23"/>
+        <location filename="../../ui/views/start_page.cpp" line="+24"/>
         <source>Archery draw</source>
         <translation>Tir à l’arc</translation>
     </message>
@@ -2544,6 +2773,26 @@ Corrigez le fichier, ou chargez, calculez ou choisissez un autre étalonnage.</t
     </message>
     <message>
         <location line="+2"/>
+        <source>Pushes on a table</source>
+        <translation>Poussées sur une table</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The dynamic mode: free about z, pushed and stopped — earth-frame acceleration, velocity and position</source>
+        <translation>Le mode dynamique : libre autour de z, poussé puis arrêté — accélération, vitesse et position dans le repère terrestre</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Metal nearby</source>
+        <translation>Métal à proximité</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Holds with the field disturbed up to 2×: what the disturbance shading and the refused calibration look like</source>
+        <translation>Maintiens avec le champ perturbé jusqu’à 2× : l’aspect des zones perturbées et d’un étalonnage refusé</translation>
+    </message>
+    <message>
+        <location line="+3"/>
         <source>Calibration tumble</source>
         <translation>Rotation d’étalonnage</translation>
     </message>
@@ -2576,7 +2825,7 @@ Corrigez le fichier, ou chargez, calculez ou choisissez un autre étalonnage.</t
 <context>
     <name>geste::app::WorkPanel</name>
     <message>
-        <location filename="../../ui/views/work_panel.cpp" line="+25"/>
+        <location filename="../../ui/views/work_panel.cpp" line="+26"/>
         <source>%1
 %2</source>
         <translation>%1

@@ -35,6 +35,8 @@ class StartPageTest : public QObject {
     QCOMPARE(names, (QStringList{QStringLiteral("sample-archery-draw"),
                                  QStringLiteral("sample-static-poses"),
                                  QStringLiteral("sample-guided-lift"),
+                                 QStringLiteral("sample-dynamic-z"),
+                                 QStringLiteral("sample-magnetic-disturbance"),
                                  QStringLiteral("sample-calibration-tumble")}));
     QCOMPARE(page.sampleButtons().front()->text(), QStringLiteral("Archery draw"));
     QVERIFY(!page.sampleButtons().front()->toolTip().isEmpty());

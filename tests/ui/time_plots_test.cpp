@@ -125,7 +125,7 @@ void TimePlotsTest::wheelZoomKeepsTheTimeUnderTheCursor() {
                     Qt::NoModifier, Qt::NoScrollPhase, false);
   QApplication::sendEvent(c->viewport(), &wheel);
   const TimeRange after = window_->visible();
-  QVERIFY(near(after.spanS(), 80.0, 1e-9));  // one notch: 80 % of the span
+  QVERIFY(near(after.spanS(), 100.0 * kWheelZoomPerNotch, 1e-9));  // one notch
   const double t_after = timeAtPixel(after, plot.left(), plot.width(), pos.x());
   QVERIFY(near(t_after, t_before, 1e-9));
   QVERIFY(near(t_before, 70.0, 0.5));  // 30 % into [40, 140]

@@ -18,7 +18,6 @@ class TimeRangeTest : public QObject {
   void zoomKeepsTheAnchorInPlace();
   void clampMovesInsteadOfCutting();
   void clampHonoursMinimumAndMaximumSpan();
-  void niceTicksAreRoundAndNearTheTarget();
   void windowSpeaksOnlyOnChange();
   void windowZoomAndPanStayInside();
 };
@@ -57,29 +56,6 @@ void TimeRangeTest::clampHonoursMinimumAndMaximumSpan() {
   QVERIFY(nonsense.begin_s >= 0.0 && nonsense.end_s <= 100.0);
 }
 
-void TimeRangeTest::niceTicksAreRoundAndNearTheTarget() {
-  std::mt19937 prng(9);
-  std::uniform_real_distribution<double> exponent(-6.0, 6.0);
-  for (int k = 0; k < 500; ++k) {
-    const double span = std::pow(10.0, exponent(prng));
-    const int target = std::uniform_int_distribution<int>(2, 12)(prng);
-    const TickSpacing t = niceTicks(span, target);
-    const double mantissa = t.interval / std::pow(10.0, std::floor(std::log10(t.interval) + 1e-9));
-    QVERIFY2(std::abs(mantissa - 1.0) < 1e-9 || std::abs(mantissa - 2.0) < 1e-9 ||
-                 std::abs(mantissa - 5.0) < 1e-9,
-             qPrintable(QString::number(t.interval)));
-    const double count = span / t.interval;
-    QVERIFY(count <= target + 1e-9);
-    QVERIFY(count >= target / 5.0 - 1e-9);
-    // Enough decimals to write the interval exactly, and not one more.
-    const double scaled = t.interval * std::pow(10.0, t.decimals);
-    QVERIFY(std::abs(scaled - std::round(scaled)) < 1e-6 * scaled);
-    if (t.decimals > 0) {
-      const double fewer = t.interval * std::pow(10.0, t.decimals - 1);
-      QVERIFY(std::abs(fewer - std::round(fewer)) > 1e-6);
-    }
-  }
-}
 
 void TimeRangeTest::windowSpeaksOnlyOnChange() {
   TimeWindow window;

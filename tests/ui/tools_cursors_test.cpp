@@ -138,6 +138,7 @@ class ToolsCursorsTest : public QObject {
   void keysPlaceCursorsInTheMiddleOfTheView();
   void cursorsStayInsideTheSession();
   void newSessionClearsCursorsRangeAndMarkers();
+  void numbersAreNeverCutAndTablesGrowWithTheDock();
 };
 
 void ToolsCursorsTest::everyChartGetsAnOverlay() {
@@ -146,7 +147,14 @@ void ToolsCursorsTest::everyChartGetsAnOverlay() {
   for (std::size_t i = 0; i < 3; ++i) QTRY_VERIFY(w.overlay(i) != nullptr);
   // 7 channels, all visible.
   QCOMPARE(w.tools()->curves().size(), std::size_t{7});
-  QCOMPARE(w.window.views().inspector->cursorTable()->rowCount(), 7);
+  // Under a header row per chart: Accelerometer, Magnetometer, Supply.
+  const InspectorPanel* inspector = w.window.views().inspector;
+  QCOMPARE(inspector->cursorTable()->rowCount(), 7 + 3);
+  QCOMPARE(inspector->cursorTable()->item(0, 0)->text(),
+           w.window.views().plots->charts()[0]->group().title);
+  QCOMPARE(inspector->cursorTableRow(0), 1);
+  QCOMPARE(inspector->cursorTableRow(3), 5);  // hx, after the Magnetometer header
+  QCOMPARE(inspector->cursorTable()->columnSpan(4, 0), InspectorPanel::kCursorColumns);
 }
 
 void ToolsCursorsTest::clickPlacesCursorAAndCtrlClickCursorB() {
@@ -181,6 +189,7 @@ void ToolsCursorsTest::cursorTableReadsTheNearestSamples() {
   const auto rows = w.tools()->cursorReadouts();
   QCOMPARE(rows.size(), std::size_t{7});
   const QTableWidget* table = w.window.views().inspector->cursorTable();
+  const InspectorPanel* inspector = w.window.views().inspector;
   for (std::size_t r = 0; r < rows.size(); ++r) {
     const std::size_t c = channelIndex(s, rows[r].curve.label.toStdString().c_str());
     QVERIFY(c < s.channels.size());
@@ -189,7 +198,7 @@ void ToolsCursorsTest::cursorTableReadsTheNearestSamples() {
     QCOMPARE(*rows[r].at_a, va);
     QCOMPARE(*rows[r].at_b, vb);
     QCOMPARE(*rows[r].delta(), vb - va);
-    const int row = static_cast<int>(r);
+    const int row = inspector->cursorTableRow(r);
     QVERIFY(shownAs(cellNumber(table, row, InspectorPanel::kCursorA), va));
     QVERIFY(shownAs(cellNumber(table, row, InspectorPanel::kCursorB), vb));
     QVERIFY(shownAs(cellNumber(table, row, InspectorPanel::kCursorDelta), vb - va));
@@ -217,7 +226,7 @@ void ToolsCursorsTest::rangeBetweenCursorsGivesTheSamplesStatistics() {
   const auto rows = w.tools()->rangeStats();
   QCOMPARE(rows.size(), std::size_t{7});
   const QTableWidget* table = w.window.views().inspector->rangeTable();
-  QCOMPARE(table->rowCount(), 7);
+  QCOMPARE(table->rowCount(), 7 + 3);
   for (std::size_t r = 0; r < rows.size(); ++r) {
     const std::size_t c = channelIndex(s, rows[r].curve.label.toStdString().c_str());
     const Expected e = statsByScan(s, c, ta, tb);
@@ -232,7 +241,7 @@ void ToolsCursorsTest::rangeBetweenCursorsGivesTheSamplesStatistics() {
     QCOMPARE(got.min, static_cast<double>(e.min));
     QCOMPARE(got.max, static_cast<double>(e.max));
     QVERIFY(close(got.rms, e.rms));
-    const int row = static_cast<int>(r);
+    const int row = w.window.views().inspector->rangeTableRow(r);
     QVERIFY(shownAs(cellNumber(table, row, InspectorPanel::kRangeMean), e.mean));
     QVERIFY(shownAs(cellNumber(table, row, InspectorPanel::kRangeStd), e.std));
     QVERIFY(shownAs(cellNumber(table, row, InspectorPanel::kRangeMin), e.min));
@@ -264,7 +273,7 @@ void ToolsCursorsTest::shiftDragSelectsARangeWithoutPanning() {
   QVERIFY(std::abs(range->begin_s - (before.begin_s + 0.2 * before.spanS())) <= px_s);
   QVERIFY(std::abs(range->end_s - (before.begin_s + 0.5 * before.spanS())) <= px_s);
   QCOMPARE(w.window.workbench()->timeWindow()->visible(), before);
-  QCOMPARE(w.window.views().inspector->rangeTable()->rowCount(), 7);
+  QCOMPARE(w.window.views().inspector->rangeTable()->rowCount(), 7 + 3);
 }
 
 void ToolsCursorsTest::draggingACursorMovesItWithoutZooming() {
@@ -330,9 +339,9 @@ void ToolsCursorsTest::hiddenCurveLeavesTheTables() {
   Window w;
   QTRY_VERIFY(w.overlay() != nullptr);
   w.tools()->placeCursorA(5.0);
-  QCOMPARE(w.window.views().inspector->cursorTable()->rowCount(), 7);
+  QCOMPARE(w.window.views().inspector->cursorTable()->rowCount(), 7 + 3);
   w.chart()->series()[1]->setVisible(false);  // what a click on "ay" in the legend does
-  QTRY_COMPARE(w.window.views().inspector->cursorTable()->rowCount(), 6);
+  QTRY_COMPARE(w.window.views().inspector->cursorTable()->rowCount(), 6 + 3);
   for (const CurveRef& c : w.tools()->curves()) QVERIFY(c.label != QStringLiteral("ay"));
 }
 
@@ -382,6 +391,30 @@ void ToolsCursorsTest::newSessionClearsCursorsRangeAndMarkers() {
   QVERIFY(!w.tools()->cursors()->range());
   QCOMPARE(w.tools()->markers()->rowCount(), 0);
   QTRY_VERIFY(w.overlay() != nullptr);  // the new charts have overlays too
+}
+
+void ToolsCursorsTest::numbersAreNeverCutAndTablesGrowWithTheDock() {
+  Window w;
+  w.window.resize(1400, 700);
+  w.tools()->placeCursorA(12.2512);
+  w.tools()->placeCursorB(-1.0e9);  // clamped to the session's start
+  QTest::qWait(50);
+  QTableWidget* table = w.window.views().inspector->cursorTable();
+  const QFontMetrics metrics(table->font());
+  for (int r = 0; r < table->rowCount(); ++r) {
+    for (int c = InspectorPanel::kCursorA; c < table->columnCount(); ++c) {
+      const QTableWidgetItem* item = table->item(r, c);
+      if (item == nullptr) continue;
+      QVERIFY2(table->columnWidth(c) >= metrics.horizontalAdvance(item->text()),
+               qPrintable(item->text()));
+    }
+  }
+  const int short_height = table->height();
+  int all_rows = 0;
+  for (int r = 0; r < table->rowCount(); ++r) all_rows += table->rowHeight(r);
+  w.window.resize(1400, 1600);
+  QTRY_VERIFY(table->height() > short_height);
+  QTRY_VERIFY(table->viewport()->height() >= all_rows);  // every row in view, no scrolling
 }
 
 QTEST_MAIN(ToolsCursorsTest)

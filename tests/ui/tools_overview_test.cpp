@@ -78,7 +78,7 @@ void ToolsOverviewTest::wheelZoomsAroundThePointer() {
   QWheelEvent wheel(at, strip.mapToGlobal(at), QPoint(), QPoint(0, 120), Qt::NoButton,
                     Qt::NoModifier, Qt::NoScrollPhase, false);
   QApplication::sendEvent(&strip, &wheel);
-  QCOMPARE(window.visible(), zoomedAround({0.0, 60.0}, 15.0, 0.8));
+  QCOMPARE(window.visible(), zoomedAround({0.0, 60.0}, 15.0, kWheelZoomPerNotch));
 }
 
 void ToolsOverviewTest::stripIsInTheWindowUnderThePlots() {

@@ -3,6 +3,7 @@
 #include <QActionGroup>
 #include <QCoreApplication>
 #include <QLibraryInfo>
+#include <QGuiApplication>
 #include <QLocale>
 #include <QMenu>
 #include <QPointer>
@@ -79,10 +80,20 @@ void LanguageController::choose(Choice choice) {
   emit languageChanged(active_);
 }
 
+QLocale LanguageController::localeFor(const QString& language) {
+  const QLocale system = QLocale::system();
+  const QLocale::Language wanted = language == QLatin1String("fr") ? QLocale::French : QLocale::English;
+  if (system.language() == wanted) return system;  // the user's own variant (fr_CA, en_GB…)
+  return wanted == QLocale::French ? QLocale(QLocale::French, QLocale::France)
+                                   : QLocale(QLocale::English, QLocale::UnitedKingdom);
+}
+
 void LanguageController::install(const QString& language) {
   QCoreApplication::removeTranslator(app_.get());
   QCoreApplication::removeTranslator(&qt_);
   active_ = language;
+  // Numbers and dates in the language's own way (9,8100 · 21 déc. 2026); files never follow it.
+  QLocale::setDefault(localeFor(language));
   // English is the source language: its .qm only carries plural forms, loaded all the same.
   if (app_->load(QStringLiteral(":/i18n/geste_%1.qm").arg(language))) {
     QCoreApplication::installTranslator(app_.get());
@@ -90,6 +101,11 @@ void LanguageController::install(const QString& language) {
   if (qt_.load(QStringLiteral("qtbase_%1").arg(language),
                QLibraryInfo::path(QLibraryInfo::TranslationsPath))) {
     QCoreApplication::installTranslator(&qt_);
+  }
+  // The window system appends this to window titles that do not end with it: in the language
+  // of the titles, so the name is not said twice ("… — Atelier Geste — Geste workbench").
+  if (qobject_cast<QGuiApplication*>(QCoreApplication::instance()) != nullptr) {
+    QGuiApplication::setApplicationDisplayName(tr("Geste workbench"));
   }
 }
 

@@ -6,11 +6,11 @@
 //
 // One instance per application (instance(), parented to the QCoreApplication): main.cpp
 // applies the saved choice before the window is built, so every label is created in the
-// chosen language. A choice made later installs the new translators at once (every dialog
-// and message opened afterwards is in the new language) and the window's menus follow; the
-// panels built at start-up are translated at the next start (said in the status bar) — live
-// retranslation of every panel was rejected: each engineer's widget would need a
-// changeEvent(LanguageChange) handler repeating its labels.
+// chosen language. A choice made later installs the new translators at once; the window
+// rebuilds itself in the new language (MainWindow, on QEvent::LanguageChange), and every
+// dialog and message opened afterwards is in it. Numbers and dates follow the language too
+// (QLocale::setDefault: the system's own variant when it speaks that language, else fr_FR or
+// en_GB).
 //
 // lupdate (Qt 6.4) does not understand `namespace geste::app {`: it files a class's strings
 // under "MainWindow" where tr() asks for "geste::app::MainWindow", and a file's own tr()
@@ -18,9 +18,9 @@
 // to its last component, then to "geste::app" and "QObject" — rather than rewriting every
 // file's namespaces or hand-editing contexts after each lupdate.
 //
-// Numbers in the window use the system locale whatever the language (a French user reading
-// English labels still writes 9,81); files always follow docs/cli.md.
+// Files never follow the language: they always keep the contracts of docs/cli.md.
 
+#include <QLocale>
 #include <QObject>
 #include <QString>
 #include <QTranslator>
@@ -44,6 +44,8 @@ class LanguageController : public QObject {
   QString activeLanguage() const { return active_; }
   // The language the system locale gives: "fr" for any French locale, else "en".
   static QString systemLanguage();
+  // The locale numbers and dates follow in `language` ("fr", "en").
+  static QLocale localeFor(const QString& language);
 
   // Reads the saved choice and installs its translators (main.cpp, before the window).
   void applySaved();

@@ -12,15 +12,20 @@ ToolsController::ToolsController(TimeWindow* window, QObject* parent)
       cursors_(new CursorModel(this)),
       markers_(new MarkerModel(this)) {}
 
-void ToolsController::addCurveProvider(CurveProvider provider) {
-  providers_.push_back(std::move(provider));
+void ToolsController::addCurveProvider(const QObject* owner, CurveProvider provider) {
+  providers_.push_back({owner, std::move(provider)});
+  connect(owner, &QObject::destroyed, this, [this] {
+    std::erase_if(providers_, [](const OwnedProvider& p) { return p.owner.isNull(); });
+    emit curvesChanged();
+  });
   emit curvesChanged();
 }
 
 std::vector<CurveRef> ToolsController::curves() const {
   std::vector<CurveRef> all;
-  for (const CurveProvider& provider : providers_) {
-    for (CurveRef& curve : provider()) {
+  for (const OwnedProvider& provider : providers_) {
+    if (provider.owner.isNull()) continue;  // being destroyed
+    for (CurveRef& curve : provider.provide()) {
       if (curve.isValid()) all.push_back(std::move(curve));
     }
   }

@@ -9,6 +9,7 @@
 // pipeline's result, statistics are of those samples, the attitude is the result's.
 
 #include <QObject>
+#include <QPointer>
 #include <QString>
 #include <map>
 #include <memory>
@@ -37,8 +38,9 @@ class ToolsController : public QObject {
   TimeWindow* timeWindow() const { return window_; }
 
   // Where the visible curves come from (MainWindow: every chart of the plots). More than one
-  // may be added; their curves are listed in the order they were added.
-  void addCurveProvider(CurveProvider provider);
+  // may be added; their curves are listed in the order they were added. A provider lives as
+  // long as its `owner`: a window rebuilt in another language drops the old one.
+  void addCurveProvider(const QObject* owner, CurveProvider provider);
   std::vector<CurveRef> curves() const;
   // A curve was shown or hidden, charts were replaced: the panel refreshes.
   void notifyCurvesChanged() { emit curvesChanged(); }
@@ -103,7 +105,11 @@ class ToolsController : public QObject {
   TimeWindow* window_;
   CursorModel* cursors_;
   MarkerModel* markers_;
-  std::vector<CurveProvider> providers_;
+  struct OwnedProvider {
+    QPointer<const QObject> owner;
+    CurveProvider provide;
+  };
+  std::vector<OwnedProvider> providers_;
   AttitudeAt attitude_;
 
   // Built on first use per curve (O(n), ~1 ms per 100 k samples), dropped with its owner.

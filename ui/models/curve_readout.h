@@ -23,6 +23,7 @@ namespace geste::app {
 
 struct CurveRef {
   QString label;  // the legend's text: "ax", "roll", "|G|"
+  QString group;  // the title of the chart that draws it: "Calibrated acceleration (sensor frame)"
   QString unit;   // "V", "deg", "m/s²"; empty when unknown
   QColor colour;
   const QObject* chart = nullptr;  // the chart that draws it (null: drawn nowhere)

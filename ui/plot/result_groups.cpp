@@ -92,10 +92,13 @@ struct ResultPlotData::Store {
 namespace {
 
 // Adds curves to a store and charts to a list, skipping what the result did not compute.
+// Relabelling (`relabel`): the curves are already in the store; only the charts are described
+// again, in the language now installed, with the same curve indices (same order, same rule).
 class ChartBuilder {
  public:
-  ChartBuilder(ResultPlotData::Store& store, std::vector<ResultChart>& charts)
-      : store_(store), charts_(charts) {}
+  // `store` null: relabelling (the curves are already there, their indices are counted).
+  ChartBuilder(const TimeBase& time, ResultPlotData::Store* store, std::vector<ResultChart>& charts)
+      : time_(time), store_(store), charts_(charts) {}
 
   // Starts a chart; finish() keeps it when it got at least one curve.
   void begin(PlotGroup group, const char* id, const QString& title, const QString& axis,
@@ -110,15 +113,15 @@ class ChartBuilder {
   // Adds `values` as a curve; returns its channel index, or nullopt when it is empty.
   std::optional<std::size_t> curve(const QString& label, const QColor& colour,
                                    const std::vector<double>& values) {
-    if (values.empty() || values.size() != store_.time.size()) return std::nullopt;
+    if (values.empty() || values.size() != time_.size()) return std::nullopt;
     const std::size_t index = addChannel(values);
     chart_.channels.channels.push_back(PlotChannel{index, label, colour});
     return index;
   }
   void band(std::optional<std::size_t> of, const std::vector<double>& lower,
             const std::vector<double>& upper, const QColor& colour) {
-    if (!of || lower.size() != store_.time.size() ||
-        upper.size() != store_.time.size()) {
+    if (!of || lower.size() != time_.size() ||
+        upper.size() != time_.size()) {
       return;
     }
     const std::size_t lo = addChannel(lower);
@@ -135,12 +138,14 @@ class ChartBuilder {
 
  private:
   std::size_t addChannel(const std::vector<double>& values) {
-    store_.curves.emplace_back(values);
-    return store_.curves.size() - 1;
+    if (store_ != nullptr) store_->curves.emplace_back(values);
+    return next_++;
   }
 
-  ResultPlotData::Store& store_;
+  const TimeBase& time_;
+  ResultPlotData::Store* store_;
   std::vector<ResultChart>& charts_;
+  std::size_t next_ = 0;  // the index of the next curve in the store
   ResultChart chart_;
 };
 
@@ -234,7 +239,7 @@ Result<std::shared_ptr<const ResultPlotData>> ResultPlotData::build(
 
   std::shared_ptr<ResultPlotData> data(new ResultPlotData);
   data->result_ = result;
-  ChartBuilder builder(*store, data->charts_);
+  ChartBuilder builder(store->time, store.get(), data->charts_);
   addCharts(builder, *result, store->bounds);
   for (const ResultChart& chart : data->charts_) {
     if (!chart.bands.empty()) data->has_bands_ = true;
@@ -256,6 +261,13 @@ Result<std::shared_ptr<const ResultPlotData>> ResultPlotData::build(
 }
 
 const TimeBase& ResultPlotData::time() const { return store_->time; }
+
+std::vector<ResultChart> ResultPlotData::chartsInCurrentLanguage() const {
+  std::vector<ResultChart> charts;
+  ChartBuilder builder(store_->time, nullptr, charts);
+  addCharts(builder, *store_->result, store_->bounds);
+  return charts;
+}
 
 const ResultChart* ResultPlotData::chart(const QString& id) const {
   for (const ResultChart& c : charts_) {

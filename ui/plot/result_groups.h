@@ -91,6 +91,9 @@ class ResultPlotData final : public PlotCurves {
   std::size_t curveCount() const override { return pyramids_.size(); }
   const MinMaxPyramid& pyramid(std::size_t index) const override { return pyramids_[index]; }
   const std::vector<ResultChart>& charts() const { return charts_; }
+  // The same charts described again in the language installed now (titles, axis titles,
+  // legends, references); the curve indices are the same. Cheap: no curve is touched.
+  std::vector<ResultChart> chartsInCurrentLanguage() const;
   const std::vector<SpanSet>& spans() const { return spans_; }
   // The chart of that id, or null.
   const ResultChart* chart(const QString& id) const;

@@ -34,19 +34,4 @@ double timeAtPixel(TimeRange range, double left_px, double width_px, double x_px
   return range.begin_s + (x_px - left_px) / width_px * range.spanS();
 }
 
-TickSpacing niceTicks(double span, int target_ticks) {
-  TickSpacing out;
-  if (!(span > 0.0) || !std::isfinite(span)) return out;
-  const double raw = span / std::max(1, target_ticks);
-  const double exponent = std::floor(std::log10(raw));
-  const double magnitude = std::pow(10.0, exponent);
-  const double fraction = raw / magnitude;
-  const double step = fraction <= 1.0 ? 1.0 : fraction <= 2.0 ? 2.0 : fraction <= 5.0 ? 5.0 : 10.0;
-  out.interval = step * magnitude;
-  // 10^k with k < 0 needs -k decimals; a step of 10 × 10^k one fewer.
-  const int k = static_cast<int>(exponent) + (step == 10.0 ? 1 : 0);
-  out.decimals = std::max(0, -k);
-  return out;
-}
-
 }  // namespace geste::app

@@ -30,12 +30,8 @@ TimeRange clampedTo(TimeRange range, TimeRange bounds, double min_span_s);
 // `width_px` wide.
 double timeAtPixel(TimeRange range, double left_px, double width_px, double x_px);
 
-// Round tick spacing for an axis spanning `span` with about `target_ticks` intervals: 1, 2 or
-// 5 × 10^k, and the number of decimals its labels need.
-struct TickSpacing {
-  double interval = 1.0;
-  int decimals = 0;
-};
-TickSpacing niceTicks(double span, int target_ticks);
+// One notch of the mouse wheel zooms to this fraction of the span (forward) or out by its
+// inverse: 30 minutes to 1 second in eight notches.
+inline constexpr double kWheelZoomPerNotch = 0.4;
 
 }  // namespace geste::app

@@ -1,6 +1,8 @@
 #include "ui/views/channel_chart_view.h"
 
 #include <QChart>
+#include <QFontMetrics>
+#include <QLocale>
 #include <QKeyEvent>
 #include <QLegend>
 #include <QLegendMarker>
@@ -11,16 +13,16 @@
 #include <cmath>
 #include <limits>
 
+#include "ui/plot/axis_ticks.h"
 #include "ui/plot/decimation.h"
 
 namespace geste::app {
 
 namespace {
-constexpr double kWheelZoomPerStep = 0.8;  // one wheel notch forward shows 80 % of the span
 constexpr double kKeyPanFraction = 0.1;    // an arrow key pans by a tenth of the span
 constexpr double kMinRubberBandPx = 4.0;   // a shorter drag is a click, not a zoom
-constexpr double kTimePxPerTick = 110.0;   // room for a time label such as "1234.5"
-constexpr double kValuePxPerTick = 40.0;
+constexpr double kLabelGapPx = 14.0;     // between two time labels
+constexpr double kValuePxPerTick = 28.0;  // a value label's height and a gap
 constexpr double kValueMargin = 0.05;  // of the data's span, above and below
 // The value axis spans at least this fraction of the level: a steady 5.000 V supply with
 // 0.2 mV of noise would otherwise fill its chart with the noise and read as a wild signal.
@@ -34,7 +36,7 @@ ChannelChartView::ChannelChartView(std::shared_ptr<const PlotCurves> curves, Cha
       curves_(std::move(curves)),
       group_(std::move(group)),
       window_(window),
-      time_axis_(new QValueAxis(this)),
+      time_axis_(new QCategoryAxis(this)),
       value_axis_(new QValueAxis(this)),
       rubber_band_(new QRubberBand(QRubberBand::Rectangle, viewport())) {
   QChart* c = chart();
@@ -50,8 +52,10 @@ ChannelChartView::ChannelChartView(std::shared_ptr<const PlotCurves> curves, Cha
   c->legend()->setAlignment(Qt::AlignRight);
   c->legend()->setVisible(true);
 
+  c->setLocalizeNumbers(true);
   time_axis_->setTitleVisible(false);
   time_axis_->setTitleText(tr("Time (s)"));
+  time_axis_->setLabelsPosition(QCategoryAxis::AxisLabelsPositionOnValue);
   value_axis_->setTitleText(group_.value_axis_title);
   c->addAxis(time_axis_, Qt::AlignBottom);
   c->addAxis(value_axis_, Qt::AlignLeft);
@@ -135,9 +139,12 @@ void ChannelChartView::redraw() {
     if (series_[k]->isVisible() && series_[k]->count() > 0) series_[k]->clear();
   }
   applying_ = true;
-  setAxisRange(time_axis_, visible.begin_s, visible.end_s, width_px, kTimePxPerTick);
+  setTimeRange(visible.begin_s, visible.end_s, width_px);
   applying_ = false;
-  if (lo <= hi) {  // else nothing is visible: the value axis stays as it is
+  const double height_px = plot.height() > 1.0 ? plot.height() : 100.0;
+  if (value_zoom_) {
+    setValueRange(value_zoom_->first, value_zoom_->second, height_px);
+  } else if (lo <= hi) {  // else nothing is visible: the value axis stays as it is
     const double level = std::max(std::abs(lo), std::abs(hi));
     const double min_span = std::max(kMinValueSpanFraction * level, 1e-9);
     if (hi - lo < min_span) {
@@ -146,28 +153,77 @@ void ChannelChartView::redraw() {
       hi = mid + 0.5 * min_span;
     }
     const double pad = kValueMargin * (hi - lo);
-    const double height_px = plot.height() > 1.0 ? plot.height() : 100.0;
-    setAxisRange(value_axis_, lo - pad, hi + pad, height_px, kValuePxPerTick);
+    setValueRange(lo - pad, hi + pad, height_px);
   }
   for (std::size_t k = 0; k < series_.size(); ++k) {
     if (series_[k]->isVisible()) series_[k]->replace(buffers_[k]);
   }
 }
 
-void ChannelChartView::setAxisRange(QValueAxis* axis, double min, double max, double length_px,
-                                    double px_per_tick) {
-  const int target = std::clamp(static_cast<int>(length_px / px_per_tick), 3, 12);
-  const TickSpacing ticks = niceTicks(max - min, target);
-  axis->setTickType(QValueAxis::TicksDynamic);
-  axis->setLabelFormat(QStringLiteral("%.%1f").arg(ticks.decimals));
+void ChannelChartView::setTimeRange(double min, double max, double width_px) {
+  // 5 to 10 ticks, fewer only when the widest label would not fit between them.
+  std::vector<AxisTick> ticks = timeTicks(min, max);
+  const QFontMetrics metrics(time_axis_->labelsFont());
+  int widest = 0;
+  for (const AxisTick& tick : ticks) {
+    widest = std::max(widest, metrics.horizontalAdvance(QString::fromStdString(tick.label)));
+  }
+  const double room_px = widest + kLabelGapPx;
+  if (!ticks.empty() && static_cast<double>(ticks.size()) * room_px > width_px) {
+    const int fit = std::max(2, static_cast<int>(width_px / (2.0 * room_px)));
+    ticks = timeTicks(min, max, fit, 2 * fit);
+  }
+  const TimeLabels labels = timeLabelsFor(min, max);
+  const QString title = labels == TimeLabels::kSeconds ? tr("Time (s)")
+                        : labels == TimeLabels::kMinutes ? tr("Time (min:s)")
+                                                         : tr("Time (h:min:s)");
+  if (time_axis_->titleText() != title) time_axis_->setTitleText(title);
+  const QChar point = QLocale().decimalPoint().front();
+  for (const QString& old : time_axis_->categoriesLabels()) time_axis_->remove(old);
+  time_axis_->setRange(min, max);
+  time_axis_->setStartValue(min);
+  for (const AxisTick& tick : ticks) {
+    QString label = QString::fromStdString(tick.label);
+    if (point != QLatin1Char('.')) label.replace(QLatin1Char('.'), point);
+    time_axis_->append(label, tick.value);
+  }
+}
+
+void ChannelChartView::setValueRange(double min, double max, double height_px) {
+  const int fit = std::clamp(static_cast<int>(height_px / kValuePxPerTick), 2, kMinTicks);
+  const TickStep step = roundTickStep(min, max, fit, 2 * fit);
+  value_axis_->setTickType(QValueAxis::TicksDynamic);
+  value_axis_->setLabelFormat(QStringLiteral("%.%1f").arg(step.decimals));
   // Range and interval change one after the other, and Qt lays out the ticks in between:
   // a wide range with the old fine interval would create thousands of labels for nothing
-  // (seconds of work on a reset zoom). So widen the interval first, or narrow the range first.
-  const bool coarser = ticks.interval >= axis->tickInterval();
-  if (coarser) axis->setTickInterval(ticks.interval);
-  axis->setTickAnchor(std::floor(min / ticks.interval) * ticks.interval);
-  axis->setRange(min, max);
-  if (!coarser) axis->setTickInterval(ticks.interval);
+  // (seconds of work). So widen the interval first, or narrow the range first.
+  const bool coarser = step.interval >= value_axis_->tickInterval();
+  if (coarser) value_axis_->setTickInterval(step.interval);
+  value_axis_->setTickAnchor(std::floor(min / step.interval) * step.interval);
+  value_axis_->setRange(min, max);
+  if (!coarser) value_axis_->setTickInterval(step.interval);
+}
+
+void ChannelChartView::zoomValuesAround(double anchor, double factor) {
+  const double min = value_zoom_ ? value_zoom_->first : value_axis_->min();
+  const double max = value_zoom_ ? value_zoom_->second : value_axis_->max();
+  if (!(max > min) || !(factor > 0.0)) return;
+  const double f = std::clamp(factor, 1e-6, 1e6);
+  value_zoom_ = std::make_pair(anchor - (anchor - min) * f, anchor + (max - anchor) * f);
+  redraw();
+}
+
+void ChannelChartView::resetValueZoom() {
+  if (!value_zoom_) return;
+  value_zoom_.reset();
+  redraw();
+}
+
+double ChannelChartView::valueAtY(double y_px) const {
+  const QRectF plot = plotRect();
+  if (plot.height() <= 0.0) return 0.5 * (value_axis_->min() + value_axis_->max());
+  const double fraction = (plot.bottom() - y_px) / plot.height();
+  return value_axis_->min() + fraction * (value_axis_->max() - value_axis_->min());
 }
 
 void ChannelChartView::followTimeAxis(qreal min, qreal max) {
@@ -207,9 +263,14 @@ double ChannelChartView::timeAtX(double x_px) const {
 
 void ChannelChartView::wheelEvent(QWheelEvent* event) {
   const QPoint delta = event->angleDelta();
-  if (delta.y() != 0) {
+  if (delta.y() != 0 && event->modifiers().testFlag(Qt::ShiftModifier)) {
+    zoomValuesAround(valueAtY(event->position().y()), std::pow(kWheelZoomPerNotch, delta.y() / 120.0));
+  } else if (delta.x() != 0 && event->modifiers().testFlag(Qt::ShiftModifier)) {
+    // Some systems turn Shift+wheel into a horizontal wheel: still the value axis.
+    zoomValuesAround(valueAtY(event->position().y()), std::pow(kWheelZoomPerNotch, delta.x() / 120.0));
+  } else if (delta.y() != 0) {
     window_->zoomAround(timeAtX(event->position().x()),
-                        std::pow(kWheelZoomPerStep, delta.y() / 120.0));
+                        std::pow(kWheelZoomPerNotch, delta.y() / 120.0));
   } else if (delta.x() != 0) {  // a horizontal wheel or trackpad swipe pans
     window_->pan(-delta.x() / 120.0 * kKeyPanFraction * window_->visible().spanS());
   }

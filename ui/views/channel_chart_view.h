@@ -2,13 +2,19 @@
 // One chart of the time plots: the channels of one group (ChannelGroup) over the shared
 // TimeWindow. It draws what decimate() gives for the visible range and its plot width, and
 // turns the mouse into requests to the window: the wheel zooms around the time under the
-// cursor, a left drag draws a rubber band to zoom into, a right/middle (or Shift+left) drag
-// pans, arrow keys pan and +/- zoom. The window clamps and tells every chart.
+// cursor, a left drag draws a rubber band to zoom into, a right/middle drag pans, arrow keys
+// pan and +/- zoom. The window clamps and tells every chart. Shift+wheel zooms this chart's
+// value axis around the value under the pointer (until resetValueZoom(); otherwise the value
+// axis fits what is visible).
+//
+// Ticks: 5 to 10 round ones on each axis (axis_ticks.h), fewer only when the labels would
+// not fit; the time axis reads m:ss past ten minutes. Numbers in the user's locale.
 //
 // The chart's own time axis follows the window; if anything else moves it (QChart::zoom,
 // a later feature), rangeChanged feeds the window, guarded by applying_ so the echo of our
 // own setRange() never loops back.
 
+#include <QCategoryAxis>
 #include <QChartView>
 #include <QLineSeries>
 #include <QList>
@@ -17,6 +23,8 @@
 #include <QTimer>
 #include <QValueAxis>
 #include <memory>
+#include <optional>
+#include <utility>
 #include <vector>
 
 #include "ui/models/time_window.h"
@@ -37,6 +45,8 @@ class ChannelChartView : public QChartView {
   // What this chart draws from (the cursors' readouts and range statistics read it too).
   const std::shared_ptr<const PlotCurves>& curves() const { return curves_; }
   QValueAxis* timeAxis() const { return time_axis_; }
+  // The time axis' tick labels as shown, left to right.
+  QStringList timeLabels() const { return time_axis_->categoriesLabels(); }
   QValueAxis* valueAxis() const { return value_axis_; }
   const std::vector<QLineSeries*>& series() const { return series_; }
 
@@ -52,6 +62,11 @@ class ChannelChartView : public QChartView {
 
   // Re-decimates every visible curve for the window's range and the current plot width.
   void redraw();
+  // Zooms the value axis by `factor` (< 1: in) around `anchor`; it then no longer fits the
+  // visible curves until resetValueZoom().
+  void zoomValuesAround(double anchor, double factor);
+  void resetValueZoom();
+  bool isValueZoomed() const { return value_zoom_.has_value(); }
 
  signals:
   void plotRectChanged();
@@ -70,14 +85,15 @@ class ChannelChartView : public QChartView {
   void onPlotAreaChanged();
   int columnsFor(double width_px) const;
   void toggleSeries(int index);
-  // Sets the range with round ticks about px_per_tick apart.
-  void setAxisRange(QValueAxis* axis, double min, double max, double length_px, double px_per_tick);
+  void setTimeRange(double min, double max, double width_px);
+  void setValueRange(double min, double max, double height_px);
   double timeAtX(double x_px) const;
+  double valueAtY(double y_px) const;
 
   std::shared_ptr<const PlotCurves> curves_;
   ChannelGroup group_;
   TimeWindow* window_;
-  QValueAxis* time_axis_;
+  QCategoryAxis* time_axis_;
   QValueAxis* value_axis_;
   std::vector<QLineSeries*> series_;
   std::vector<QList<QPointF>> buffers_;  // one per series, reused across redraws
@@ -86,6 +102,7 @@ class ChannelChartView : public QChartView {
   bool applying_ = false;
   qreal extra_left_ = 0.0;
   qreal extra_right_ = 0.0;
+  std::optional<std::pair<double, double>> value_zoom_;  // min, max when zoomed by hand
 
   Drag drag_ = Drag::kNone;
   QPointF press_pos_;

@@ -10,7 +10,7 @@ namespace geste::app {
 
 CursorCharts::CursorCharts(ToolsController* tools, QObject* parent)
     : QObject(parent), tools_(tools) {
-  tools_->addCurveProvider([this] { return visibleCurves(); });
+  tools_->addCurveProvider(this, [this] { return visibleCurves(); });
 }
 
 std::vector<ChannelChartView*> CursorCharts::shownCharts() const {
@@ -34,6 +34,7 @@ std::vector<CurveRef> CursorCharts::visibleCurves() const {
       if (channel.index >= plotted->curveCount()) continue;
       CurveRef ref;
       ref.label = channel.label;
+      ref.group = group.title;
       ref.unit = unit;
       ref.colour = channel.colour;
       ref.chart = chart;

@@ -7,6 +7,7 @@
 #include <QLabel>
 #include <QListView>
 #include <QPushButton>
+#include <QScrollBar>
 #include <QTableWidget>
 #include <QVBoxLayout>
 #include <algorithm>
@@ -27,40 +28,75 @@ QTableWidget* makeTable(const QStringList& headers, const QString& object_name) 
   table->setHorizontalHeaderLabels(headers);
   table->verticalHeader()->setVisible(false);
   // The curve's name as wide as it needs, the numbers sharing the rest equally.
-  table->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
-  table->horizontalHeader()->setSectionResizeMode(0, QHeaderView::ResizeToContents);
+  // The numbers as wide as the widest (never cut); the curve's name takes what is left.
+  table->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+  table->horizontalHeader()->setSectionResizeMode(0, QHeaderView::Stretch);
   table->horizontalHeader()->setMinimumSectionSize(36);
   table->setEditTriggers(QAbstractItemView::NoEditTriggers);
   table->setSelectionMode(QAbstractItemView::NoSelection);
   table->setFocusPolicy(Qt::NoFocus);
   table->setWordWrap(false);
-  table->setTextElideMode(Qt::ElideNone);
+  table->setTextElideMode(Qt::ElideRight);  // a long name, never a number (those fit)
   // A point smaller than the panel's text: five columns of numbers in the panel's width.
   QFont small = table->font();
   small.setPointSizeF(std::max(7.0, small.pointSizeF() - 1.0));
   table->setFont(small);
   table->horizontalHeader()->setFont(small);
   table->verticalHeader()->setDefaultSectionSize(QFontMetrics(small).height() + 4);
-  table->setSizeAdjustPolicy(QAbstractScrollArea::AdjustToContents);
   table->setVerticalScrollBarPolicy(Qt::ScrollBarAsNeeded);
-  table->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  table->setHorizontalScrollBarPolicy(Qt::ScrollBarAsNeeded);
+  table->setSizePolicy(QSizePolicy::Preferred, QSizePolicy::Expanding);
   return table;
 }
 
-// "ax (V)", coloured like its curve.
+// "ax (V)", coloured like its curve; the tooltip names its chart too.
 QTableWidgetItem* curveItem(const CurveRef& curve) {
-  auto* item = new QTableWidgetItem(
-      curve.unit.isEmpty() ? curve.label
-                           : QObject::tr("%1 (%2)").arg(curve.label, curve.unit));
+  const QString name = curve.unit.isEmpty()
+                           ? curve.label
+                           : InspectorPanel::tr("%1 (%2)").arg(curve.label, curve.unit);
+  auto* item = new QTableWidgetItem(name);
   item->setForeground(curve.colour);
+  item->setToolTip(curve.group.isEmpty() ? name
+                                         : InspectorPanel::tr("%1 — %2").arg(name, curve.group));
   return item;
+}
+
+// Lays out the table's rows: a header row with the chart's title wherever the chart changes,
+// then one row per curve. Returns the table row of each curve.
+std::vector<int> layOutRows(QTableWidget* table, const std::vector<const CurveRef*>& curves) {
+  std::vector<int> rows;
+  rows.reserve(curves.size());
+  int count = 0;
+  const QString* last_group = nullptr;
+  for (const CurveRef* curve : curves) {
+    if (last_group == nullptr || *last_group != curve->group) ++count;
+    last_group = &curve->group;
+    rows.push_back(count++);
+  }
+  table->clearSpans();
+  table->setRowCount(count);
+  QFont bold = table->font();
+  bold.setBold(true);
+  last_group = nullptr;
+  for (std::size_t i = 0; i < curves.size(); ++i) {
+    if (last_group != nullptr && *last_group == curves[i]->group) continue;
+    last_group = &curves[i]->group;
+    const int header = rows[i] - 1;
+    auto* item = new QTableWidgetItem(curves[i]->group);
+    item->setFont(bold);
+    item->setToolTip(curves[i]->group);
+    table->setItem(header, 0, item);
+    for (int c = 1; c < table->columnCount(); ++c) table->setItem(header, c, nullptr);
+    table->setSpan(header, 0, 1, table->columnCount());
+  }
+  return rows;
 }
 
 // Four significant digits fit five columns in the panel's width; the tooltip has ten.
 constexpr int kTableDigits = 4;
 constexpr int kTooltipDigits = 10;
-// Past this many curves a table scrolls, so the medallion and the markers stay in view.
-constexpr int kMaxTableRows = 5;
+// A table shows at least this many rows before it scrolls; taller as the dock grows.
+constexpr int kMinTableRows = 6;
 
 QTableWidgetItem* numberItem(std::optional<double> value) {
   auto* item =
@@ -70,13 +106,19 @@ QTableWidgetItem* numberItem(std::optional<double> value) {
   return item;
 }
 
-// As tall as its rows, up to kMaxTableRows; past that the table scrolls.
+// At least kMinTableRows rows tall (fewer when it has fewer), at most all its rows: the layout
+// gives it what the dock has in between; past that it scrolls.
 void fitHeight(QTableWidget* table) {
-  int height = table->horizontalHeader()->height() + 2 * table->frameWidth();
-  for (int r = 0; r < std::min(table->rowCount(), kMaxTableRows); ++r) {
-    height += table->rowHeight(r);
+  int frame = table->horizontalHeader()->height() + 2 * table->frameWidth();
+  if (table->horizontalScrollBar()->isVisible()) frame += table->horizontalScrollBar()->height();
+  int least = frame;
+  int all = frame;
+  for (int r = 0; r < table->rowCount(); ++r) {
+    if (r < kMinTableRows) least += table->rowHeight(r);
+    all += table->rowHeight(r);
   }
-  table->setFixedHeight(height);
+  table->setMinimumHeight(least);
+  table->setMaximumHeight(all);
 }
 
 QString colouredTag(const QColor& colour, const QString& text) {
@@ -90,10 +132,10 @@ InspectorPanel::InspectorPanel(ToolsController* tools, QWidget* parent)
   setObjectName(QStringLiteral("inspectorPanel"));
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(6, 6, 6, 6);
-  layout->addWidget(buildCursorSection());
-  layout->addWidget(buildRangeSection());
+  layout->addWidget(buildCursorSection(), 3);
+  layout->addWidget(buildRangeSection(), 3);
   layout->addWidget(buildMedallionSection());
-  layout->addWidget(buildMarkerSection());
+  layout->addWidget(buildMarkerSection(), 1);
   layout->addStretch(1);
 
   CursorModel* cursors = tools_->cursors();
@@ -186,7 +228,6 @@ QWidget* InspectorPanel::buildMarkerSection() {
   marker_list_->setEditTriggers(QAbstractItemView::DoubleClicked |
                                 QAbstractItemView::EditKeyPressed);
   marker_list_->setMinimumHeight(60);
-  marker_list_->setMaximumHeight(90);  // its buttons stay in view; the list scrolls
   layout->addWidget(marker_list_, 1);
   auto* buttons = new QHBoxLayout;
   auto* add = new QPushButton(tr("Add"));
@@ -255,9 +296,12 @@ void InspectorPanel::refreshCursors() {
     cursor_summary_->setText(parts.join(QStringLiteral(" · ")));
   }
   const auto rows = tools_->cursorReadouts();
-  cursor_table_->setRowCount(static_cast<int>(rows.size()));
-  for (int r = 0; r < static_cast<int>(rows.size()); ++r) {
-    const auto& row = rows[static_cast<std::size_t>(r)];
+  std::vector<const CurveRef*> curves;
+  for (const auto& row : rows) curves.push_back(&row.curve);
+  cursor_rows_ = layOutRows(cursor_table_, curves);
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const auto& row = rows[i];
+    const int r = cursor_rows_[i];
     cursor_table_->setItem(r, kCursorCurve, curveItem(row.curve));
     cursor_table_->setItem(r, kCursorA, numberItem(row.at_a));
     cursor_table_->setItem(r, kCursorB, numberItem(row.at_b));
@@ -278,9 +322,12 @@ void InspectorPanel::refreshRange() {
                                 .arg(formatTimeS(range->begin_s), formatTimeS(range->end_s),
                                      formatTimeS(range->spanS())));
   }
-  range_table_->setRowCount(static_cast<int>(rows.size()));
-  for (int r = 0; r < static_cast<int>(rows.size()); ++r) {
-    const auto& row = rows[static_cast<std::size_t>(r)];
+  std::vector<const CurveRef*> curves;
+  for (const auto& row : rows) curves.push_back(&row.curve);
+  range_rows_ = layOutRows(range_table_, curves);
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const auto& row = rows[i];
+    const int r = range_rows_[i];
     const bool any = row.stats.count > 0;
     const auto v = [any](double x) { return any ? std::optional<double>(x) : std::nullopt; };
     range_table_->setItem(r, kRangeCurve, curveItem(row.curve));
@@ -292,6 +339,14 @@ void InspectorPanel::refreshRange() {
   }
   range_table_->setVisible(!rows.empty());
   fitHeight(range_table_);
+}
+
+int InspectorPanel::cursorTableRow(std::size_t curve) const {
+  return curve < cursor_rows_.size() ? cursor_rows_[curve] : -1;
+}
+
+int InspectorPanel::rangeTableRow(std::size_t curve) const {
+  return curve < range_rows_.size() ? range_rows_[curve] : -1;
 }
 
 void InspectorPanel::refreshMedallion() {

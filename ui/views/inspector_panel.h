@@ -1,11 +1,17 @@
 #pragma once
-// The right panel (docs/workbench.md, "The main window"): Cursor A / B (their times, Δt, each visible curve's value at A and
-// B and the difference), Range stats (mean, σ, min, max, RMS of every visible curve over the
+// The right panel (docs/workbench.md, "The main window"): Cursor A / B (their times, Δt,
+// each visible curve's value at A and B and the difference), Range stats (mean, σ, min, max, RMS of every visible curve over the
 // selected range), the 3-D medallion at the focus time, and the event markers (add at the
 // cursor, rename in place, delete, go to). It shows what the ToolsController answers and
 // sends the buttons back to it; it computes nothing.
+//
+// The tables list the curves under a header row per chart (its title), so "x (m/s²)" under
+// "Calibrated acceleration (sensor frame)" says which x it is; the numbers' columns are as wide
+// as their widest number (never cut), the names take the rest; the tables grow with the dock.
 
 #include <QWidget>
+#include <cstddef>
+#include <vector>
 
 class QLabel;
 class QListView;
@@ -32,6 +38,11 @@ class InspectorPanel : public QWidget {
   // The id of the marker selected in the list (0: none).
   int selectedMarkerId() const;
 
+  // The table row of the i-th curve of ToolsController::cursorReadouts() / rangeStats() (the
+  // header rows of the charts come between); -1 when there is none.
+  int cursorTableRow(std::size_t curve) const;
+  int rangeTableRow(std::size_t curve) const;
+
   // Columns of the tables (tests read cells by these).
   enum CursorColumn { kCursorCurve, kCursorA, kCursorB, kCursorDelta, kCursorColumns };
   enum RangeColumn { kRangeCurve, kRangeMean, kRangeStd, kRangeMin, kRangeMax, kRangeRms,
@@ -56,6 +67,8 @@ class InspectorPanel : public QWidget {
   QTableWidget* cursor_table_ = nullptr;
   QLabel* range_summary_ = nullptr;
   QTableWidget* range_table_ = nullptr;
+  std::vector<int> cursor_rows_;  // table row of each curve
+  std::vector<int> range_rows_;
   QPushButton* range_from_cursors_ = nullptr;
   MedallionView* medallion_ = nullptr;
   QLabel* medallion_caption_ = nullptr;

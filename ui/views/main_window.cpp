@@ -9,6 +9,7 @@
 #include <QLabel>
 #include <QMenu>
 #include <QMenuBar>
+#include <QLocale>
 #include <QMessageBox>
 #include <QMimeData>
 #include <QPushButton>
@@ -17,6 +18,7 @@
 #include <QStackedWidget>
 #include <QStatusBar>
 #include <QStyle>
+#include <QTimer>
 #include <QToolBar>
 #include <QUrl>
 
@@ -29,6 +31,7 @@
 #include "ui/controllers/session_controller.h"
 #include "ui/controllers/tools_controller.h"
 #include "ui/dialogs/about_dialog.h"
+#include "ui/dialogs/gestures_dialog.h"
 #include "ui/dialogs/session_dialogs.h"
 #include "ui/models/session_summary.h"
 #include "ui/models/time_window.h"
@@ -96,12 +99,24 @@ QString droppedSessionPath(const QMimeData* mime) {
 }
 
 MainWindow::MainWindow(Workbench* workbench, QWidget* parent)
-    : QMainWindow(parent), workbench_(workbench), pages_(new QStackedWidget(this)) {
-  setWindowTitle(tr("Geste workbench"));
+    : QMainWindow(parent), workbench_(workbench) {
   setAcceptDrops(true);
   workbench_->imports()->setDialogParent(this);
   workbench_->sessions()->setOpenGuard(
       [this](std::function<void()> proceed) { askToKeepWork(std::move(proceed)); });
+  rebuild_timer_.setSingleShot(true);
+  rebuild_timer_.setInterval(0);
+  connect(&rebuild_timer_, &QTimer::timeout, this, &MainWindow::rebuild);
+  build();
+  resize(1400, 900);
+}
+
+void MainWindow::build() {
+  build_ = new QObject(this);
+  // Widgets take their locale from their parent, and this window kept the one it was made
+  // with: its parts follow the language's numbers and dates only if it is told the new one.
+  setLocale(QLocale());
+  setWindowTitle(tr("Geste workbench"));
   createViews();
   createDocks();
   createStatusBar();
@@ -111,20 +126,68 @@ MainWindow::MainWindow(Workbench* workbench, QWidget* parent)
   connectProcessing();
   connectExports();
   connectProjects();
-  resize(1400, 900);
+  showCurrentState();
+}
+
+void MainWindow::rebuild() {
+  // Everything the window shows is made again in the language now installed, over the same
+  // Workbench: the session, result, cursors and options are the models', so nothing is lost;
+  // the layout and the view are put back as they were.
+  const QByteArray layout = saveState();
+  const TimeRange view = workbench_->timeWindow()->visible();
+  const bool had_session = workbench_->sessions()->current() != nullptr;
+  delete build_;  // the actions, the result charts' owner, the window's own connections
+  removeToolBar(toolbar_);
+  delete toolbar_;
+  for (QDockWidget* dock : {views_.work_dock, views_.inspector_dock, views_.overview_dock}) {
+    removeDockWidget(dock);
+    delete dock;
+  }
+  setMenuBar(new QMenuBar(this));      // deletes the old one and its menus
+  setStatusBar(new QStatusBar(this));  // and its strips
+  views_ = Views{};
+  actions_ = Actions{};
+  build();  // the new central widget replaces (and deletes) the old one
+  restoreState(layout);
+  if (had_session) workbench_->timeWindow()->setVisible(view);
+  statusBar()->showMessage(tr("Language: %1").arg(QLocale().nativeLanguageName()),
+                           kStatusMessageMs);
+}
+
+void MainWindow::changeEvent(QEvent* event) {
+  // One rebuild however many translators were swapped (ours and Qt's each send one).
+  if (event->type() == QEvent::LanguageChange) rebuild_timer_.start();
+  QMainWindow::changeEvent(event);
+}
+
+void MainWindow::showCurrentState() {
+  if (const auto session = workbench_->sessions()->current()) showSession(session);
+}
+
+void MainWindow::showSession(const std::shared_ptr<const LoadedSession>& session) {
+  views_.plots->setSession(session);
+  views_.overview->setSession(session);
+  views_.work_panel->showSession(*session);
+  pages_->setCurrentWidget(views_.plots);
+  views_.summary->setText(sessionSummary(*session->session));
+  views_.summary->setToolTip(warningsText(*session->session));
+  setWindowTitle(windowTitleFor(*session->session));
+  for (QAction* action : sessionActions()) action->setEnabled(true);
 }
 
 void MainWindow::createViews() {
+  pages_ = new QStackedWidget(this);
   views_.start_page = new StartPage(pages_);
   views_.plots = new TimePlotsView(workbench_->timeWindow(), pages_);
   pages_->addWidget(views_.start_page);
   pages_->addWidget(views_.plots);
   setCentralWidget(pages_);
-  views_.result_plots = new ResultPlots(workbench_->processingState(), views_.plots,
-                                        workbench_->timeWindow(), this);
-  views_.cursor_charts = new CursorCharts(workbench_->tools(), this);
+  // The cursors' charts listen first: the result plots publish theirs as they are made.
+  views_.cursor_charts = new CursorCharts(workbench_->tools(), build_);
   connect(views_.plots, &TimePlotsView::shownChartsChanged, views_.cursor_charts,
           &CursorCharts::setCharts);
+  views_.result_plots = new ResultPlots(workbench_->processingState(), views_.plots,
+                                        workbench_->timeWindow(), build_);
 }
 
 void MainWindow::createDocks() {
@@ -187,63 +250,66 @@ void MainWindow::createStatusBar() {
 void MainWindow::createActions() {
   Actions& a = actions_;
   a.open = makeAction(tr("&Open…"), QKeySequence::Open,
-                      tr("Open a recorded session (NI text, LabVIEW .lvm, CSV)"), this);
+                      tr("Open a recorded session (NI text, LabVIEW .lvm, CSV)"), build_);
   a.open->setIcon(style()->standardIcon(QStyle::SP_DialogOpenButton));
   a.import = makeAction(
       tr("&Import…"), QKeySequence(Qt::CTRL | Qt::Key_I),
       tr("Open a session after checking how its columns are read (delimiter, time, mapping)"),
       this, QStringLiteral("importSession"));
-  a.recent = new QMenu(tr("Open &Recent"), this);
+  a.recent = new QMenu(tr("Open &Recent"), menuBar());
   a.recent->setObjectName(QStringLiteral("recentMenu"));
   a.open_project = makeAction(
       tr("Open &Project…"), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_O),
-      tr("Reopen a saved project: its session, calibration, options, markers and view"), this);
+      tr("Reopen a saved project: its session, calibration, options, markers and view"), build_);
   a.save_project = makeAction(
       tr("&Save Project"), QKeySequence::Save,
-      tr("Save the session's path and checksum, calibration, options, markers and view"), this);
-  a.save_project_as = makeAction(tr("Save Project &As…"), QKeySequence::SaveAs, QString(), this);
+      tr("Save the session's path and checksum, calibration, options, markers and view"), build_);
+  a.save_project_as = makeAction(tr("Save Project &As…"), QKeySequence::SaveAs, QString(), build_);
   a.load_calibration = makeAction(tr("Load &Calibration…"), QKeySequence(Qt::CTRL | Qt::Key_L),
-                                  tr("Use a calibration file for the processing"), this,
+                                  tr("Use a calibration file for the processing"), build_,
                                   QStringLiteral("loadCalibration"));
   a.load_calibration->setIcon(style()->standardIcon(QStyle::SP_FileDialogStart));
   a.export_data = makeAction(
       tr("&Export Data…"), QKeySequence(Qt::CTRL | Qt::Key_E),
-      tr("Write chosen curves as CSV (standard or French Excel) or MATLAB .mat"), this);
+      tr("Write chosen curves as CSV (standard or French Excel) or MATLAB .mat"), build_);
   a.export_plots = makeAction(tr("Export &Plots…"), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_E),
-                              tr("Save the plots shown as PNG, SVG or PDF"), this);
-  a.quit = makeAction(tr("&Quit"), QKeySequence::Quit, QString(), this);
+                              tr("Save the plots shown as PNG, SVG or PDF"), build_);
+  a.quit = makeAction(tr("&Quit"), QKeySequence::Quit, QString(), build_);
   a.quit->setMenuRole(QAction::QuitRole);
 
-  a.zoom_in = makeAction(tr("Zoom &in"), QKeySequence::ZoomIn, QString(), this);
-  a.zoom_out = makeAction(tr("Zoom &out"), QKeySequence::ZoomOut, QString(), this);
+  a.zoom_in = makeAction(tr("Zoom &in"), QKeySequence::ZoomIn, QString(), build_);
+  a.zoom_out = makeAction(tr("Zoom &out"), QKeySequence::ZoomOut, QString(), build_);
   a.reset_zoom = makeAction(tr("&Reset zoom"), QKeySequence(Qt::CTRL | Qt::Key_0),
-                            tr("Show the whole session"), this);
+                            tr("Show the whole session, every value axis fitted"), build_);
   a.reset_zoom->setShortcuts({QKeySequence(Qt::CTRL | Qt::Key_0), QKeySequence(Qt::Key_Home)});
   a.reset_zoom->setIcon(style()->standardIcon(QStyle::SP_BrowserReload));
 
   a.place_cursor_a = makeAction(tr("Place cursor &A"), QKeySequence(Qt::Key_A),
                                 tr("Put cursor A under the pointer, or in the middle of the view"),
-                                this, QStringLiteral("placeCursorA"));
+                                build_, QStringLiteral("placeCursorA"));
   a.place_cursor_b = makeAction(tr("Place cursor &B"), QKeySequence(Qt::Key_B),
                                 tr("Put cursor B under the pointer, or in the middle of the view"),
-                                this, QStringLiteral("placeCursorB"));
+                                build_, QStringLiteral("placeCursorB"));
   a.select_range = makeAction(tr("Select the range between A and B"), QKeySequence(Qt::Key_R),
-                              tr("Show the statistics of every curve between the cursors"), this,
+                              tr("Show the statistics of every curve between the cursors"), build_,
                               QStringLiteral("selectRangeAB"));
   a.clear_cursors = makeAction(tr("&Clear cursors and range"), QKeySequence(Qt::Key_Escape),
-                               tr("Remove cursors A and B and the selected range"), this,
+                               tr("Remove cursors A and B and the selected range"), build_,
                                QStringLiteral("clearCursors"));
   a.add_marker = makeAction(
       tr("Add &marker"), QKeySequence(Qt::Key_M),
-      tr("Add a named event marker under the pointer, or in the middle of the view"), this,
+      tr("Add a named event marker under the pointer, or in the middle of the view"), build_,
       QStringLiteral("addMarker"));
   a.next_marker = makeAction(tr("&Next marker"), QKeySequence(Qt::Key_N),
-                             tr("Go to the next marker after cursor A"), this,
+                             tr("Go to the next marker after cursor A"), build_,
                              QStringLiteral("nextMarker"));
   a.previous_marker = makeAction(tr("&Previous marker"), QKeySequence(Qt::SHIFT | Qt::Key_N),
-                                 tr("Go to the marker before cursor A"), this,
+                                 tr("Go to the marker before cursor A"), build_,
                                  QStringLiteral("previousMarker"));
-  a.about = new QAction(tr("&About Geste workbench"), this);
+  a.gestures = makeAction(tr("&Keyboard and mouse"), QKeySequence::HelpContents,
+                          tr("Every gesture of the plots and every shortcut"), build_,
+                          QStringLiteral("showGestures"));
+  a.about = new QAction(tr("&About Geste workbench"), build_);
   a.about->setMenuRole(QAction::AboutRole);
   for (QAction* action : sessionActions()) action->setEnabled(false);
 
@@ -254,26 +320,27 @@ void MainWindow::createActions() {
   ImportController* imports = workbench_->imports();
   ProjectController* projects = workbench_->projects();
   ExportController* exports = workbench_->exports();
-  connect(a.open, &QAction::triggered, this, [this, sessions] { showOpenSessionDialog(this, sessions); });
+  connect(a.open, &QAction::triggered, build_, [this, sessions] { showOpenSessionDialog(this, sessions); });
   connect(a.import, &QAction::triggered, imports, &ImportController::chooseAndImport);
   connect(a.recent, &QMenu::aboutToShow, imports, [imports, menu = a.recent] { imports->fillRecentMenu(menu); });
   imports->fillRecentMenu(a.recent);
-  connect(a.open_project, &QAction::triggered, this, [this, projects] { projects->showOpenDialog(this); });
-  connect(a.save_project, &QAction::triggered, this, [this, projects] { projects->saveOrAsk(this); });
-  connect(a.save_project_as, &QAction::triggered, this, [this, projects] { projects->showSaveDialog(this); });
+  connect(a.open_project, &QAction::triggered, build_, [this, projects] { projects->showOpenDialog(this); });
+  connect(a.save_project, &QAction::triggered, build_, [this, projects] { projects->saveOrAsk(this); });
+  connect(a.save_project_as, &QAction::triggered, build_, [this, projects] { projects->showSaveDialog(this); });
   connect(a.load_calibration, &QAction::triggered, views_.work_panel->calibrationPanel(),
           &CalibrationPanel::showLoadDialog);
-  connect(a.export_data, &QAction::triggered, this, [this, exports] { exports->showCsvDialog(this); });
-  connect(a.export_plots, &QAction::triggered, this, [this, exports] {
+  connect(a.export_data, &QAction::triggered, build_, [this, exports] { exports->showCsvDialog(this); });
+  connect(a.export_plots, &QAction::triggered, build_, [this, exports] {
     exports->showPlotsDialog(this, [plots = views_.plots] {
       const std::vector<ChannelChartView*> shown = plots->shownCharts();
       return std::vector<QWidget*>(shown.begin(), shown.end());
     });
   });
-  connect(a.quit, &QAction::triggered, this, &QWidget::close);
+  connect(a.quit, &QAction::triggered, build_, [this] { close(); });
   connect(a.zoom_in, &QAction::triggered, window, &TimeWindow::zoomIn);
   connect(a.zoom_out, &QAction::triggered, window, &TimeWindow::zoomOut);
   connect(a.reset_zoom, &QAction::triggered, window, &TimeWindow::reset);
+  connect(a.reset_zoom, &QAction::triggered, views_.plots, &TimePlotsView::resetValueZoom);
   connect(a.place_cursor_a, &QAction::triggered, tools, [tools] { tools->placeCursorA(); });
   connect(a.place_cursor_b, &QAction::triggered, tools, [tools] { tools->placeCursorB(); });
   connect(a.select_range, &QAction::triggered, tools, &ToolsController::selectRangeBetweenCursors);
@@ -281,7 +348,18 @@ void MainWindow::createActions() {
   connect(a.add_marker, &QAction::triggered, tools, [tools] { tools->addMarker(); });
   connect(a.next_marker, &QAction::triggered, tools, &ToolsController::goToNextMarker);
   connect(a.previous_marker, &QAction::triggered, tools, &ToolsController::goToPreviousMarker);
-  connect(a.about, &QAction::triggered, this, [this] { showAboutDialog(this); });
+  connect(a.gestures, &QAction::triggered, build_, [this] {
+    const Actions& a = actions_;
+    auto* dialog = new GesturesDialog(
+        {a.open, a.import, a.open_project, a.save_project, a.save_project_as, a.load_calibration,
+         a.export_data, a.export_plots, a.quit, a.zoom_in, a.zoom_out, a.reset_zoom,
+         a.place_cursor_a, a.place_cursor_b, a.select_range, a.clear_cursors, a.add_marker,
+         a.next_marker, a.previous_marker, a.gestures},
+        this);
+    dialog->setAttribute(Qt::WA_DeleteOnClose);
+    dialog->open();
+  });
+  connect(a.about, &QAction::triggered, build_, [this] { showAboutDialog(this); });
 }
 
 std::vector<QAction*> MainWindow::sessionActions() const {
@@ -329,13 +407,13 @@ void MainWindow::createMenus() {
   cursors->addActions({a.add_marker, a.next_marker, a.previous_marker});
 
   QMenu* help = menuBar()->addMenu(tr("&Help"));
-  help->addAction(a.about);
+  help->addActions({a.gestures, a.about});
 
-  QToolBar* toolbar = addToolBar(tr("Session"));
-  toolbar->setObjectName(QStringLiteral("sessionToolBar"));
-  toolbar->setMovable(false);
-  toolbar->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
-  toolbar->addActions({a.open, a.load_calibration, a.reset_zoom});
+  toolbar_ = addToolBar(tr("Session"));
+  toolbar_->setObjectName(QStringLiteral("sessionToolBar"));
+  toolbar_->setMovable(false);
+  toolbar_->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
+  toolbar_->addActions({a.open, a.load_calibration, a.reset_zoom});
 }
 
 void MainWindow::connectSessions() {
@@ -347,23 +425,12 @@ void MainWindow::connectSessions() {
   connect(progress, &ProgressStrip::cancelRequested, sessions, &SessionController::cancel);
 
   // A session: the plots, the page, the status line, the title, the actions.
-  connect(sessions, &SessionController::loaded, views_.plots, &TimePlotsView::setSession);
-  connect(sessions, &SessionController::loaded, views_.overview, &OverviewStrip::setSession);
-  connect(sessions, &SessionController::loaded, pages_,
-          [this] { pages_->setCurrentWidget(views_.plots); });
-  connect(sessions, &SessionController::loaded, views_.summary, [this](const auto& s) {
-    views_.summary->setText(sessionSummary(*s->session));
-    views_.summary->setToolTip(warningsText(*s->session));
-  });
-  connect(sessions, &SessionController::loaded, this,
-          [this](const auto& s) { setWindowTitle(windowTitleFor(*s->session)); });
-  for (QAction* action : sessionActions()) {
-    connect(sessions, &SessionController::loaded, action, [action] { action->setEnabled(true); });
-  }
+  connect(sessions, &SessionController::loaded, build_,
+          [this](const auto& session) { showSession(session); });
 
   // The end of a load that gave nothing. A file that only lacks its rate gets the import
   // dialog instead of the box (ImportController opens it).
-  connect(sessions, &SessionController::failed, this, [this](const Error& error) {
+  connect(sessions, &SessionController::failed, build_, [this](const Error& error) {
     if (!ImportController::needsRate(error)) showSessionError(this, error);
   });
   connect(sessions, &SessionController::cancelled, statusBar(),
@@ -371,11 +438,6 @@ void MainWindow::connectSessions() {
   connect(views_.start_page, &StartPage::openRequested, actions_.open, &QAction::trigger);
   connect(views_.start_page, &StartPage::sampleRequested, sessions, &SessionController::open);
 
-  connect(workbench_->languages(), &LanguageController::languageChanged, this, [this] {
-    statusBar()->showMessage(
-        tr("Language changed: new dialogs use it now, the whole window after a restart."),
-        kStatusMessageMs);
-  });
 }
 
 void MainWindow::connectProcessing() {
@@ -401,12 +463,12 @@ void MainWindow::connectProcessing() {
 void MainWindow::connectExports() {
   ExportController* exports = workbench_->exports();
   connect(views_.export_progress, &ProgressStrip::cancelRequested, exports, &ExportController::cancel);
-  connect(exports, &ExportController::finished, this, [this](const QString& path) {
+  connect(exports, &ExportController::finished, build_, [this](const QString& path) {
     statusBar()->showMessage(tr("Exported %1").arg(path), kStatusMessageMs);
   });
   connect(exports, &ExportController::cancelled, this,
           [this] { statusBar()->showMessage(tr("Export cancelled"), kStatusMessageMs); });
-  connect(exports, &ExportController::failed, this, [this](const Error& e) {
+  connect(exports, &ExportController::failed, build_, [this](const Error& e) {
     openBox(QMessageBox::Warning, QStringLiteral("exportErrorBox"), tr("Export failed"),
             tr("The file could not be written."), QString::fromStdString(e.toString()), this)
         ->open();
@@ -420,24 +482,24 @@ void MainWindow::connectProjects() {
   // A reopened project's options go back into the panel's widgets.
   connect(projects, &ProjectController::restored, views_.work_panel->processingPanel(),
           &ProcessingPanel::refresh);
-  connect(projects, &ProjectController::saved, this, [this](const QString& path) {
+  connect(projects, &ProjectController::saved, build_, [this](const QString& path) {
     statusBar()->showMessage(tr("Project saved to %1").arg(path), kStatusMessageMs);
   });
-  connect(projects, &ProjectController::restored, this, [this](const QString& path) {
+  connect(projects, &ProjectController::restored, build_, [this](const QString& path) {
     statusBar()->showMessage(tr("Project %1 reopened").arg(path), kStatusMessageMs);
   });
-  connect(projects, &ProjectController::failed, this, [this](const Error& e) {
+  connect(projects, &ProjectController::failed, build_, [this](const Error& e) {
     openBox(QMessageBox::Warning, QStringLiteral("exportErrorBox"), tr("Project"),
             tr("The project could not be saved or opened."), QString::fromStdString(e.toString()),
             this)
         ->open();
   });
-  connect(projects, &ProjectController::notice, this, [this](const QString& message) {
+  connect(projects, &ProjectController::notice, build_, [this](const QString& message) {
     openBox(QMessageBox::Information, QStringLiteral("projectNoticeBox"), tr("Project"), message,
             QString(), this)
         ->open();
   });
-  connect(projects, &ProjectController::sourceChanged, this, [this, projects](const QString& message) {
+  connect(projects, &ProjectController::sourceChanged, build_, [this, projects](const QString& message) {
     QMessageBox* box = openBox(QMessageBox::Warning, QStringLiteral("projectSourceChangedBox"),
                                tr("The session has changed"), message, QString(), this,
                                QMessageBox::Cancel);
@@ -460,7 +522,7 @@ void MainWindow::askToKeepWork(std::function<void()> then) {
       tr("Without saving they are lost."), this,
       QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);
   box->setDefaultButton(QMessageBox::Save);
-  connect(box, &QMessageBox::finished, this, [this, box, projects, then = std::move(then)] {
+  connect(box, &QMessageBox::finished, box, [this, box, projects, then = std::move(then)] {
     switch (box->standardButton(box->clickedButton())) {
       case QMessageBox::Save:
         projects->saveOrAsk(this, then);

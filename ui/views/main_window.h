@@ -5,9 +5,17 @@
 // menus, toolbar and status bar — and connects them. It owns no data and runs no work: every
 // slot here is one call to a controller or a view. Menus are built in one place, from actions
 // made in one place, so nothing looks another part up by its title or name.
+//
+// A language change rebuilds every part of the window (views, docks, menus, actions, status
+// bar) in the new language, over the same Workbench: what is shown comes from the models, so
+// the session, its result, the cursors and the options stay, as do the layout and the view.
+// One rebuild rather than a retranslate() in each of twenty widgets, which would have to repeat
+// every label they set and could forget one.
 
 #include <QMainWindow>
+#include <QTimer>
 #include <functional>
+#include <memory>
 #include <vector>
 
 #include "core/common/error.h"
@@ -22,6 +30,7 @@ class QToolBar;
 
 namespace geste::app {
 
+struct LoadedSession;
 class CursorCharts;
 class InspectorPanel;
 class OverviewStrip;
@@ -78,6 +87,7 @@ class MainWindow : public QMainWindow {
     QAction* add_marker = nullptr;
     QAction* next_marker = nullptr;
     QAction* previous_marker = nullptr;
+    QAction* gestures = nullptr;  // Help > Keyboard and mouse
     QAction* about = nullptr;
   };
 
@@ -93,11 +103,16 @@ class MainWindow : public QMainWindow {
   void restoreLayout();
 
  protected:
+  void changeEvent(QEvent* event) override;
   void closeEvent(QCloseEvent* event) override;
   void dragEnterEvent(QDragEnterEvent* event) override;
   void dropEvent(QDropEvent* event) override;
 
  private:
+  void build();
+  void rebuild();
+  void showCurrentState();
+  void showSession(const std::shared_ptr<const LoadedSession>& session);
   void createViews();
   void createDocks();
   void createStatusBar();
@@ -113,7 +128,10 @@ class MainWindow : public QMainWindow {
   void saveLayout() const;
 
   Workbench* workbench_;
-  QStackedWidget* pages_;
+  QObject* build_ = nullptr;  // owns the actions and the window's own connections of one build
+  QStackedWidget* pages_ = nullptr;
+  QToolBar* toolbar_ = nullptr;
+  QTimer rebuild_timer_;
   bool closing_confirmed_ = false;
   Views views_;
   Actions actions_;

@@ -9,6 +9,7 @@
 #include <limits>
 
 #include "ui/controllers/tools_controller.h"
+#include "ui/plot/time_range.h"
 #include "ui/models/time_window.h"
 #include "ui/plot/decimation.h"
 #include "ui/views/cursor_style.h"
@@ -16,7 +17,6 @@
 namespace geste::app {
 
 namespace {
-constexpr double kWheelZoomPerStep = 0.8;  // as on the charts
 constexpr int kMarginPx = 3;
 }  // namespace
 
@@ -165,7 +165,7 @@ void OverviewStrip::wheelEvent(QWheelEvent* event) {
   if (!session_) return;
   const int dy = event->angleDelta().y();
   if (dy != 0) {
-    window_->zoomAround(timeOfX(event->position().x()), std::pow(kWheelZoomPerStep, dy / 120.0));
+    window_->zoomAround(timeOfX(event->position().x()), std::pow(kWheelZoomPerNotch, dy / 120.0));
   }
   event->accept();
 }

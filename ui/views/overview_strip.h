@@ -1,6 +1,6 @@
 #pragma once
-// The overview strip under the plots (docs/workbench.md: "as audio editors do"): the whole session drawn
-// small — the first chart's curves, each column's min and max from the pyramids — with the
+// The overview strip under the plots (docs/workbench.md: "as audio editors do"): the whole
+// session drawn small — the first chart's curves, each column's min and max from the pyramids — with the
 // visible range framed and the rest dimmed, cursors A/B and the markers as ticks. Dragging in
 // it moves the visible range (a press outside the frame first centres the frame there); the
 // wheel zooms around the pointer. So a one-hour session is one drag away.

@@ -73,7 +73,8 @@ SiteEditor::SiteEditor(ProcessingState* state, QWidget* parent)
   longitude_->setToolTip(tr("Longitude, positive east"));
   height_->setToolTip(tr("Height above the WGS 84 ellipsoid"));
   date_->setCalendarPopup(true);
-  date_->setDisplayFormat(QLocale().dateFormat(QLocale::ShortFormat));
+  // The month in words: unambiguous in every language ("21 Dec 2026", "21 déc. 2026").
+  date_->setDisplayFormat(QStringLiteral("d MMM yyyy"));
   date_->setToolTip(tr("Date of the session: the magnetic field changes over the years "
                        "(WMM2025 covers 2025 to 2030)"));
   gravity_->setToolTip(tr("Gravity at the site (the report's 9.81 m/s² by default)"));

@@ -98,9 +98,8 @@ void ResultPlots::showRun(const std::shared_ptr<const ProcessedRun>& run) {
   charts_.clear();
   std::vector<ChannelChartView*> leading;
   if (run) {
-    const ResultPlotData& data = *run->plots;
-    for (std::size_t i = 0; i < data.charts().size(); ++i) {
-      auto* chart = new ResultChartView(run->plots, i, window_, plots_);
+    for (ResultChart& spec : run->plots->chartsInCurrentLanguage()) {
+      auto* chart = new ResultChartView(run->plots, std::move(spec), window_, plots_);
       chart->setBandsVisible(bandsShown());
       charts_.emplace_back(chart);
       leading.push_back(chart);

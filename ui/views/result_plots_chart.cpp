@@ -56,12 +56,11 @@ QString ResultChartView::spanLabel(SpanKind kind) {
   return QString();
 }
 
-ResultChartView::ResultChartView(std::shared_ptr<const ResultPlotData> data,
-                                 std::size_t chart_index, TimeWindow* window, QWidget* parent)
-    : ChannelChartView(data, data->charts().at(chart_index).channels, window,
-                       parent),
+ResultChartView::ResultChartView(std::shared_ptr<const ResultPlotData> data, ResultChart spec,
+                                 TimeWindow* window, QWidget* parent)
+    : ChannelChartView(data, spec.channels, window, parent),
       data_(std::move(data)),
-      spec_(data_->charts().at(chart_index)),
+      spec_(std::move(spec)),
       time_window_(window) {
   setMinimumHeight(kMinimumHeightPx);
   QChart* c = chart();

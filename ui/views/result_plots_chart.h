@@ -23,7 +23,8 @@ class ResultChartView : public ChannelChartView {
   Q_OBJECT
 
  public:
-  ResultChartView(std::shared_ptr<const ResultPlotData> data, std::size_t chart_index,
+  // `spec` is one of data's charts (ResultPlotData::chartsInCurrentLanguage()).
+  ResultChartView(std::shared_ptr<const ResultPlotData> data, ResultChart spec,
                   TimeWindow* window, QWidget* parent = nullptr);
 
   const ResultChart& spec() const { return spec_; }

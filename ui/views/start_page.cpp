@@ -18,7 +18,8 @@ struct Sample {
   const char* purpose;  // the button's tooltip
 };
 
-// docs/workbench.md's three ("The first minute"), then the calibration tumble an operator starts from.
+// docs/workbench.md's three ("The first minute"), the dynamic and the disturbed sessions, then
+// the calibration tumble an operator starts from.
 constexpr Sample kSamples[] = {
     {"archery-draw.txt", QT_TRANSLATE_NOOP("geste::app::StartPage", "Archery draw"),
      QT_TRANSLATE_NOOP("geste::app::StartPage",
@@ -29,6 +30,14 @@ constexpr Sample kSamples[] = {
     {"guided-lift.txt", QT_TRANSLATE_NOOP("geste::app::StartPage", "Guided lift"),
      QT_TRANSLATE_NOOP("geste::app::StartPage",
                        "Five reps of a 40 kg guided bar: velocity, force and power")},
+    {"dynamic-z.txt", QT_TRANSLATE_NOOP("geste::app::StartPage", "Pushes on a table"),
+     QT_TRANSLATE_NOOP("geste::app::StartPage",
+                       "The dynamic mode: free about z, pushed and stopped — earth-frame "
+                       "acceleration, velocity and position")},
+    {"magnetic-disturbance.txt", QT_TRANSLATE_NOOP("geste::app::StartPage", "Metal nearby"),
+     QT_TRANSLATE_NOOP("geste::app::StartPage",
+                       "Holds with the field disturbed up to 2×: what the disturbance shading "
+                       "and the refused calibration look like")},
     {"calibration-tumble.txt", QT_TRANSLATE_NOOP("geste::app::StartPage", "Calibration tumble"),
      QT_TRANSLATE_NOOP("geste::app::StartPage",
                        "A 75 s hand tumble to compute a calibration from")},

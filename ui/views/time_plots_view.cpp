@@ -61,7 +61,7 @@ void TimePlotsView::setSession(std::shared_ptr<const LoadedSession> session) {
     charts_.push_back(chart);
   }
   updateTimeTitles();
-  align_timer_.start();
+  requestAlignment();
 }
 
 void TimePlotsView::setLeadingCharts(const std::vector<ChannelChartView*>& charts) {
@@ -77,13 +77,18 @@ void TimePlotsView::setLeadingCharts(const std::vector<ChannelChartView*>& chart
     leading_.emplace_back(chart);
   }
   updateTimeTitles();
-  align_timer_.start();
+  requestAlignment();
 }
 
 void TimePlotsView::setChannelChartsVisible(bool visible) {
   channel_charts_visible_ = visible;
   for (ChannelChartView* chart : charts_) chart->setVisible(visible);
   updateTimeTitles();
+  requestAlignment();
+}
+
+void TimePlotsView::requestAlignment() {
+  publishShownCharts(shownCharts());
   align_timer_.start();
 }
 
@@ -96,6 +101,13 @@ std::vector<ChannelChartView*> TimePlotsView::shownCharts() const {
     if (!chart->isHidden()) shown.push_back(chart);
   }
   return shown;
+}
+
+void TimePlotsView::resetValueZoom() {
+  for (const QPointer<ChannelChartView>& chart : leading_) {
+    if (chart) chart->resetValueZoom();
+  }
+  for (ChannelChartView* chart : charts_) chart->resetValueZoom();
 }
 
 void TimePlotsView::updateTimeTitles() {

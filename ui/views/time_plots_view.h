@@ -39,7 +39,12 @@ class TimePlotsView : public QWidget {
   bool channelChartsVisible() const { return channel_charts_visible_; }
   // Lines up the plot areas again soon, and says the charts shown if they changed (a
   // leading chart was shown or hidden).
-  void requestAlignment() { align_timer_.start(); }
+  // Publishes the charts shown now (a tool reading the cursors never sees a deleted chart's
+  // gap) and aligns their plot areas on the next event, once their layout has settled.
+  void requestAlignment();
+
+  // Every chart's value axis back to fitting its visible curves (after Shift+wheel).
+  void resetValueZoom();
 
   // The charts shown, top to bottom: the leading charts, then the channel charts.
   std::vector<ChannelChartView*> shownCharts() const;

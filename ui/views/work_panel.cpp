@@ -7,7 +7,7 @@
 #include <QVBoxLayout>
 #include <algorithm>
 
-#include "ui/controllers/session_controller.h"
+#include "ui/models/loaded_session.h"
 #include "ui/models/session_summary.h"
 #include "ui/views/calibration_panel.h"
 #include "ui/views/processing_panel.h"
@@ -64,17 +64,16 @@ WorkPanel::WorkPanel(Workbench* workbench, QWidget* parent)
   setMinimumWidth(std::max(kMinimumWidthPx, content->minimumSizeHint().width() + scroll_bar_px));
   (new WheelGuard(this))->guardChildrenOf(content);
 
-  SessionController* sessions = workbench->sessions();
-  connect(sessions, &SessionController::loaded, session_label_,
-          [this](const auto& s) { session_label_->setText(sessionDescription(*s)); });
-  connect(sessions, &SessionController::loaded, session_section_, [this](const auto& s) {
-    session_section_->setSummary(
-        QFileInfo(QString::fromStdString(s->session->source_path)).fileName());
-  });
   connect(calibration_panel_, &CalibrationPanel::summaryChanged, calibration_section_,
           &PanelSection::setSummary);
   connect(processing_panel_, &ProcessingPanel::summaryChanged, processing_section_,
           &PanelSection::setSummary);
+}
+
+void WorkPanel::showSession(const LoadedSession& session) {
+  session_label_->setText(sessionDescription(session));
+  session_section_->setSummary(
+      QFileInfo(QString::fromStdString(session.session->source_path)).fileName());
 }
 
 }  // namespace geste::app

@@ -10,6 +10,7 @@ class QLabel;
 
 namespace geste::app {
 
+struct LoadedSession;
 class CalibrationPanel;
 class PanelSection;
 class ProcessingPanel;
@@ -26,6 +27,9 @@ class WorkPanel : public QScrollArea {
   PanelSection* sessionSection() const { return session_section_; }
   PanelSection* calibrationSection() const { return calibration_section_; }
   PanelSection* processingSection() const { return processing_section_; }
+
+  // What the Session section says of `session`.
+  void showSession(const LoadedSession& session);
 
  private:
   QLabel* session_label_;
