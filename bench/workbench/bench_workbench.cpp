@@ -46,7 +46,7 @@ Session hourSession() {
   std::mt19937 prng(42);
   std::normal_distribution<double> noise(0.0, 1e-3);
   Session s;
-  s.format = "simulated";
+  s.format = toString(SessionFormat::kSimulated);
   s.source_path = "hour.txt";
   s.time = TimeBase::uniform(kRateHz, 0.0, kRows);
   for (std::size_t k = 0; k < kMedallionChannels.size(); ++k) {

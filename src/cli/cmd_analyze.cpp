@@ -178,28 +178,26 @@ void analyzeUncertainty(const Session& session, const Calibration& calibration,
   analysis::UncertaintyOptions options;
   options.voltage_uncertainty_V = o.delta_v_mV * 1e-3;
   options.vcc_uncertainty_V = o.delta_vcc_mV * 1e-3;
-  std::string acc_source, field_source;
-  auto acc_sigma = parameterSigma(*calibration.accelerometer, "accelerometer",
-                                  analysis::SensorKind::kAccelerometer, &acc_source);
-  auto field_sigma = parameterSigma(*calibration.magnetometer, "magnetometer",
-                                    analysis::SensorKind::kMagnetometer, &field_source);
+  auto acc_sigma =
+      analysis::parameterSigma(*calibration.accelerometer, SensorKind::kAccelerometer);
+  auto field_sigma = analysis::parameterSigma(*calibration.magnetometer, SensorKind::kMagnetometer);
   if (!acc_sigma) return skip(acc_sigma.error().message);
   if (!field_sigma) return skip(field_sigma.error().message);
-  options.accelerometer = *acc_sigma;
-  options.magnetometer = *field_sigma;
+  options.accelerometer = acc_sigma->sigma;
+  options.magnetometer = field_sigma->sigma;
   auto u = analysis::computeUncertainty(session, calibration, profile, options);
   if (!u) return skip(u.error().message);
   out.json["uncertainty"] = {{"delta_v_V", options.voltage_uncertainty_V},
                              {"delta_vcc_V", options.vcc_uncertainty_V},
-                             {"accelerometer_sigma_source", acc_source},
-                             {"magnetometer_sigma_source", field_source},
+                             {"accelerometer_sigma_source", std::string(toString(acc_sigma->source))},
+                             {"magnetometer_sigma_source", std::string(toString(field_sigma->source))},
                              {"acc_mean_mps2", vec(u->mean_acc_mps2)},
                              {"acc_max_mps2", vec(u->max_acc_mps2)},
                              {"field_mean", vec(u->mean_field_unit)},
                              {"field_max", vec(u->max_field_unit)}};
   out.text.push_back("Uncertainty   ΔA mean " + fmt3(u->mean_acc_mps2, 3) + " m/s², max " +
                      fmt3(u->max_acc_mps2, 3) + "; ΔH mean " + fmt3(u->mean_field_unit, 3) +
-                     " (Eq. 8-9; ΔO, ΔS from " + acc_source + ")");
+                     " (Eq. 8-9; ΔO, ΔS from " + std::string(toString(acc_sigma->source)) + ")");
 }
 
 Status analyzeStaticPeriods(const analysis::CalibratedSeries& series,

@@ -239,7 +239,8 @@ int runRepeatability(const CalibrateCommandOptions& o, bool method_given) {
       const SensorCalibration* any = cal->accelerometer ? &*cal->accelerometer
                                      : cal->magnetometer ? &*cal->magnetometer
                                                          : nullptr;
-      e.method = any && !any->method.empty() ? any->method : "file";
+      const std::string word = any != nullptr ? methodWord(*any) : std::string();
+      e.method = word.empty() ? "file" : word;
       e.accelerometer = cal->accelerometer;
       e.magnetometer = cal->magnetometer;
       for (const auto& [key, raw] : cal->extra) {

@@ -50,7 +50,7 @@ QString reportText(const calib::CalibrationReport& report) {
   for (const auto* sensor : {&report.accelerometer, &report.magnetometer}) {
     if (!*sensor) continue;
     const calib::SensorReport& s = **sensor;
-    const QString name = s.kind == calib::SensorKind::kAccelerometer
+    const QString name = s.kind == SensorKind::kAccelerometer
                              ? CalibrationController::tr("Accelerometer")
                              : CalibrationController::tr("Magnetometer");
     lines << CalibrationController::tr("%1 (%2): %3")

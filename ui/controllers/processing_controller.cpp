@@ -8,15 +8,6 @@ namespace geste::app {
 namespace {
 // The pipeline dominates; the pyramids and the bounds take the rest of the bar.
 constexpr double kProcessShare = 0.85;
-
-Result<analysis::Eq3Sigma> parameterSigma(const SensorCalibration& sensor, const char* name,
-                                          analysis::SensorKind kind) {
-  auto stored = analysis::sigmaFromCalibration(sensor, name);
-  if (!stored) return stored.error();
-  if (stored->has_value()) return **stored;
-  return analysis::reportRepeatabilitySigma(
-      kind, sensor.method == "extremum" ? "extremum" : "regression");
-}
 }  // namespace
 
 Result<UncertaintyBounds> eq3Bounds(const Session& session,
@@ -35,12 +26,12 @@ Result<UncertaintyBounds> eq3Bounds(const Session& session,
   }
   const Calibration& c = *options.calibration;
   analysis::UncertaintyOptions u;
-  auto acc = parameterSigma(*c.accelerometer, "accelerometer", analysis::SensorKind::kAccelerometer);
+  auto acc = analysis::parameterSigma(*c.accelerometer, SensorKind::kAccelerometer);
   if (!acc) return acc.error();
-  auto field = parameterSigma(*c.magnetometer, "magnetometer", analysis::SensorKind::kMagnetometer);
+  auto field = analysis::parameterSigma(*c.magnetometer, SensorKind::kMagnetometer);
   if (!field) return field.error();
-  u.accelerometer = *acc;
-  u.magnetometer = *field;
+  u.accelerometer = acc->sigma;
+  u.magnetometer = field->sigma;
   auto series = analysis::computeUncertainty(session, c, options.profile, u, options.apply);
   if (!series) return series.error();
   UncertaintyBounds bounds = uncertaintyBounds(result, *series);

@@ -135,7 +135,7 @@ void ImportDialog::buildSummary(QFormLayout* form) {
     value->setWordWrap(true);
     form->addRow(label, value);
   };
-  add(QStringLiteral("format"), tr("Format:"), formatName(p.format));
+  add(QStringLiteral("format"), tr("Format:"), formatName(std::string(toString(p.format))));
   add(QStringLiteral("encoding"), tr("Encoding:"),
       p.bom ? tr("%1 (with a byte-order mark)").arg(QString::fromStdString(p.encoding))
             : QString::fromStdString(p.encoding));

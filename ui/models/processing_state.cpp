@@ -133,7 +133,9 @@ Result<earth::EarthReferences> ProcessingState::resolveReferences(
 
 QString calibrationMethodName(const Calibration& calibration) {
   for (const auto* sensor : {&calibration.accelerometer, &calibration.magnetometer}) {
-    if (*sensor && !(*sensor)->method.empty()) return QString::fromStdString((*sensor)->method);
+    if (*sensor && !methodWord(**sensor).empty()) {
+      return QString::fromStdString(methodWord(**sensor));
+    }
   }
   return extraString(calibration.extra, "method");
 }

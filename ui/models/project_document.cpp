@@ -219,7 +219,7 @@ io::ReadOptions ProjectDocument::readOptions() const {
   io::ReadOptions r;
   r.rate_hz = rate_hz;
   if (column_roles) r.columns = ColumnSpec{*column_roles};
-  r.format = read_format;
+  r.format = parseSessionFormat(read_format);  // "" (and only that, see the reader): detect
   return r;
 }
 
@@ -227,7 +227,7 @@ void ProjectDocument::setReadOptions(const io::ReadOptions& r) {
   rate_hz = r.rate_hz;
   column_roles.reset();
   if (r.columns) column_roles = r.columns->roles;
-  read_format = r.format;
+  read_format = r.format ? std::string(toString(*r.format)) : std::string();
 }
 
 std::string projectToJson(const ProjectDocument& d, const std::string& project_path) {
@@ -311,6 +311,9 @@ Result<ProjectDocument> parseProjectJson(std::string_view text, std::string_view
       d.column_roles = roles;
     }
     GESTE_TRY(format, rd.string(*read, "format", "source.read.format", ""));
+    if (!format.empty() && !parseSessionFormat(format)) {
+      return rd.bad("source.read.format", "\"ni-text\", \"lvm\" or \"csv\"", json(format));
+    }
     d.read_format = format;
   }
   GESTE_TRY(calibration, rd.object(j, "calibration", "calibration", true));

@@ -71,7 +71,6 @@ struct SensorVolts {
   std::vector<double> vcc_V;  // [V]
   bool vcc_from_channel = false;
 };
-enum class SensorKind { kAccelerometer, kMagnetometer };
 Result<SensorVolts> sensorVolts(const Session& session, SensorKind sensor,
                                 double calibration_vcc_V, const SensorProfile& profile,
                                 const ApplyCalibrationOptions& options = {});

@@ -107,8 +107,8 @@ Result<UncertaintySeries> computeUncertainty(const Session& session,
 }
 
 Result<std::optional<Eq3Sigma>> sigmaFromCalibration(const SensorCalibration& sensor,
-                                                     std::string_view sensor_name) {
-  const std::string key = std::string(sensor_name) + ".sigma";
+                                                     SensorKind kind) {
+  const std::string key = std::string(toString(kind)) + ".sigma";
   for (const auto& [name, text] : sensor.extra) {
     if (name != "sigma") continue;
     const nlohmann::json value = nlohmann::json::parse(text, nullptr, /*allow_exceptions=*/false);
@@ -134,9 +134,9 @@ Result<std::optional<Eq3Sigma>> sigmaFromCalibration(const SensorCalibration& se
   return std::optional<Eq3Sigma>();
 }
 
-Eq3Sigma reportRepeatabilitySigma(SensorKind sensor, std::string_view method) {
-  // seed-methods §4, standard deviations over 10 calibrations (x, y, z).
-  const bool extremum = method == "extremum";
+Eq3Sigma reportRepeatabilitySigma(SensorKind sensor, RepeatabilityColumn column) {
+  // docs/method.md §4, standard deviations over 10 calibrations (x, y, z).
+  const bool extremum = column == RepeatabilityColumn::kExtremum;
   Eq3Sigma s;
   if (sensor == SensorKind::kAccelerometer) {
     s.S = extremum ? Vec3(0.988, 2.737, 1.512) : Vec3(0.569, 0.277, 0.233);
@@ -146,6 +146,27 @@ Eq3Sigma reportRepeatabilitySigma(SensorKind sensor, std::string_view method) {
     s.O = extremum ? Vec3(0.01049, 0.00797, 0.00812) : Vec3(0.00355, 0.00137, 0.00206);
   }
   return s;
+}
+
+std::string_view toString(SigmaSource source) {
+  switch (source) {
+    case SigmaSource::kCalibration: return "calibration";
+    case SigmaSource::kReportExtremum: return "report-extremum";
+    case SigmaSource::kReportRegression: return "report-regression";
+  }
+  return "";
+}
+
+Result<ParameterSigma> parameterSigma(const SensorCalibration& sensor, SensorKind kind) {
+  auto stored = sigmaFromCalibration(sensor, kind);
+  if (!stored) return stored.error();
+  if (stored->has_value()) return ParameterSigma{**stored, SigmaSource::kCalibration};
+  if (sensor.method == CalibrationMethod::kExtremum) {
+    return ParameterSigma{reportRepeatabilitySigma(kind, RepeatabilityColumn::kExtremum),
+                          SigmaSource::kReportExtremum};
+  }
+  return ParameterSigma{reportRepeatabilitySigma(kind, RepeatabilityColumn::kRegression),
+                        SigmaSource::kReportRegression};
 }
 
 }  // namespace geste::analysis

@@ -1,5 +1,5 @@
 #pragma once
-// Uncertainty of each calibrated sample, the report's Eq. 8–9 (seed-methods §7): per axis, with
+// Uncertainty of each calibrated sample, the report's Eq. 8–9 (docs/method.md §7): per axis, with
 // A = S·V/Vcc − S/O (Eq. 3),
 //     ΔA = |∂A/∂V|·ΔV + |∂A/∂Vcc|·ΔVcc + |∂A/∂O|·ΔO + |∂A/∂S|·ΔS
 //        = |S/Vcc|·ΔV + |S·V/Vcc²|·ΔVcc + |S/O²|·ΔO + |A/S|·ΔS,
@@ -73,13 +73,33 @@ Result<UncertaintySeries> computeUncertainty(const Session& session,
 
 // ΔO and ΔS stored in a calibration entry: the extra key "sigma" holding
 // {"O": [x, y, z], "S": [x, y, z]} (what `geste calibrate` writes as the parameters' standard
-// deviations). nullopt when the key is absent; an Error naming the key when it is malformed.
+// deviations). nullopt when the key is absent; an Error naming the key ("accelerometer.sigma.O")
+// when it is malformed.
 Result<std::optional<Eq3Sigma>> sigmaFromCalibration(const SensorCalibration& sensor,
-                                                     std::string_view sensor_name);
+                                                     SensorKind kind);
 
-// The report's repeatability over ten calibrations (seed-methods §4, standard deviations):
-// the fallback ΔO, ΔS when a calibration carries none. method: "extremum" or anything else
-// (the regression column, the better of the two).
-Eq3Sigma reportRepeatabilitySigma(SensorKind sensor, std::string_view method);
+// The two columns of the report's repeatability table (docs/method.md §4).
+enum class RepeatabilityColumn : std::uint8_t { kExtremum, kRegression };
+
+// The report's repeatability over ten calibrations (standard deviations): the fallback ΔO, ΔS
+// when a calibration carries none.
+Eq3Sigma reportRepeatabilitySigma(SensorKind sensor, RepeatabilityColumn column);
+
+// Where the ΔO, ΔS of Eq. 9 came from. toString gives the words of `geste analyze --json`'s
+// "accelerometer_sigma_source" (docs/cli.md "geste analyze").
+enum class SigmaSource : std::uint8_t { kCalibration, kReportExtremum, kReportRegression };
+std::string_view toString(SigmaSource source);  // "calibration" | "report-extremum" | ...
+
+struct ParameterSigma {
+  Eq3Sigma sigma;
+  SigmaSource source = SigmaSource::kCalibration;
+};
+
+// The ΔO, ΔS that Eq. 9 uses for one sensor, the one rule of every door (`geste analyze`, the
+// workbench's uncertainty bands): the entry's "sigma" key when it has one (its own fit or
+// repeatability), else the report's repeatability for its method: the extremum column for an
+// extremum calibration, the regression column for any other (the better of the two; a method
+// Geste does not know is not taken for the worse). Errors: a malformed "sigma" key.
+Result<ParameterSigma> parameterSigma(const SensorCalibration& sensor, SensorKind kind);
 
 }  // namespace geste::analysis

@@ -161,7 +161,7 @@ Result<SensorReport> calibrateSensor(std::span<const Vec3> ratios, double rate_h
   r.calibration.model = model;
   r.calibration.eq3 = eq3;
   r.calibration.reference_norm = R;
-  r.calibration.method = std::string(toString(options.method));
+  r.calibration.method = options.method;
 
   // 4. Residuals, coverage, counts, verdict.
   const NormStats after = normStats(ratios, selection.use, model, R);

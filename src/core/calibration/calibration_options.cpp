@@ -6,24 +6,10 @@
 
 namespace geste::calib {
 
-std::string_view toString(Method method) {
-  switch (method) {
-    case Method::kExtremum: return "extremum";
-    case Method::kEllipsoid: return "ellipsoid";
-    case Method::kFull: return "full";
-  }
-  return "?";
-}
-
 std::optional<Method> parseMethod(std::string_view text) {
-  for (Method m : {Method::kExtremum, Method::kEllipsoid, Method::kFull}) {
-    if (text == toString(m)) return m;
-  }
-  return std::nullopt;
-}
-
-std::string_view toString(SensorKind kind) {
-  return kind == SensorKind::kAccelerometer ? "accelerometer" : "magnetometer";
+  const auto m = parseCalibrationMethod(text);
+  if (m == Method::kTruth) return std::nullopt;
+  return m;
 }
 
 std::string_view toString(LossKind loss) {
@@ -119,6 +105,10 @@ bool QualityOptions::isValid(std::string* why) const {
 }
 
 bool CalibrationOptions::isValid(std::string* why) const {
+  if (method == Method::kTruth) {
+    return fail(why, "\"truth\" is the simulator's method, not a fit (choose extremum, "
+                     "ellipsoid or full)");
+  }
   if (!sensors.accelerometer && !sensors.magnetometer) {
     return fail(why, "no sensor to calibrate (choose accel, mag or both)");
   }

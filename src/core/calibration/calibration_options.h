@@ -11,20 +11,22 @@
 
 #include "core/common/math_types.h"
 #include "core/common/progress.h"
+#include "core/model/calibration.h"
 #include "core/model/sensor_profile.h"
 
 namespace geste::calib {
 
-enum class Method {
-  kExtremum,   // Eq. 4–5: extreme voltages per channel (report §4.a)
-  kEllipsoid,  // Eq. 6–7: axis-aligned ellipsoid, linear start + robust Ceres refinement
-  kFull,       // 3×3 K + bias (scale, cross-axis, soft iron), robust Ceres fit
-};
-std::string_view toString(Method method);  // "extremum" | "ellipsoid" | "full"
+// The fit of a run, one of the methods a calibration file records (core/model/calibration.h):
+//   kExtremum   Eq. 4–5: extreme voltages per channel (report §4.a)
+//   kEllipsoid  Eq. 6–7: axis-aligned ellipsoid, linear start + robust Ceres refinement
+//   kFull       3×3 K + bias (scale, cross-axis, soft iron), robust Ceres fit
+// (kTruth is the simulator's, not a fit: isValid refuses it.)
+using Method = CalibrationMethod;
+// The model's toString(Method), toString(SensorKind), ... named from here too
+// (calib::toString(method)), beside this module's own overloads.
+using geste::toString;
+// A fit's name: "extremum" | "ellipsoid" | "full"; nullopt otherwise (also for "truth").
 std::optional<Method> parseMethod(std::string_view text);
-
-enum class SensorKind { kAccelerometer, kMagnetometer };
-std::string_view toString(SensorKind kind);  // "accelerometer" | "magnetometer"
 
 // Which sensors to calibrate (--sensor accel|mag|both).
 struct SensorSelection {

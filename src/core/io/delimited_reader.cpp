@@ -7,6 +7,7 @@
 #include <cstdio>
 
 #include "core/io/column_plan.h"
+#include "core/io/lvm_reader.h"
 #include "core/io/row_streamer.h"
 #include "core/io/text_sniffer.h"
 
@@ -113,7 +114,8 @@ Result<TimeBase> timeWithoutColumn(std::size_t rows, const TextLayout& layout,
 }  // namespace
 
 Result<Session> readDelimitedText(const std::string& path, const ReadOptions& options,
-                                  const std::string& format, const DelimitedReadTuning& tuning) {
+                                  std::optional<SessionFormat> format,
+                                  const DelimitedReadTuning& tuning) {
   auto layout = sniffTextLayout(path, tuning.sniff, tuning.lines);
   if (!layout) return layout.error();
   auto plan = planColumns(*layout, options, path);

@@ -5,6 +5,7 @@
 // per-column vectors reserved from the estimated row count; a uniform time column is checked
 // as it goes and never stored (time_tracker.h).
 
+#include <optional>
 #include <string>
 
 #include "core/common/result.h"
@@ -26,11 +27,14 @@ struct DelimitedReadTuning {
   std::size_t parallel_min_bytes = ParallelReadOptions{}.min_bytes;
 };
 
-// `format` names the result ("ni-text" or "csv"); empty = decide from the file: "csv" for a
-// .csv file or a comma-delimited one with at most a names row (and '#' comment lines),
-// "ni-text" otherwise.
+// What a delimited text file is called: kCsv for a .csv file or a comma-delimited one with at
+// most a names row (and '#' comment lines), kNiText otherwise. The reader and the import
+// preview both name a file by this.
+SessionFormat delimitedFormat(const std::string& path, const TextLayout& layout);
+
+// `format` names the result (kNiText or kCsv); nullopt = delimitedFormat().
 Result<Session> readDelimitedText(const std::string& path, const ReadOptions& options,
-                                  const std::string& format = {},
+                                  std::optional<SessionFormat> format = {},
                                   const DelimitedReadTuning& tuning = {});
 
 }  // namespace geste::io

@@ -70,7 +70,7 @@ Result<Session> Parser::buildSession(std::size_t lines_read) {
   (void)lines_read;
   Session session = std::move(session_);
   session.source_path = path_;
-  session.format = "lvm";
+  session.format = toString(SessionFormat::kLvm);
 
   // Which columns are channels: the value columns, or what --columns names.
   std::vector<std::size_t> kept;

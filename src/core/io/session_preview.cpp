@@ -10,6 +10,7 @@
 #include "core/io/cell_parse.h"
 #include "core/io/column_plan.h"
 #include "core/io/datetime_parse.h"
+#include "core/io/delimited_reader.h"
 #include "core/io/line_reader.h"
 #include "core/io/lvm_parser.h"
 #include "core/io/lvm_reader.h"
@@ -200,7 +201,7 @@ Result<SessionPreview> previewLvm(const std::string& path, const PreviewOptions&
 
   SessionPreview p;
   p.path = path;
-  p.format = "lvm";
+  p.format = SessionFormat::kLvm;
   std::vector<std::string> lines;  // the first max_rows data lines, for their cells
   std::vector<std::size_t> line_numbers;
   const std::size_t want = std::max(options.max_rows, options.rate_rows);

@@ -18,6 +18,7 @@
 
 #include "core/common/result.h"
 #include "core/model/channel_names.h"
+#include "core/model/session.h"
 
 namespace geste::io {
 
@@ -58,7 +59,7 @@ struct PreviewRow {
 
 struct SessionPreview {
   std::string path;
-  std::string format;              // "ni-text" | "lvm" | "csv", as readSession names it
+  SessionFormat format = SessionFormat::kNiText;  // as readSession names the session
   std::string encoding = "UTF-8";  // "UTF-8" | "Windows-1252"
   bool bom = false;
   char delimiter = '\t';           // '\t', ';', ',', ' ' (runs of blanks)

@@ -1,14 +1,8 @@
 #include "core/io/session_reader.h"
 
-#include <algorithm>
-#include <cctype>
-#include <cmath>
-#include <cstdio>
-
 #include "core/io/delimited_reader.h"
 #include "core/io/header_metadata.h"
 #include "core/io/lvm_reader.h"
-#include "core/io/text_encoding.h"
 
 namespace geste::io {
 namespace {
@@ -47,8 +41,8 @@ bool ReadOptions::isValid(std::string* why) const {
     if (why) *why = "threads must be 0 (one per core) or a positive count";
     return false;
   }
-  if (!(format.empty() || format == "ni-text" || format == "csv" || format == "lvm")) {
-    if (why) *why = "unknown format '" + format + "' (expected ni-text, lvm or csv)";
+  if (format == SessionFormat::kSimulated) {
+    if (why) *why = "no reader makes simulated sessions (expected ni-text, lvm or csv)";
     return false;
   }
   return true;

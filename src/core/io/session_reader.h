@@ -18,8 +18,8 @@ struct ReadOptions {
   std::optional<double> rate_hz;
   // --columns: one role per file column; overrides header recognition entirely.
   std::optional<ColumnSpec> columns;
-  // "" to detect, or "ni-text" | "lvm" | "csv" to force a reader.
-  std::string format;
+  // nullopt to detect, or the reader to use (kNiText, kLvm, kCsv; kSimulated has none).
+  std::optional<SessionFormat> format;
   // Fraction of the file's bytes read; return false to cancel (the read then fails with
   // ErrorKind::kCancelled and returns no partial session).
   ProgressCallback progress;
@@ -27,8 +27,8 @@ struct ReadOptions {
   // The session does not depend on it (row_streamer.h, ParallelReadOptions).
   int threads = 0;
 
-  // False (with the reason in *why) for a rate that is not a positive finite number or an
-  // unknown format name.
+  // False (with the reason in *why) for a rate that is not a positive finite number, a
+  // negative thread count or a format no reader makes.
   bool isValid(std::string* why) const;
 };
 

@@ -237,7 +237,9 @@ Result<SensorCalibration> readSensor(const Json& entry, std::string_view source,
       if (!value.is_string()) {
         return keyError(source, path, "expected a text, found " + describe(value));
       }
-      sensor.method = value.get<std::string>();
+      const std::string word = value.get<std::string>();
+      sensor.method = parseCalibrationMethod(word);
+      if (!sensor.method) sensor.other_method = word;
     } else {
       sensor.extra.emplace_back(key, value.dump());
     }

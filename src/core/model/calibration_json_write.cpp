@@ -121,7 +121,7 @@ Json sensorJson(const SensorCalibration& sensor) {
     o["b"] = vec3Json(sensor.model.b);
   }
   if (sensor.reference_norm != 0.0) o["reference_norm"] = sensor.reference_norm;
-  if (!sensor.method.empty()) o["method"] = sensor.method;
+  if (const std::string method = methodWord(sensor); !method.empty()) o["method"] = method;
   for (const auto& [key, raw] : sensor.extra) {
     // Known keys are the struct's; an extra with the same name would contradict it.
     if (key == "O" || key == "S" || key == "K" || key == "b" || key == "reference_norm" ||

@@ -4,6 +4,24 @@
 
 namespace geste {
 
+std::string_view toString(SessionFormat format) {
+  switch (format) {
+    case SessionFormat::kNiText: return "ni-text";
+    case SessionFormat::kLvm: return "lvm";
+    case SessionFormat::kCsv: return "csv";
+    case SessionFormat::kSimulated: return "simulated";
+  }
+  return "ni-text";
+}
+
+std::optional<SessionFormat> parseSessionFormat(std::string_view word) {
+  for (SessionFormat f : {SessionFormat::kNiText, SessionFormat::kLvm, SessionFormat::kCsv,
+                          SessionFormat::kSimulated}) {
+    if (word == toString(f)) return f;
+  }
+  return std::nullopt;
+}
+
 TimeBase TimeBase::uniform(double rate_hz, double start_s, std::size_t count) {
   assert(rate_hz > 0.0);
   TimeBase t;

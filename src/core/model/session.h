@@ -4,6 +4,7 @@
 
 #include <array>
 #include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -15,6 +16,12 @@ namespace geste {
 // The medallion's canonical channel names, in the order a file without names is read.
 inline constexpr std::array<std::string_view, 7> kMedallionChannels = {"ax", "ay", "az", "hx",
                                                                        "hy", "hz", "vcc"};
+
+// Which reader made a session, or the simulator. The words of toString() are the ones JSON and
+// messages print (docs/cli.md "geste info --json": "ni-text" | "lvm" | "csv"; "simulated").
+enum class SessionFormat : std::uint8_t { kNiText, kLvm, kCsv, kSimulated };
+std::string_view toString(SessionFormat format);
+std::optional<SessionFormat> parseSessionFormat(std::string_view word);  // nullopt: unknown
 
 struct Channel {
   std::string name;         // canonical ("ax" ... "vcc") when recognised, else the file's (UTF-8)
@@ -54,7 +61,9 @@ class TimeBase {
 
 struct Session {
   std::string source_path;
-  std::string format;        // "ni-text" | "lvm" | "csv"; "simulated" for in-memory sessions
+  // toString(SessionFormat) of the reader (or the simulator) that made it. A string, not the
+  // enum, so a door can name a session it derives (the workbench's results) in its own word.
+  std::string format;
   TimeBase time;
   bool time_column = false;  // the file carried the time (a column, or LVM X0/Delta_X)
   std::vector<Channel> channels;

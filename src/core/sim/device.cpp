@@ -78,7 +78,7 @@ SensorCalibration toSensorCalibration(const SensorTruth& s, double reference_nor
   c.model = s.model;
   c.eq3 = s.eq3;
   c.reference_norm = reference_norm;
-  c.method = "truth";
+  c.method = CalibrationMethod::kTruth;
   return c;
 }
 

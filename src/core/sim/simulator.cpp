@@ -163,7 +163,7 @@ Result<SimulatedSession> simulate(const ScenarioOptions& options) {
   if (!reportProgress(options.progress, 1.0)) return Error::cancelled();
 
   Session& session = out.session;
-  session.format = std::string("simulated");
+  session.format = toString(SessionFormat::kSimulated);
   session.time = TimeBase::uniform(options.rate_hz, 0.0, count);
   session.time_column = true;
   for (std::size_t c = 0; c < 7; ++c) {

@@ -10,7 +10,7 @@
 #include <random>
 #include <vector>
 
-#include "analysis_test_helpers.h"
+#include "analysis_test_support.h"
 #include "core/model/calibration_json.h"
 
 namespace geste::analysis {
@@ -64,7 +64,7 @@ TEST(Uncertainty, ErrorGrowsWithTheReadingAsInFigure14) {
   DiagonalModel model;
   model.O = Vec3::Constant(2.04626);
   model.S = Vec3::Constant(140.283);
-  const Eq3Sigma sigma = reportRepeatabilitySigma(SensorKind::kAccelerometer, "ellipsoid");
+  const Eq3Sigma sigma = reportRepeatabilitySigma(SensorKind::kAccelerometer, RepeatabilityColumn::kRegression);
   const double vcc = 5.0;
   auto delta_at = [&](double a) {
     const double v = vcc * (a / model.S[0] + 1.0 / model.O[0]);  // Eq. 3 inverted
@@ -90,8 +90,8 @@ TEST(Uncertainty, SimulatedSessionLargerReadingsCarryLargerErrors) {
   auto s = testing::simulateCalibrated(testing::scenario(sim::Scenario::kStatic, 2));
   ASSERT_TRUE(s);
   UncertaintyOptions options;
-  options.accelerometer = reportRepeatabilitySigma(SensorKind::kAccelerometer, "ellipsoid");
-  options.magnetometer = reportRepeatabilitySigma(SensorKind::kMagnetometer, "ellipsoid");
+  options.accelerometer = reportRepeatabilitySigma(SensorKind::kAccelerometer, RepeatabilityColumn::kRegression);
+  options.magnetometer = reportRepeatabilitySigma(SensorKind::kMagnetometer, RepeatabilityColumn::kRegression);
   auto u = computeUncertainty(s->sim.session, s->calibration, SensorProfile::medallion(), options);
   ASSERT_TRUE(u.ok()) << u.error().toString();
   ASSERT_EQ(u->acc_mps2.size(), s->series.size());
@@ -165,36 +165,78 @@ TEST(Uncertainty, SigmaExtrasAreReadFromTheCalibrationFile) {
   // Through the file's text and back, as `geste analyze` reads it.
   auto parsed = parseCalibrationJson(calibrationToJson(cal), "cal.json");
   ASSERT_TRUE(parsed.ok()) << parsed.error().toString();
-  auto sigma = sigmaFromCalibration(*parsed->accelerometer, "accelerometer");
+  auto sigma = sigmaFromCalibration(*parsed->accelerometer, SensorKind::kAccelerometer);
   ASSERT_TRUE(sigma.ok());
   ASSERT_TRUE(sigma->has_value());
   EXPECT_EQ((*sigma)->O, Vec3(0.0009, 0.0005, 0.0003));
   EXPECT_EQ((*sigma)->S, Vec3(0.57, 0.28, 0.23));
-  auto absent = sigmaFromCalibration(*parsed->magnetometer, "magnetometer");
+  auto absent = sigmaFromCalibration(*parsed->magnetometer, SensorKind::kMagnetometer);
   ASSERT_TRUE(absent.ok());
   EXPECT_FALSE(absent->has_value());
   SensorCalibration broken = *parsed->accelerometer;
   broken.extra = {{"sigma", R"({"O": [0.1, 0.2], "S": [1, 2, 3]})"}};
-  auto bad = sigmaFromCalibration(broken, "accelerometer");
+  auto bad = sigmaFromCalibration(broken, SensorKind::kAccelerometer);
   ASSERT_FALSE(bad.ok());
   EXPECT_NE(bad.error().message.find("accelerometer.sigma.O"), std::string::npos);
   broken.extra = {{"sigma", R"({"O": [0.1, 0.2, 0.3], "S": [1, -2, 3]})"}};
-  EXPECT_FALSE(sigmaFromCalibration(broken, "accelerometer").ok());
+  EXPECT_FALSE(sigmaFromCalibration(broken, SensorKind::kAccelerometer).ok());
   broken.extra = {{"sigma", "not json"}};
-  EXPECT_FALSE(sigmaFromCalibration(broken, "accelerometer").ok());
+  EXPECT_FALSE(sigmaFromCalibration(broken, SensorKind::kAccelerometer).ok());
 }
 
 TEST(Uncertainty, ReportRepeatabilityRegressionBeatsExtremum) {
-  // seed-methods §4: the regression method is more repeatable than the extremum one for every
+  // docs/method.md §4: the regression method is more repeatable than the extremum one for every
   // parameter of both sensors, and the accelerometer's regression σ(Sx) is 0.569.
   for (SensorKind sensor : {SensorKind::kAccelerometer, SensorKind::kMagnetometer}) {
-    const Eq3Sigma r = reportRepeatabilitySigma(sensor, "ellipsoid");
-    const Eq3Sigma e = reportRepeatabilitySigma(sensor, "extremum");
+    const Eq3Sigma r = reportRepeatabilitySigma(sensor, RepeatabilityColumn::kRegression);
+    const Eq3Sigma e = reportRepeatabilitySigma(sensor, RepeatabilityColumn::kExtremum);
     EXPECT_TRUE((r.O.array() < e.O.array()).all());
     EXPECT_TRUE((r.S.array() < e.S.array()).all());
   }
-  EXPECT_DOUBLE_EQ(reportRepeatabilitySigma(SensorKind::kAccelerometer, "ellipsoid").S.x(), 0.569);
-  EXPECT_DOUBLE_EQ(reportRepeatabilitySigma(SensorKind::kMagnetometer, "extremum").O.x(), 0.01049);
+  EXPECT_DOUBLE_EQ(reportRepeatabilitySigma(SensorKind::kAccelerometer, RepeatabilityColumn::kRegression).S.x(), 0.569);
+  EXPECT_DOUBLE_EQ(reportRepeatabilitySigma(SensorKind::kMagnetometer, RepeatabilityColumn::kExtremum).O.x(), 0.01049);
+}
+
+// The Eq. 9 choice both doors make: the entry's own "sigma" first, else the report's column for
+// its method; an extremum calibration gets the extremum column, every other method (a fit, the
+// simulator's truth, a word Geste does not know, none) the regression one.
+TEST(Uncertainty, ParameterSigmaPrefersTheCalibrationsOwnSigmaThenTheReportsColumn) {
+  Calibration cal = sim::trueCalibration(sim::drawDevice({}, 7, 5.0), 9.81);
+  SensorCalibration acc = *cal.accelerometer;
+  acc.extra = {{"sigma", R"({"O": [0.001, 0.002, 0.003], "S": [0.1, 0.2, 0.3]})"}};
+  acc.method = CalibrationMethod::kExtremum;
+  auto own = parameterSigma(acc, SensorKind::kAccelerometer);
+  ASSERT_TRUE(own.ok()) << own.error().toString();
+  EXPECT_EQ(own->source, SigmaSource::kCalibration);
+  EXPECT_EQ(own->sigma.S, Vec3(0.1, 0.2, 0.3));
+  EXPECT_EQ(toString(own->source), "calibration");
+
+  acc.extra.clear();
+  auto extremum = parameterSigma(acc, SensorKind::kAccelerometer);
+  ASSERT_TRUE(extremum.ok());
+  EXPECT_EQ(extremum->source, SigmaSource::kReportExtremum);
+  EXPECT_EQ(toString(extremum->source), "report-extremum");
+  EXPECT_DOUBLE_EQ(extremum->sigma.S.y(), 2.737);  // the report's extremum σ(Sy)
+
+  SensorCalibration field = *cal.magnetometer;
+  for (std::optional<CalibrationMethod> m :
+       {std::optional<CalibrationMethod>(CalibrationMethod::kEllipsoid),
+        std::optional<CalibrationMethod>(CalibrationMethod::kFull),
+        std::optional<CalibrationMethod>(CalibrationMethod::kTruth),
+        std::optional<CalibrationMethod>()}) {
+    field.method = m;
+    field.other_method = m ? "" : "someone-elses-fit";
+    auto regression = parameterSigma(field, SensorKind::kMagnetometer);
+    ASSERT_TRUE(regression.ok());
+    EXPECT_EQ(regression->source, SigmaSource::kReportRegression);
+    EXPECT_EQ(toString(regression->source), "report-regression");
+    EXPECT_DOUBLE_EQ(regression->sigma.O.x(), 0.00355);  // the report's regression σ(Ox)
+  }
+
+  field.extra = {{"sigma", R"({"O": [0.1], "S": [1, 2, 3]})"}};
+  auto bad = parameterSigma(field, SensorKind::kMagnetometer);
+  ASSERT_FALSE(bad.ok());
+  EXPECT_NE(bad.error().message.find("magnetometer.sigma.O"), std::string::npos);
 }
 
 }  // namespace

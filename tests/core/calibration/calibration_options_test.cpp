@@ -47,6 +47,13 @@ TEST(CalibrationOptions, Names) {
     EXPECT_EQ(parseMethod(toString(m)), m);
   }
   EXPECT_FALSE(parseMethod("regression").has_value());
+  // The simulator's "truth" is a method a file records, not a fit a run can use.
+  EXPECT_FALSE(parseMethod("truth").has_value());
+  CalibrationOptions truth;
+  truth.method = Method::kTruth;
+  std::string why;
+  EXPECT_FALSE(truth.isValid(&why));
+  EXPECT_NE(why.find("truth"), std::string::npos) << why;
   EXPECT_TRUE(SensorSelection::parse("accel")->accelerometer);
   EXPECT_FALSE(SensorSelection::parse("accel")->magnetometer);
   EXPECT_FALSE(SensorSelection::parse("mag")->accelerometer);

@@ -125,7 +125,7 @@ TEST(CsvReader, FormatNaming) {
   ASSERT_TRUE(tab.ok());
   EXPECT_EQ(tab->format, "ni-text");
   ReadOptions forced;
-  forced.format = "csv";
+  forced.format = SessionFormat::kCsv;
   auto f = readSession(dir.write("x.dat", "Operator,Jo\n" + body), forced);
   ASSERT_TRUE(f.ok());
   EXPECT_EQ(f->format, "csv");

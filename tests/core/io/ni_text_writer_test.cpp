@@ -210,7 +210,7 @@ TEST_F(NiTextFiles, RoundTripsThroughReadSession) {
     auto back = readSession(file.string());
     if (readerMissing(back)) GTEST_SKIP() << "io::readSession has no reader yet";
     ASSERT_TRUE(back.ok()) << back.error().toString();
-    EXPECT_EQ(back->format, "ni-text");
+    EXPECT_EQ(back->format, toString(SessionFormat::kNiText));
     EXPECT_TRUE(back->time_column);
     ASSERT_TRUE(back->time.rateHz().has_value());
     EXPECT_NEAR(*back->time.rateHz(), 200.0, 1e-9);

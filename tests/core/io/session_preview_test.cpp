@@ -37,7 +37,7 @@ SessionPreview previewOf(const std::string& path, const PreviewOptions& options 
 
 TEST(SessionPreview, EnglishNiText) {
   const SessionPreview p = previewOf(data("ni-text/english_200hz.txt"));
-  EXPECT_EQ(p.format, "ni-text");
+  EXPECT_EQ(p.format, SessionFormat::kNiText);
   EXPECT_EQ(p.encoding, "UTF-8");
   EXPECT_EQ(p.delimiter, '\t');
   EXPECT_EQ(p.decimal, '.');
@@ -67,7 +67,7 @@ TEST(SessionPreview, EnglishNiText) {
 
 TEST(SessionPreview, FrenchNiTextDecodesTheHeaderAndReadsDecimalCommas) {
   const SessionPreview p = previewOf(data("ni-text/french_200hz.txt"));
-  EXPECT_EQ(p.format, "ni-text");
+  EXPECT_EQ(p.format, SessionFormat::kNiText);
   EXPECT_EQ(p.encoding, "Windows-1252");
   EXPECT_EQ(p.delimiter, '\t');
   EXPECT_EQ(p.decimal, ',');
@@ -84,7 +84,7 @@ TEST(SessionPreview, FrenchNiTextDecodesTheHeaderAndReadsDecimalCommas) {
 
 TEST(SessionPreview, CsvFormats) {
   const SessionPreview plain = previewOf(data("csv/plain.csv"));
-  EXPECT_EQ(plain.format, "csv");
+  EXPECT_EQ(plain.format, SessionFormat::kCsv);
   EXPECT_EQ(plain.delimiter, ',');
   EXPECT_EQ(plain.decimal, '.');
   ASSERT_TRUE(plain.rate_hz.has_value());
@@ -94,7 +94,7 @@ TEST(SessionPreview, CsvFormats) {
   EXPECT_EQ(plain.rows.size(), 10u);
 
   const SessionPreview fr = previewOf(data("csv/excel_fr_semicolon.csv"));
-  EXPECT_EQ(fr.format, "csv");  // by its extension
+  EXPECT_EQ(fr.format, SessionFormat::kCsv);  // by its extension
   EXPECT_EQ(fr.delimiter, ';');
   EXPECT_EQ(fr.decimal, ',');
   EXPECT_EQ(fr.columns[0].header, "Temps (s)");
@@ -177,7 +177,7 @@ TEST(SessionPreview, GraphExportKeepsOneTimeColumn) {
 
 TEST(SessionPreview, LvmWithoutXColumns) {
   const SessionPreview p = previewOf(data("lvm/daqmx_seven_channels.lvm"));
-  EXPECT_EQ(p.format, "lvm");
+  EXPECT_EQ(p.format, SessionFormat::kLvm);
   EXPECT_EQ(p.delimiter, '\t');
   EXPECT_EQ(p.decimal, '.');
   EXPECT_EQ(p.time_source, TimeSource::kLvmHeader);
@@ -277,7 +277,7 @@ TEST(SessionPreview, DetectedRolesReadTheSameSession) {
     const auto plain = readSession(path, plain_options);
     if (!plain.ok()) continue;  // a broken file: the reader's error is the dialog's business
     ASSERT_TRUE(preview.ok()) << preview.error().toString();
-    EXPECT_EQ(preview->format, plain->format);
+    EXPECT_EQ(toString(preview->format), plain->format);
     ReadOptions mapped = plain_options;
     mapped.columns = preview->detectedColumns();
     const auto again = readSession(path, mapped);

@@ -164,7 +164,7 @@ TEST(TextReaderRate, InvalidRateOrFormatOptionIsAUsageError) {
   ASSERT_FALSE(s.ok());
   EXPECT_EQ(s.error().kind, ErrorKind::kUsage);
   ReadOptions bad_format;
-  bad_format.format = "xlsx";
+  bad_format.format = SessionFormat::kSimulated;  // no reader makes it
   auto f = readSession(niText("english_200hz.txt"), bad_format);
   ASSERT_FALSE(f.ok());
   EXPECT_EQ(f.error().kind, ErrorKind::kUsage);

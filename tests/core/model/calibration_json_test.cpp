@@ -94,7 +94,8 @@ TEST(CalibrationJson, ParsesTheInterfacesExampleExactly) {
   expectSameBits(acc.eq3->O, Vec3(2.046, 2.005, 1.940));
   expectSameBits(acc.eq3->S, Vec3(140.28, 139.40, 134.79));
   EXPECT_EQ(acc.reference_norm, 9.81);
-  EXPECT_EQ(acc.method, "ellipsoid");
+  EXPECT_EQ(acc.method, CalibrationMethod::kEllipsoid);
+  EXPECT_TRUE(acc.other_method.empty());
   ASSERT_EQ(acc.extra.size(), 1u);
   EXPECT_EQ(acc.extra[0].first, "...");
   EXPECT_EQ(acc.extra[0].second, "\"...\"");
@@ -190,7 +191,7 @@ TEST(CalibrationJson, ANonDiagonalModelIsWrittenAsKAndBOnly) {
   SensorCalibration mag;
   mag.model.K << 6.2, 0.01, -0.02, 0.03, 6.1, 0.0, 0.0, -0.05, 5.9;
   mag.model.b = Vec3(0.36, 0.6, 0.44);
-  mag.method = "full";
+  mag.method = CalibrationMethod::kFull;
   cal.magnetometer = mag;
   const std::string text = calibrationToJson(cal);
   EXPECT_NE(text.find("    \"K\": [\n      [6.2, 0.01, -0.02],\n      [0.03, 6.1, 0.0],\n"
@@ -282,6 +283,42 @@ TEST(CalibrationJson, ExtraKeysSurviveAReadModifyWrite) {
   EXPECT_EQ(back->accelerometer->extra, acc_extra);
   EXPECT_NE(written.find("\"notes\": {\n    \"z\": 1,\n    \"a\": [\n      [1, 2],\n"
                          "      {\n        \"deep\": \"é\"\n      }\n    ]\n  }"),
+// A file written by another program may name a method Geste does not know: it is read (the
+// contract refuses only incomplete pairs) and written back with the same word.
+TEST(CalibrationJson, AMethodGesteDoesNotKnowIsReadAndWrittenBack) {
+  const std::string text = R"({"format": "geste-calibration", "version": 1, "vcc": 5.0,
+    "accelerometer": {"O": [2.046, 2.005, 1.940], "S": [140.28, 139.40, 134.79],
+                      "method": "six-position"},
+    "magnetometer": {"O": [2.7, 1.6, 2.3], "S": [6.2, 6.2, 5.9], "method": "extremum"}})";
+  auto cal = parseCalibrationJson(text, "other.json");
+  ASSERT_TRUE(cal.ok()) << cal.error().toString();
+  EXPECT_FALSE(cal->accelerometer->method.has_value());
+  EXPECT_EQ(cal->accelerometer->other_method, "six-position");
+  EXPECT_EQ(methodWord(*cal->accelerometer), "six-position");
+  EXPECT_EQ(cal->magnetometer->method, CalibrationMethod::kExtremum);
+  const std::string written = calibrationToJson(*cal);
+  EXPECT_NE(written.find("\"method\": \"six-position\""), std::string::npos) << written;
+  EXPECT_NE(written.find("\"method\": \"extremum\""), std::string::npos) << written;
+  auto back = parseCalibrationJson(written, "other.json");
+  ASSERT_TRUE(back.ok());
+  EXPECT_EQ(back->accelerometer->other_method, "six-position");
+  // No method at all is written as none.
+  cal->accelerometer->other_method.clear();
+  EXPECT_EQ(calibrationToJson(*cal).find("six-position"), std::string::npos);
+  EXPECT_EQ(methodWord(*cal->accelerometer), "");
+}
+
+TEST(CalibrationMethodWords, EveryMethodRoundTrips) {
+  for (CalibrationMethod m : {CalibrationMethod::kExtremum, CalibrationMethod::kEllipsoid,
+                              CalibrationMethod::kFull, CalibrationMethod::kTruth}) {
+    EXPECT_EQ(parseCalibrationMethod(toString(m)), m);
+  }
+  EXPECT_EQ(toString(CalibrationMethod::kTruth), "truth");
+  EXPECT_EQ(parseCalibrationMethod("regression"), std::nullopt);
+  EXPECT_EQ(toString(SensorKind::kAccelerometer), "accelerometer");
+  EXPECT_EQ(toString(SensorKind::kMagnetometer), "magnetometer");
+}
+
             std::string::npos)
       << written;
 }
