@@ -2,6 +2,7 @@
 
 #include <iostream>
 
+#include "cli/option_flags.h"
 #include "core/io/session_reader.h"
 
 namespace geste::cli {
@@ -42,7 +43,7 @@ Result<SensorProfile> loadProfile(const SessionInput& input) {
 }
 
 int reportError(const Error& error) {
-  std::cerr << "geste: " << error.toString() << '\n';
+  std::cerr << "geste: " << cliText(error) << '\n';
   switch (error.kind) {
     case ErrorKind::kUsage: return kExitUsage;
     default: return kExitFailed;

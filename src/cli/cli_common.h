@@ -7,6 +7,7 @@
 #include <optional>
 #include <string>
 
+#include "cli/option_flags.h"
 #include "core/common/error.h"
 #include "core/common/result.h"
 #include "core/model/sensor_profile.h"

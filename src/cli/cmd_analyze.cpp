@@ -339,6 +339,7 @@ int runAnalyze(const AnalyzeCommandOptions& o) {
   if (o.trigger_s) {
     if (Status s = analyzeOnset(*series, *o.trigger_s, out); !s) return reportError(s.error());
   }
+  out.warnings = cliTexts(out.warnings);
   out.json["warnings"] = out.warnings;
   if (o.json) {
     std::cout << out.json.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << '\n';

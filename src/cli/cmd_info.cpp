@@ -63,7 +63,7 @@ void printSummary(const Session& session, const InfoCommandOptions& options) {
             << (session.warnings.empty() ? std::string("none")
                                          : std::to_string(session.warnings.size()))
             << '\n';
-  for (const std::string& w : session.warnings) std::cout << "  - " << w << '\n';
+  for (const std::string& w : session.warnings) std::cout << "  - " << cliText(w) << '\n';
 }
 
 nlohmann::ordered_json infoJson(const Session& session) {
@@ -79,7 +79,7 @@ nlohmann::ordered_json infoJson(const Session& session) {
   out["duration_s"] = session.time.durationS();
   out["channels"] = session.channelNames();
   out["time_column"] = session.time_column;
-  out["warnings"] = session.warnings;
+  out["warnings"] = cliTexts(session.warnings);
   nlohmann::ordered_json units = nlohmann::ordered_json::array();
   nlohmann::ordered_json columns = nlohmann::ordered_json::array();
   for (const Channel& c : session.channels) {

@@ -49,7 +49,7 @@ nlohmann::json summaryJson(const char* command, const PipelineCommandOptions& o,
                         {"max_abs_smoothed_deviation", s.max_abs_smoothed_axial_deviation}};
     j["max_residual_drift_mps2"] = s.max_residual_drift_mps2;
   }
-  j["warnings"] = r.warnings;
+  j["warnings"] = cliTexts(r.warnings);
   return j;
 }
 
@@ -172,7 +172,9 @@ int runPipelineCommand(const char* command_name, const PipelineCommandOptions& o
       !s) {
     return reportError(s.error());
   }
-  for (const std::string& w : result->warnings) std::cerr << "geste: warning: " << w << '\n';
+  for (const std::string& w : result->warnings) {
+    std::cerr << "geste: warning: " << cliText(w) << '\n';
+  }
   if (o.json) printJson(summaryJson(command_name, o, *result, *table));
   return kExitOk;
 }

@@ -23,8 +23,7 @@ ImportController::ImportController(SessionController* sessions, QObject* parent)
 ImportDialog* ImportController::dialog() const { return dialog_.data(); }
 
 bool ImportController::needsRate(const Error& error) {
-  return error.kind == ErrorKind::kUsage &&
-         error.message.find("no time column and no sample rate") != std::string::npos;
+  return error.kind == ErrorKind::kUsage && error.fixed_by == Option::kRateHz;
 }
 
 void ImportController::chooseAndImport() {

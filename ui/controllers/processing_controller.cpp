@@ -1,5 +1,6 @@
 #include "ui/controllers/processing_controller.h"
 
+#include "ui/models/option_words.h"
 #include "core/analysis/uncertainty.h"
 #include "core/pipeline/process.h"
 
@@ -127,7 +128,7 @@ void ProcessingController::runNow() {
           if (computed) {
             bounds = std::move(*computed);
           } else {
-            done->bands_note = QString::fromStdString(computed.error().message);
+            done->bands_note = OptionWords::message(computed.error());
           }
         }
         auto plots = ResultPlotData::build(result, std::move(bounds),

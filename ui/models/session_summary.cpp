@@ -6,6 +6,8 @@
 #include <QStringList>
 #include <cmath>
 
+#include "ui/models/option_words.h"
+
 namespace geste::app {
 
 namespace {
@@ -68,7 +70,7 @@ QString sessionSummary(const Session& session) {
 
 QString warningsText(const Session& session) {
   QStringList lines;
-  for (const std::string& warning : session.warnings) lines << QString::fromStdString(warning);
+  for (const std::string& warning : session.warnings) lines << OptionWords::render(warning);
   return lines.join(QLatin1Char('\n'));
 }
 

@@ -28,6 +28,7 @@
 #include "ui/controllers/tools_controller.h"
 #include "ui/dialogs/about_dialog.h"
 #include "ui/dialogs/session_dialogs.h"
+#include "ui/models/option_words.h"
 #include "ui/models/session_summary.h"
 #include "ui/models/time_window.h"
 #include "ui/views/calibration_panel.h"
@@ -376,7 +377,7 @@ void MainWindow::connectProcessing() {
           &ProgressStrip::finish);
   connect(processing, &ProcessingController::failed, statusBar(), [this](const Error& error) {
     statusBar()->showMessage(
-        tr("Processing failed: %1").arg(QString::fromStdString(error.message)), kStatusMessageMs);
+        tr("Processing failed: %1").arg(OptionWords::message(error)), kStatusMessageMs);
   });
   CalibrationPanel* calibration = views_.work_panel->calibrationPanel();
   QLabel* status = views_.calibration_status;

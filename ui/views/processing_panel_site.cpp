@@ -11,6 +11,7 @@
 #include <QVBoxLayout>
 #include <cmath>
 
+#include "ui/models/option_words.h"
 #include "ui/models/processing_state.h"
 #include "core/earth/decimal_year.h"
 
@@ -189,7 +190,7 @@ void SiteEditor::showDerived() {
     derived_->setText(referencesText(*r));
     derived_->setStyleSheet(QString());
   } else {
-    derived_->setText(QString::fromStdString(r.error().message));
+    derived_->setText(OptionWords::message(r.error()));
     derived_->setStyleSheet(QStringLiteral("color: #b00020;"));
   }
 }

@@ -35,7 +35,7 @@ Result<std::array<const Channel*, 3>> sensorChannels(const Session& session, Sen
   if (!missing.empty()) {
     return sessionError(session, "missing channels " + missing +
                                      " (the analysis needs ax ay az hx hy hz; vcc is optional; "
-                                     "--columns names the columns of a file without headers)");
+                                     "{columns} names the columns of a file without headers)");
   }
   return out;
 }
@@ -122,7 +122,7 @@ Result<CalibratedSeries> applyCalibration(const Session& session, const Calibrat
     if (!calibration.magnetometer) missing += (missing.empty() ? "" : " and ") + std::string("magnetometer");
     if (!missing.empty()) {
       return Error::input("the calibration has no " + missing + " entry: the " + profile.name +
-                          " profile's voltages need both (geste calibrate --sensor both)");
+                          " profile's voltages need both (calibrate {sensors=both})");
     }
     if (!std::isfinite(calibration.vcc_V) || calibration.vcc_V <= 0.0) {
       return Error::input("the calibration's vcc must be a finite supply > 0 V");

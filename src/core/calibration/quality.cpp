@@ -249,7 +249,7 @@ void judgeReport(CalibrationReport& report, const CalibrationOptions& options) {
                                q.dip_tolerance_deg) {
       add(m, Verdict::kUsable,
           format("the angle between gravity and field is %.1f° where the site gives %.1f°: a "
-                 "wrong --site or --inclination, or a steady disturbance (metal nearby)",
+                 "wrong site or inclination, or a steady disturbance (metal nearby)",
                  *x.dip_angle_deg, x.expected_dip_angle_deg));
     }
   }

@@ -32,7 +32,7 @@ Result<std::vector<Vec3>> readSensor(const Session& session, const char* const n
     if (channels[k] == nullptr) {
       return sessionError(session, std::string("the session has no '") + names[k] +
                                        "' channel (calibration needs " + names[0] + " " +
-                                       names[1] + " " + names[2] + "; see --columns)");
+                                       names[1] + " " + names[2] + "; see {columns})");
     }
     if (channels[k]->values.size() != session.rows()) {
       return sessionError(session, std::string("channel '") + names[k] +
@@ -69,7 +69,7 @@ Result<RatioSeries> ratiosFromSession(const Session& session, const SensorProfil
   const double step = session.time.meanStepS();
   out.rate_hz = rate ? *rate : (step > 0.0 ? 1.0 / step : 0.0);
   if (!(out.rate_hz > 0.0) || !std::isfinite(out.rate_hz)) {
-    return sessionError(session, "the session has no usable sample rate (see --rate)");
+    return sessionError(session, "the session has no usable sample rate (see {rate_hz})");
   }
   out.start_s = session.time.startS();
 

@@ -4,7 +4,9 @@
 
 namespace geste {
 
-std::string Error::toString() const {
+std::string Error::toString() const { return toString(neutralOptionWords); }
+
+std::string Error::toString(const OptionWords& words) const {
   std::string out;
   if (!file.empty()) {
     out += file;
@@ -14,56 +16,47 @@ std::string Error::toString() const {
     }
     out += ": ";
   }
-  out += message;
+  out += renderOptions(message, words);
   return out;
 }
 
+Error atPath(Error error, std::string_view path) {
+  error.file = std::string(path);
+  return error;
+}
+
+namespace {
+Error make(ErrorKind kind, std::string message, std::string_view file = {}) {
+  Error e;
+  e.kind = kind;
+  e.file = std::string(file);
+  e.message = std::move(message);
+  return e;
+}
+}  // namespace
+
 Error Error::at(std::string_view file, std::size_t line, std::size_t column,
                 std::string_view expected, std::string_view found) {
-  Error e;
-  e.kind = ErrorKind::kInput;
-  e.file = std::string(file);
+  Error e = make(ErrorKind::kInput,
+                 "expected " + std::string(expected) + ", found " + std::string(found), file);
   e.line = line;
   e.column = column;
-  e.message = "expected " + std::string(expected) + ", found " + std::string(found);
   return e;
 }
 
-Error Error::input(std::string message) {
-  Error e;
-  e.kind = ErrorKind::kInput;
-  e.message = std::move(message);
-  return e;
-}
+Error Error::input(std::string message) { return make(ErrorKind::kInput, std::move(message)); }
 
 Error Error::processing(std::string message) {
-  Error e;
-  e.kind = ErrorKind::kProcessing;
-  e.message = std::move(message);
-  return e;
+  return make(ErrorKind::kProcessing, std::move(message));
 }
 
 Error Error::io(std::string_view file, std::string message) {
-  Error e;
-  e.kind = ErrorKind::kIo;
-  e.file = std::string(file);
-  e.message = std::move(message);
-  return e;
+  return make(ErrorKind::kIo, std::move(message), file);
 }
 
-Error Error::usage(std::string message) {
-  Error e;
-  e.kind = ErrorKind::kUsage;
-  e.message = std::move(message);
-  return e;
-}
+Error Error::usage(std::string message) { return make(ErrorKind::kUsage, std::move(message)); }
 
-Error Error::cancelled() {
-  Error e;
-  e.kind = ErrorKind::kCancelled;
-  e.message = "cancelled";
-  return e;
-}
+Error Error::cancelled() { return make(ErrorKind::kCancelled, "cancelled"); }
 
 namespace {
 // Length of the valid UTF-8 sequence starting at s[i], or 0 if it is not valid.

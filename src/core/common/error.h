@@ -1,11 +1,15 @@
 #pragma once
 // Expected failures as values. An Error says what went wrong in words a user can act on,
-// and, for input problems, where: FILE:LINE:COLUMN, what was expected, what was found.
+// and, for input problems, where: FILE:LINE:COLUMN, what was expected, what was found. Its
+// message names options by their field (option_text.h), so each door says them its way.
 
 #include <cstddef>
 #include <string>
 #include <string_view>
 
+#include <vector>
+
+#include "core/common/option_text.h"
 namespace geste {
 
 enum class ErrorKind {
@@ -21,11 +25,21 @@ struct Error {
   std::string file;          // empty when the error is not about a file
   std::size_t line = 0;      // 1-based; 0 = unknown / not applicable
   std::size_t column = 0;    // 1-based, in characters of the decoded line; 0 = unknown
-  std::string message;       // "expected ..., found ..." or a sentence; never ends with '\n'
+  // "expected ..., found ..." or a sentence; never ends with '\n'. May name options as
+  // "{rate_hz}" placeholders: show it through toString() or renderOptions(), never as it is.
+  std::string message;
+  // The option whose value would fix the input, when one would: a door can then ask for it
+  // (the workbench's import dialog asks for the rate of a file without time).
+  std::optional<Option> fixed_by;
 
-  // "FILE:LINE:COLUMN: message", leaving out the parts that are unknown.
+  // "FILE:LINE:COLUMN: message", leaving out the parts that are unknown, the options in
+  // door-neutral words ("the sample rate").
   std::string toString() const;
 
+  // The same, the options in a door's words (the CLI's flags).
+  std::string toString(const OptionWords& words) const;
+  // The options the message names (its placeholders), in order.
+  std::vector<Option> options() const { return optionsNamed(message); }
   // FILE:LINE:COLUMN: expected <expected>, found <found>
   static Error at(std::string_view file, std::size_t line, std::size_t column,
                   std::string_view expected, std::string_view found);

@@ -157,7 +157,7 @@ bool ButterworthSpec::isValid(std::string* why) const {
   }
   if (!std::isfinite(sample_rate_hz) || sample_rate_hz <= 0.0) {
     return fail(why, "the sample rate must be a positive number of Hz, found " +
-                         hz(sample_rate_hz) + " (does the file have a time column or --rate?)");
+                         hz(sample_rate_hz) + " (does the file have a time column or {rate_hz}?)");
   }
   const double nyquist_hz = sample_rate_hz / 2.0;
   const std::string nyquist_text = "the Nyquist frequency, " + hz(nyquist_hz) + " (half the " +

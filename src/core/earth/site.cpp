@@ -91,13 +91,13 @@ Result<SiteSpec> parseSiteSpec(std::string_view text) {
     start = comma + 1;
   }
   if (items.size() < 2 || items.size() > 4) {
-    return Error::usage("--site: expected " + std::string(kSiteForm) + ", found " +
+    return Error::usage("{site}: expected " + std::string(kSiteForm) + ", found " +
                         std::to_string(items.size()) + (items.size() == 1 ? " item" : " items") +
                         " in " + quoteFound(text));
   }
   static constexpr const char* kNames[] = {"latitude", "longitude", "height", "date"};
   auto itemError = [&](std::size_t i, const std::string& expected) {
-    return Error::usage("--site: item " + std::to_string(i + 1) + " (" + kNames[i] +
+    return Error::usage("{site}: item " + std::to_string(i + 1) + " (" + kNames[i] +
                         "): " + expected + ", found " + quoteFound(items[i]));
   };
   SiteSpec spec;

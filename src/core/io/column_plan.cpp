@@ -39,12 +39,12 @@ Result<ColumnPlan> planColumns(const TextLayout& layout, const ReadOptions& opti
   if (options.columns) {
     const std::vector<std::string>& roles = options.columns->roles;
     if (roles.size() > n) {
-      return usageAt(path, "--columns gives " + std::to_string(roles.size()) +
+      return usageAt(path, "{columns} gives " + std::to_string(roles.size()) +
                                " column roles but the file has " + std::to_string(n) + " columns");
     }
     if (roles.size() < n) {
       const std::size_t dropped = n - roles.size();
-      plan.warnings.push_back("--columns gives " + std::to_string(roles.size()) +
+      plan.warnings.push_back("{columns} gives " + std::to_string(roles.size()) +
                               " column roles for the file's " + std::to_string(n) +
                               " columns; the last " + std::to_string(dropped) +
                               (dropped == 1 ? " column is" : " columns are") + " not read");
@@ -59,7 +59,7 @@ Result<ColumnPlan> planColumns(const TextLayout& layout, const ReadOptions& opti
       }
       if (k == 0 && layout.first_is_datetime) {
         return usageAt(path,
-                       "--columns: column 1 holds date-times; give it the role 'time' "
+                       "{columns}: column 1 holds date-times; give it the role 'time' "
                        "or '-', not '" +
                            roles[k] + "'");
       }

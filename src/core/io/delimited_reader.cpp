@@ -59,13 +59,13 @@ Result<TimeBase> timeFromColumn(RowStreamer& streamer, const TextLayout& layout,
   if (!base) {
     return Error::at(path, layout.first_data_line, 1,
                      "times that increase in the time column " + timeHeaderName(layout, column),
-                     "the same time on every row (use --columns and --rate if it is not time)");
+                     "the same time on every row (use {columns} and {rate_hz} if it is not time)");
   }
   const std::string file_rate =
       base->rateHz() ? hz(*base->rateHz())
                      : (mean_step > 0.0 ? "irregular, about " + hz(1.0 / mean_step) : "irregular");
   if (options.rate_hz && !rate_fits) {
-    warnings.push_back("--rate " + hz(*options.rate_hz) + " disagrees with the time column " +
+    warnings.push_back("{rate_hz=" + hz(*options.rate_hz) + "} disagrees with the time column " +
                        timeHeaderName(layout, column) + " (" + file_rate +
                        "); the file's times are used");
   }
@@ -99,15 +99,16 @@ Result<TimeBase> timeWithoutColumn(std::size_t rows, const TextLayout& layout,
                                    std::vector<std::string>& warnings) {
   if (options.rate_hz) {
     if (layout.header_rate_hz && !sameRate(*layout.header_rate_hz, *options.rate_hz)) {
-      warnings.push_back("--rate " + hz(*options.rate_hz) + " overrides the header's \"" +
+      warnings.push_back("{rate_hz=" + hz(*options.rate_hz) + "} overrides the header's \"" +
                          layout.header_rate_key + "\" (" + hz(*layout.header_rate_hz) + ")");
     }
     return TimeBase::uniform(*options.rate_hz, 0.0, rows);
   }
   if (layout.header_rate_hz) return TimeBase::uniform(*layout.header_rate_hz, 0.0, rows);
   Error e = Error::usage(
-      "no time column and no sample rate in the header: give the sample rate with --rate HZ");
+      "no time column and no sample rate in the header: give the sample rate with {rate_hz HZ}");
   e.file = path;
+  e.fixed_by = Option::kRateHz;
   return e;
 }
 

@@ -237,7 +237,7 @@ Status Parser::setUpColumns(std::size_t n) {
             : "the X_Value column then " + std::to_string(channel_count_) + " channel(s)";
     return Error::at(
         path_, segments_.front().channels_pos.line, segments_.front().channels_pos.column,
-        "--columns to give " + std::to_string(count) + " roles, one per data column (" + layout +
+        "{columns} to give " + std::to_string(count) + " roles, one per data column (" + layout +
             "; the Comment column is not counted)",
         std::to_string(roles.size()) + " roles");
   }

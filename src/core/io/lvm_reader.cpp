@@ -20,7 +20,7 @@ Result<Session> readLvm(const std::string& path, const ReadOptions& options) {
 Result<Session> lvm::readLvmStream(const std::string& path, const ReadOptions& options,
                                    const LineReaderOptions& line_options) {
   if (options.rate_hz && !(*options.rate_hz > 0.0 && std::isfinite(*options.rate_hz))) {
-    return Error::usage("--rate must be a positive number of Hz");
+    return Error::usage("{rate_hz} must be a positive number of Hz");
   }
   auto opened = LineReader::open(path, line_options);
   if (!opened) return opened.error();

@@ -123,8 +123,8 @@ Result<Session> Parser::buildSession(std::size_t lines_read) {
     const double file_rate = session.time.rateHz().value_or(
         session.time.meanStepS() > 0.0 ? 1.0 / session.time.meanStepS() : 0.0);
     if (file_rate > 0.0 && std::abs(*options_.rate_hz - file_rate) > 1e-3 * file_rate) {
-      session.warnings.push_back("--rate " + number(*options_.rate_hz) +
-                                 " Hz ignored: the file's time gives " + number(file_rate) + " Hz");
+      session.warnings.push_back("{rate_hz=" + number(*options_.rate_hz) +
+                                 " Hz} ignored: the file's time gives " + number(file_rate) + " Hz");
     }
   }
   samplesWarnings(session, kept);
@@ -159,7 +159,7 @@ Status Parser::chooseTime(Session& session, const std::vector<std::size_t>& kept
       }
       if (!columns_[t].has_value) {
         return Error::at(path_, segments_.front().line, 1,
-                         "values in " + columnName(t) + ", which --columns makes the time",
+                         "values in " + columnName(t) + ", which {columns} makes the time",
                          "an empty column");
       }
       time_column = t;
@@ -218,17 +218,17 @@ Status Parser::impliedTimeFrom(Session& session, std::size_t reference, const st
         session.time = TimeBase::uniform(*options_.rate_hz, 0.0, total_rows_);
         session.time_column = false;
         session.warnings.push_back("the file gives no usable Delta_X for " + name +
-                                   "; the time comes from --rate");
+                                   "; the time comes from {rate_hz}");
         return {};
       }
       if (seg.delta_x.line == 0) {
         return Error::at(path_, seg.line, 1,
-                         "a Delta_X line in this segment header (or --rate to give the rate)",
+                         "a Delta_X line in this segment header (or {rate_hz} to give the rate)",
                          "none");
       }
       const bool present = reference < seg.delta_x.columns.size();
       return Error::at(path_, seg.delta_x.line, present ? seg.delta_x.columns[reference] : 1,
-                       "a positive Delta_X for " + name + " (or --rate to give the rate)",
+                       "a positive Delta_X for " + name + " (or {rate_hz} to give the rate)",
                        present && !seg.delta_x.texts[reference].empty()
                            ? quoteFound(seg.delta_x.texts[reference])
                            : "nothing");

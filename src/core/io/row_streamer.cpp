@@ -327,7 +327,7 @@ Status RowStreamer::commit(std::string_view line) {
         if (!plan_.time_named) {
           expected += "; column " + std::to_string(c + 1) +
                       " was read as time because it rose steadily in the first rows "
-                      "(--columns can say otherwise)";
+                      "({columns} can say otherwise)";
         }
         return cellError(line, time_offset_, expected,
                          quoteFound(cellText(line.data() + time_offset_, line.data() + line.size(),

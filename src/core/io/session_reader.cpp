@@ -34,7 +34,7 @@ std::string firstBytes(const std::string& path, std::size_t count) {
 
 bool ReadOptions::isValid(std::string* why) const {
   if (rate_hz && !(*rate_hz >= kMinRateHz && *rate_hz <= kMaxRateHz)) {
-    if (why) *why = "--rate must be between 1e-6 and 1e9 Hz";
+    if (why) *why = "{rate_hz} must be between 1e-6 and 1e9 Hz";
     return false;
   }
   if (threads < 0) {

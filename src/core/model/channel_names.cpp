@@ -107,13 +107,13 @@ Result<ColumnSpec> parseColumnSpec(std::string_view spec) {
         trim(spec.substr(begin, end == std::string_view::npos ? spec.npos : end - begin));
     ++position;
     if (item.empty()) {
-      return Error::usage("--columns: item " + std::to_string(position) +
+      return Error::usage("{columns}: item " + std::to_string(position) +
                           " is empty; expected a channel name, 'time' or '-'");
     }
     std::string role(item);
     if (role != "-") {
       if (!seen.insert(role).second) {
-        return Error::usage("--columns: item " + std::to_string(position) + " repeats '" + role +
+        return Error::usage("{columns}: item " + std::to_string(position) + " repeats '" + role +
                             "'; each channel (and 'time') may appear once");
       }
     }
@@ -122,7 +122,7 @@ Result<ColumnSpec> parseColumnSpec(std::string_view spec) {
     begin = end + 1;
   }
   if (out.channelCount() == 0) {
-    return Error::usage("--columns: '" + std::string(spec) + "' names no channel");
+    return Error::usage("{columns}: '" + std::string(spec) + "' names no channel");
   }
   return out;
 }
@@ -146,7 +146,7 @@ ChannelNaming nameChannels(const std::vector<std::string>& headers) {
     out.warnings.push_back(
         std::string(any_header ? "channel names not recognised" : "no channel names") +
         "; columns read in the medallion order " + order +
-        " (use --columns to say otherwise)");
+        " (use {columns} to say otherwise)");
     return out;
   }
 

@@ -36,7 +36,7 @@ Result<StaticInterval> staticInterval(const Session& session,
     while (end < series.size() && time.at(end) <= until) ++end;
     if (end < 3) {
       return sessionError(session, ErrorKind::kInput,
-                          "--static-until " + number(until, 6) + " s leaves " +
+                          "{static_until_s=" + number(until, 6) + " s} leaves " +
                               std::to_string(end) + " samples before it (the session starts at " +
                               number(time.startS(), 6) + " s): at least 3 are needed");
     }
@@ -50,7 +50,7 @@ Result<StaticInterval> staticInterval(const Session& session,
           session, ErrorKind::kInput,
           "no still period of at least " + number(o.dynamic.min_static_s) +
               " s was found: the dynamic mode needs the sensor still first, to know its "
-              "attitude (give the still interval with --static-until SECONDS)");
+              "attitude (give the still interval with {static_until_s SECONDS})");
     }
     interval.samples = first->samples;
   }
@@ -70,7 +70,7 @@ Result<StaticInterval> staticInterval(const Session& session,
   interval.end_s = time.at(interval.samples.end - 1);
   if (!interval.automatic && interval.acc_std_mps2 > o.static_periods.acc_threshold_mps2) {
     r.warnings.push_back("the static interval " + number(interval.start_s, 6) + "–" +
-                         number(interval.end_s, 6) + " s (--static-until) is not still: the "
+                         number(interval.end_s, 6) + " s ({static_until_s}) is not still: the "
                          "acceleration varies by " + number(interval.acc_std_mps2, 3) +
                          " m/s² rms (a still sensor: below " +
                          number(o.static_periods.acc_threshold_mps2, 3) +
@@ -277,7 +277,7 @@ Status runDynamic(const Session& session, const analysis::CalibratedSeries& seri
     const std::span<double> channels[] = {r.acc_earth_x_mps2, r.acc_earth_y_mps2,
                                           r.acc_earth_z_mps2};
     if (Status s = lowpassChannels(channels, r.sample_rate_hz, o.filter.lowpass_hz,
-                                   o.filter.order, o.filter.zero_phase, "--lowpass",
+                                   o.filter.order, o.filter.zero_phase, "{lowpass_hz}",
                                    subProgress(progress, kDynamicShare, kFilterShare));
         !s) {
       if (s.error().kind != ErrorKind::kCancelled) s.error().file = session.source_path;

@@ -57,7 +57,7 @@ Status prefilter(analysis::CalibratedSeries& series, double rate_hz, const Filte
   }
   std::vector<std::span<double>> spans(components.begin(), components.end());
   if (Status s = lowpassChannels(spans, rate_hz, filter.prefilter_hz, filter.order,
-                                 filter.zero_phase, "--prefilter", progress);
+                                 filter.zero_phase, "{prefilter_hz}", progress);
       !s) {
     return s;
   }

@@ -58,14 +58,14 @@ bool ProcessingOptions::isValid(std::string* why) const {
   if (profile.ratiometric && !calibration) {
     return fail(why, "the " + profile.name +
                          " profile's channels are voltages: a calibration is needed "
-                         "(--calibration CALIBRATION.json, made by geste calibrate)");
+                         "({calibration CALIBRATION.json}, made by geste calibrate)");
   }
   if (!prefixed(why, "", apply.isValid(&reason), reason)) return false;
   if (!prefixed(why, "", noise.isValid(&reason), reason)) return false;
   if (!prefixed(why, "dynamic mode: ", dynamic.isValid(&reason), reason)) return false;
   if (!prefixed(why, "", earth.isValid(&reason), reason)) return false;
   if (north == earth::NorthReference::kTrue && !earth.site) {
-    return fail(why, "yaw from true north needs the site (--site LAT,LON[,ALT_M[,DATE]]) "
+    return fail(why, "yaw from true north needs the site ({site LAT,LON[,ALT_M[,DATE]]}) "
                      "for the declination");
   }
   if (!prefixed(why, "", filter.isValid(&reason), reason)) return false;

@@ -29,7 +29,8 @@ std::size_t fillGaps(std::span<double> values, bool circular);
 // Butterworth low-pass of `channels` (each the same length, in place) at `rate_hz`:
 // zero-phase forward-backward (dsp::filtfiltChannels: scipy's sosfiltfilt) or causal, primed
 // on each channel's first sample so a constant signal passes unchanged. Errors name `what`
-// ("--lowpass: ..."): a cut-off at or above Nyquist, a series too short for the filter's pad.
+// ("{lowpass_hz}: ...", option_text.h): a cut-off at or above Nyquist, a series too short for
+// the filter's pad.
 Status lowpassChannels(std::span<const std::span<double>> channels, double rate_hz,
                        double cutoff_hz, int order, bool zero_phase, std::string_view what,
                        const ProgressCallback& progress = {});

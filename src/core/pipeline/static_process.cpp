@@ -194,7 +194,7 @@ Status runStatic(const Session& session, const CalibratedBlocks& blocks,
     unwrapDeg(r.yaw_deg);
     const std::span<double> angles[] = {r.roll_deg, r.pitch_deg, r.yaw_deg};
     if (Status s = lowpassChannels(angles, r.sample_rate_hz, o.filter.lowpass_hz,
-                                   o.filter.order, o.filter.zero_phase, "--lowpass",
+                                   o.filter.order, o.filter.zero_phase, "{lowpass_hz}",
                                    subProgress(progress, kAttitudeShare,
                                                kAttitudeShare + kFilterShare));
         !s) {

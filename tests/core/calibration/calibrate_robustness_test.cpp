@@ -191,7 +191,7 @@ TEST(Robustness, WrongInclinationIsReported) {
   ASSERT_TRUE(r.ok());
   EXPECT_NEAR(r->cross.expected_dip_angle_deg, 50.0, 1e-9);
   EXPECT_EQ(r->magnetometer->verdict, Verdict::kUsable);
-  EXPECT_TRUE(anyReasonContains(*r->magnetometer, "--inclination"));
+  EXPECT_TRUE(anyReasonContains(*r->magnetometer, "wrong site or inclination"));
 }
 
 // Without a Vcc channel the nominal 5 V is used: the supply's 0.2 mV noise no longer

@@ -132,23 +132,23 @@ TEST(Site, RefusesBadSiteSpecsNamingTheItem) {
     const char* message;
   };
   const Case cases[] = {
-      {"48.8566", "--site: expected LAT,LON[,ALT_M[,YYYY-MM-DD]] (e.g. "
+      {"48.8566", "{site}: expected LAT,LON[,ALT_M[,YYYY-MM-DD]] (e.g. "
                   "48.8566,2.3522,35,2026-03-15; decimal points, commas between items), found 1 "
                   "item in \"48.8566\""},
       {"1,2,3,2026-01-01,5", nullptr},
-      {"abc,2", "--site: item 1 (latitude): expected a number of degrees, found \"abc\""},
-      {"95,2", "--site: item 1 (latitude): expected degrees from -90 to 90, found \"95\""},
-      {"48,400", "--site: item 2 (longitude): expected degrees from -360 to 360, found \"400\""},
-      {"48,,0", "--site: item 2 (longitude): expected a number of degrees, found nothing"},
-      {"48,2,x", "--site: item 3 (height): expected a number of metres, found \"x\""},
-      {"48,2,2e6", "--site: item 3 (height): expected metres above the WGS 84 ellipsoid, from "
+      {"abc,2", "{site}: item 1 (latitude): expected a number of degrees, found \"abc\""},
+      {"95,2", "{site}: item 1 (latitude): expected degrees from -90 to 90, found \"95\""},
+      {"48,400", "{site}: item 2 (longitude): expected degrees from -360 to 360, found \"400\""},
+      {"48,,0", "{site}: item 2 (longitude): expected a number of degrees, found nothing"},
+      {"48,2,x", "{site}: item 3 (height): expected a number of metres, found \"x\""},
+      {"48,2,2e6", "{site}: item 3 (height): expected metres above the WGS 84 ellipsoid, from "
                    "-1000 to 850000 (the magnetic model's range), found \"2e6\""},
-      {"48,2,0,2026-13-01", "--site: item 4 (date): expected a calendar date that exists, "
+      {"48,2,0,2026-13-01", "{site}: item 4 (date): expected a calendar date that exists, "
                             "found \"2026-13-01\""},
-      {"48,2,0,tomorrow", "--site: item 4 (date): expected a date YYYY-MM-DD (e.g. 2026-03-15) "
+      {"48,2,0,tomorrow", "{site}: item 4 (date): expected a date YYYY-MM-DD (e.g. 2026-03-15) "
                           "or a decimal year (e.g. 2027.5), found \"tomorrow\""},
-      {"nan,2", "--site: item 1 (latitude): expected a number of degrees, found \"nan\""},
-      {"48,inf", "--site: item 2 (longitude): expected a number of degrees, found \"inf\""},
+      {"nan,2", "{site}: item 1 (latitude): expected a number of degrees, found \"nan\""},
+      {"48,inf", "{site}: item 2 (longitude): expected a number of degrees, found \"inf\""},
       {"", nullptr},
   };
   for (const Case& c : cases) {
@@ -157,6 +157,7 @@ TEST(Site, RefusesBadSiteSpecsNamingTheItem) {
     EXPECT_EQ(r.error().kind, ErrorKind::kUsage);
     if (c.message) {
       EXPECT_EQ(r.error().message, c.message);
+      EXPECT_EQ(r.error().options(), std::vector<Option>{Option::kSite});
     }
   }
 }

@@ -375,7 +375,7 @@ TEST(LvmReader, RateOptionGivesTheTimeWhenDeltaXIsMissing) {
   auto refused = readLvm(path, {});
   ASSERT_FALSE(refused.ok());
   EXPECT_EQ(refused.error().line, 17u);  // the Delta_X line
-  EXPECT_NE(refused.error().message.find("--rate"), std::string::npos);
+  EXPECT_NE(refused.error().message.find("{rate_hz}"), std::string::npos);
   ReadOptions options;
   options.rate_hz = 50.0;
   const Session s = readOk(path, options);
@@ -388,7 +388,7 @@ TEST(LvmReader, RateOptionThatDisagreesWithTheFileIsAWarning) {
   options.rate_hz = 100.0;
   const Session s = readOk(dataPath("ladisk_short.lvm"), options);
   EXPECT_EQ(*s.time.rateHz(), 25600.0);
-  EXPECT_TRUE(anyWarning(s, {"--rate 100 Hz ignored", "25600"}));
+  EXPECT_TRUE(anyWarning(s, {"{rate_hz=100 Hz} ignored", "25600"}));
   options.rate_hz = 25600.0;
   EXPECT_TRUE(readOk(dataPath("ladisk_short.lvm"), options).warnings.empty());
 }

@@ -176,7 +176,10 @@ TEST(NiTextReader, HeaderlessFileNeedsRateAndReadsMedallionOrder) {
   auto none = readSession(niText("headerless_7ch.txt"));
   ASSERT_FALSE(none.ok());
   EXPECT_EQ(none.error().kind, ErrorKind::kUsage);
-  EXPECT_TRUE(text_test::contains(none.error().toString(), "--rate"));
+  // The error names the option that would fix it, for a door to ask for it.
+  EXPECT_EQ(none.error().fixed_by, Option::kRateHz);
+  EXPECT_EQ(none.error().options(), std::vector<Option>{Option::kRateHz});
+  EXPECT_TRUE(testing::contains(none.error().toString(), "with the sample rate"));
   ReadOptions options;
   options.rate_hz = 100.0;
   auto s = readSession(niText("headerless_7ch.txt"), options);

@@ -48,7 +48,7 @@ TEST(TextReaderColumns, DashDropsAColumnAndNoTimeRoleMeansNoTimeColumn) {
   EXPECT_EQ(s->find("vcc"), nullptr);
   EXPECT_EQ(*s->time.rateHz(), 50.0);
   // The header says 200 Hz: overriding it is said.
-  EXPECT_TRUE(anyWarningContains(*s, "--rate 50 Hz overrides the header's")) << s->warnings[0];
+  EXPECT_TRUE(anyWarningContains(*s, "{rate_hz=50 Hz} overrides the header's")) << s->warnings[0];
 }
 
 TEST(TextReaderColumns, TimeMayBeAnyColumn) {
@@ -68,7 +68,7 @@ TEST(TextReaderColumns, FewerRolesDropTheLastColumnsWithAWarning) {
   EXPECT_EQ(s->channels.size(), 5u);
   ASSERT_EQ(s->warnings.size(), 1u);
   EXPECT_EQ(s->warnings[0],
-            "--columns gives 6 column roles for the file's 8 columns; the last 2 "
+            "{columns} gives 6 column roles for the file's 8 columns; the last 2 "
             "columns are not read");
 }
 
@@ -115,7 +115,7 @@ TEST(TextReaderRate, DisagreeingRateWithATimeColumnIsAWarningAndTheFileWins) {
   EXPECT_EQ(*s->time.rateHz(), 200.0);
   ASSERT_EQ(s->warnings.size(), 1u);
   EXPECT_EQ(s->warnings[0],
-            "--rate 100 Hz disagrees with the time column \"Time (s)\" (200 Hz); "
+            "{rate_hz=100 Hz} disagrees with the time column \"Time (s)\" (200 Hz); "
             "the file's times are used");
   options.rate_hz = 200.0;  // agreeing: silent
   auto same = readSession(niText("english_200hz.txt"), options);

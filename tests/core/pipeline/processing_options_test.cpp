@@ -35,7 +35,7 @@ TEST(ProcessingOptions, EachBadFieldIsNamed) {
   auto base = [] { return testing::genericOptions(); };
   ProcessingOptions o = base();
   o.north = earth::NorthReference::kTrue;
-  EXPECT_NE(why(o).find("--site"), std::string::npos);
+  EXPECT_NE(why(o).find("{site LAT,LON[,ALT_M[,DATE]]}"), std::string::npos);
   o = base();
   o.filter.order = 11;
   EXPECT_NE(why(o).find("order"), std::string::npos);

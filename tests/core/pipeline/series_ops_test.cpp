@@ -95,7 +95,7 @@ TEST(SeriesOps, LowpassOfTheUnwrappedSpinEqualsScipy) {
   const auto expected = g["lowpass"]["filtered_unwrapped"].get<std::vector<double>>();
   unwrapDeg(x);
   const std::span<double> channels[] = {x};
-  ASSERT_TRUE(lowpassChannels(channels, 200.0, 2.0, 5, true, "--lowpass").ok());
+  ASSERT_TRUE(lowpassChannels(channels, 200.0, 2.0, 5, true, "{lowpass_hz}").ok());
   double lo = 1e300, hi = -1e300;
   for (double v : expected) lo = std::min(lo, v), hi = std::max(hi, v);
   for (std::size_t i = 0; i < x.size(); ++i) EXPECT_NEAR(x[i], expected[i], 1e-9 * (hi - lo));
@@ -105,7 +105,7 @@ TEST(SeriesOps, ConstantCurvesPassBothFiltersUnchanged) {
   for (bool zero_phase : {true, false}) {
     std::vector<double> a(1000, 42.5), b(1000, -3.0);
     const std::span<double> channels[] = {a, b};
-    ASSERT_TRUE(lowpassChannels(channels, 1000.0, 2.0, 5, zero_phase, "--lowpass").ok());
+    ASSERT_TRUE(lowpassChannels(channels, 1000.0, 2.0, 5, zero_phase, "{lowpass_hz}").ok());
     for (std::size_t i = 0; i < a.size(); ++i) {
       ASSERT_NEAR(a[i], 42.5, 1e-9) << zero_phase << " " << i;
       ASSERT_NEAR(b[i], -3.0, 1e-9) << zero_phase << " " << i;
@@ -130,13 +130,13 @@ TEST(SeriesOps, CausalFilterDelaysAStepWhereZeroPhaseDoesNot) {
 TEST(SeriesOps, FilterErrorsNameTheOption) {
   std::vector<double> shortie(10, 1.0), ok(1000, 1.0);
   const std::span<double> s[] = {shortie};
-  Status st = lowpassChannels(s, 200.0, 2.0, 5, true, "--lowpass");
+  Status st = lowpassChannels(s, 200.0, 2.0, 5, true, "{lowpass_hz}");
   ASSERT_FALSE(st.ok());
-  EXPECT_NE(st.error().message.find("--lowpass: "), std::string::npos) << st.error().message;
+  EXPECT_NE(st.error().message.find("{lowpass_hz}: "), std::string::npos) << st.error().message;
   const std::span<double> o[] = {ok};
-  st = lowpassChannels(o, 200.0, 150.0, 5, true, "--prefilter");  // above Nyquist
+  st = lowpassChannels(o, 200.0, 150.0, 5, true, "{prefilter_hz}");  // above Nyquist
   ASSERT_FALSE(st.ok());
-  EXPECT_EQ(st.error().message.rfind("--prefilter: ", 0), 0u) << st.error().message;
+  EXPECT_EQ(st.error().message.rfind("{prefilter_hz}: ", 0), 0u) << st.error().message;
   st = lowpassChannels(o, 200.0, 2.0, 5, true, "x", [](double) { return false; });
   ASSERT_FALSE(st.ok());
   EXPECT_EQ(st.error().kind, ErrorKind::kCancelled);
