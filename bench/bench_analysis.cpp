@@ -26,7 +26,7 @@ constexpr std::size_t kSamples = 1'000'000;
 constexpr double kRate = 200.0;
 
 // Holds of 4 s and 1 s pushes of 0.5 m/s² along x (a sine, so the velocity returns to 0),
-// flat sensor, the seed's noise.
+// flat sensor, the report's noise.
 struct Fixture {
   std::vector<Vec3> acc, field, acc_earth;
   TimeBase time = TimeBase::uniform(kRate, 0.0, kSamples);
@@ -104,7 +104,7 @@ void BM_StaticPeriods(benchmark::State& state) {
 
 void BM_Disturbance(benchmark::State& state) {
   const Fixture& f = fixture();
-  const auto refs = attitude::AttitudeReferences::seed();
+  const auto refs = attitude::AttitudeReferences::reportDefaults();
   for (auto _ : state) {
     auto d = flagDisturbances(f.acc, f.field, f.time, refs);
     benchmark::DoNotOptimize(d);

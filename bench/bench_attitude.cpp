@@ -21,11 +21,11 @@ struct Samples {
   std::vector<Vec3> acc, field;
 };
 
-// Random poses with the seed's noise (0.0196 m/s², 0.0012 field units).
+// Random poses with the report's noise (0.0196 m/s², 0.0012 field units).
 Samples makeSamples(std::size_t n) {
   std::mt19937 prng(42);
   std::normal_distribution<double> unit(0.0, 1.0);
-  const AttitudeReferences refs = AttitudeReferences::seed();
+  const AttitudeReferences refs = AttitudeReferences::reportDefaults();
   Samples s;
   s.acc.reserve(n);
   s.field.reserve(n);
@@ -47,7 +47,7 @@ const Samples& samples() {
 
 void solverBenchmark(benchmark::State& state, StaticMethod method) {
   const Samples& s = samples();
-  const auto solver = StaticSolver::create(AttitudeReferences::seed(), method);
+  const auto solver = StaticSolver::create(AttitudeReferences::reportDefaults(), method);
   std::size_t i = 0;
   for (auto _ : state) {
     Mat3 c;
@@ -68,7 +68,7 @@ void BM_RawReportMatrixPerSample(benchmark::State& state) {
 
 void BM_WahbaSvdPerSample(benchmark::State& state) {
   const Samples& s = samples();
-  const AttitudeReferences refs = AttitudeReferences::seed();
+  const AttitudeReferences refs = AttitudeReferences::reportDefaults();
   std::size_t i = 0;
   for (auto _ : state) {
     const std::array<WahbaObservation, 2> obs = {
@@ -83,7 +83,7 @@ void BM_WahbaSvdPerSample(benchmark::State& state) {
 
 void BM_EulerAndQuaternionFromMatrix(benchmark::State& state) {
   const Samples& s = samples();
-  const auto solver = StaticSolver::create(AttitudeReferences::seed(), StaticMethod::kTriad);
+  const auto solver = StaticSolver::create(AttitudeReferences::reportDefaults(), StaticMethod::kTriad);
   std::vector<Mat3> m(s.acc.size());
   for (std::size_t k = 0; k < m.size(); ++k) (void)solver->solve(s.acc[k], s.field[k], &m[k]);
   std::size_t i = 0;
@@ -105,7 +105,7 @@ void staticBatchBenchmark(benchmark::State& state, StaticMethod method) {
   std::vector<PairStatus> status(n);
   StaticBatchOptions options;
   options.method = method;
-  const AttitudeReferences refs = AttitudeReferences::seed();
+  const AttitudeReferences refs = AttitudeReferences::reportDefaults();
   for (auto _ : state) {
     auto r = computeStaticAttitudeInto(big.acc, big.field, refs, options,
                                        StaticBatchOutputs{euler, quat, quality, status});
@@ -130,7 +130,7 @@ void BM_DynamicBatch(benchmark::State& state) {
   std::vector<double> angle(n), deviation(n);
   std::vector<Vec3> acc(n);
   std::vector<DynamicStatus> status(n);
-  const AttitudeReferences refs = AttitudeReferences::seed();
+  const AttitudeReferences refs = AttitudeReferences::reportDefaults();
   for (auto _ : state) {
     auto r = computeDynamicInto(big.acc, big.field, setup, refs,
                                 DynamicOutputs{angle, acc, deviation, {}, status});

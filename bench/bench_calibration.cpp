@@ -124,7 +124,7 @@ BENCHMARK(BM_CalibrateSession)
 // The accuracy report.
 
 constexpr std::array<const char*, 6> kNames = {"Sx", "Sy", "Sz", "Ox", "Oy", "Oz"};
-// seed-methods §4, mean / σ over the report's 10 calibrations.
+// docs/method.md §4, mean / σ over the report's 10 calibrations.
 struct ReportRow {
   const char* sensor;
   const char* method;

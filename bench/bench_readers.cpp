@@ -50,7 +50,7 @@ void appendFixed(std::string& out, double v, int decimals, bool comma) {
   out.append(buf, r.ptr);
 }
 
-// Slow medallion-like motion plus the seed's noise (0.7 mV accelerometer, 1 mV magnetometer),
+// Slow medallion-like motion plus the report's noise (0.7 mV accelerometer, 1 mV magnetometer),
 // so the digits vary as in a real log.
 bool generate(const std::string& path, int minutes, bool french) {
   std::FILE* f = std::fopen(path.c_str(), "wb");

@@ -7,7 +7,7 @@ bench's reference (bench/attitude_vs_pandas/run.sh), not part of Geste.
 
 Steps, as geste does them: read the NI text (header block, then tab-separated columns with a
 point decimal), Eq. 3 with the per-sample Vcc (A = S (V/Vcc - 1/O)), TRIAD with gravity first
-against the seed's references (g = 9.81, inclination 64 deg, the medallion's -B field), Z-Y-X
+against the report's references (g = 9.81, inclination 64 deg, the medallion's -B field), Z-Y-X
 Euler angles, roll and yaw unwrapped, a zero-phase Butterworth low-pass (sosfiltfilt), wrapped
 back, CSV out (pandas' shortest round-trip floats, like geste's).
 """
@@ -53,7 +53,7 @@ def main():
 
     incl = np.radians(64.0)
     g_ref = np.array([0.0, 0.0, 9.81])
-    h_ref = np.array([-np.cos(incl), 0.0, np.sin(incl)])  # the medallion's -B (seed §2)
+    h_ref = np.array([-np.cos(incl), 0.0, np.sin(incl)])  # the medallion's -B (docs/method.md §2)
 
     def triad(u, w):  # columns: unit u, unit normal, their cross product
         u = u / np.linalg.norm(u, axis=-1, keepdims=True)

@@ -1,6 +1,6 @@
 #pragma once
 // What every `geste` subcommand shares: the session-input options (FILE, --rate, --columns,
-// --profile), error reporting with the exit status of interfaces.md, JSON on stdout.
+// --profile), error reporting with the exit status of docs/cli.md, JSON on stdout.
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
@@ -15,7 +15,7 @@
 
 namespace geste::cli {
 
-// Exit statuses (interfaces.md).
+// Exit statuses (docs/cli.md).
 inline constexpr int kExitOk = 0;
 inline constexpr int kExitFailed = 1;  // the input or the processing failed
 inline constexpr int kExitUsage = 2;   // wrong usage
@@ -38,7 +38,7 @@ Result<SensorProfile> loadProfile(const SessionInput& input);
 // Prints the error on stderr (one line per problem) and returns its exit status.
 int reportError(const Error& error);
 
-// Prints one JSON object on stdout, nothing else (interfaces.md: --json).
+// Prints one JSON object on stdout, nothing else (docs/cli.md: --json).
 void printJson(const nlohmann::json& object);
 
 }  // namespace geste::cli

@@ -79,7 +79,7 @@ std::string fmt3(const Vec3& v, int precision = 4) {
   return "(" + fmt(v.x(), precision) + ", " + fmt(v.y(), precision) + ", " + fmt(v.z(), precision) + ")";
 }
 
-// The Earth references of interfaces.md: --inclination and --gravity win over --site.
+// The Earth references of docs/cli.md: --inclination and --gravity win over --site.
 Result<earth::EarthReferences> earthReferences(const AnalyzeCommandOptions& o) {
   earth::EarthReferenceOptions options;
   if (!o.site.empty()) {
@@ -90,21 +90,6 @@ Result<earth::EarthReferences> earthReferences(const AnalyzeCommandOptions& o) {
   options.gravity_mps2 = o.gravity_mps2;
   options.inclination_deg = o.inclination_deg;
   return earth::resolveEarthReferences(options);
-}
-
-// ΔO, ΔS for one sensor: the calibration's "sigma" extra, else the report's repeatability for
-// its method. `source` says which.
-Result<analysis::Eq3Sigma> parameterSigma(const SensorCalibration& sensor, const char* name,
-                                          analysis::SensorKind kind, std::string* source) {
-  auto stored = analysis::sigmaFromCalibration(sensor, name);
-  if (!stored) return stored.error();
-  if (stored->has_value()) {
-    *source = "calibration";
-    return **stored;
-  }
-  const std::string method = sensor.method == "extremum" ? "extremum" : "regression";
-  *source = "report-" + method;
-  return analysis::reportRepeatabilitySigma(kind, method);
 }
 
 struct Analysis {

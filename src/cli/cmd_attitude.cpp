@@ -4,7 +4,7 @@
 //                [--with-quaternion] [--with-flags] [--with-calibrated] [--with-metadata]
 //                [--json] -o OUT.csv
 // Static mode (the report's inclinometer): roll, pitch and yaw of every sample
-// (interfaces.md: time_s,roll_deg,pitch_deg,yaw_deg, then the optional columns).
+// (docs/cli.md: time_s,roll_deg,pitch_deg,yaw_deg, then the optional columns).
 
 #include <memory>
 

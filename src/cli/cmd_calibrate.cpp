@@ -2,7 +2,7 @@
 //                 [--gravity MPS2] [--site LAT,LON[,ALT_M[,DATE]]] [--inclination DEG]
 //                 [--field-norm N] [--lowpass HZ] [--order N] [--force] [--json] -o CAL.json
 // geste calibrate --repeatability FILES|FOLDERS... [--method LIST] [--json|--csv] [-o OUT]
-// A session's calibration (interfaces.md, "Calibration file"), judged good / usable / refuse
+// A session's calibration (docs/cli.md, "Calibration file"), judged good / usable / refuse
 // with its reasons and what to do (docs/calibration.md); or the report's repeatability table
 // over N calibrations, with the drift of each parameter over time.
 

@@ -2,9 +2,9 @@
 //               [--inclination DEG | --site ...] [--gravity MPS2] [--lowpass HZ [--order N]]
 //               [--mass KG] [--no-zupt] [--with-angle] [--with-flags] [--with-metadata]
 //               [--json] [--rate HZ] [--columns SPEC] -o OUT.csv
-// Dynamic mode (one free rotation axis, seed-methods §6): the earth-frame acceleration of the
+// Dynamic mode (one free rotation axis, docs/method.md §6): the earth-frame acceleration of the
 // motion, velocity and position (zero-velocity updates at the still periods), force and power
-// with a mass, and the constraint check (interfaces.md: time_s,ax_mps2,ay_mps2,az_mps2,...).
+// with a mass, and the constraint check (docs/cli.md: time_s,ax_mps2,ay_mps2,az_mps2,...).
 
 #include <memory>
 

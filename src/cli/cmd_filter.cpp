@@ -1,6 +1,6 @@
 // geste filter FILE (--lowpass HZ | --highpass HZ | --bandpass LO,HI | --bandstop LO,HI)
 //              [--order N] [--causal] [--with-metadata] [--rate HZ] [--columns SPEC] -o OUT.csv
-// Butterworth filtering of every channel of a session (interfaces.md): zero-phase by default,
+// Butterworth filtering of every channel of a session (docs/cli.md): zero-phase by default,
 // as the report's figures; the output CSV has the input's columns, filtered, time untouched.
 
 #include <charconv>
@@ -23,7 +23,7 @@ struct FilterCommandOptions {
   double highpass_hz = 0.0;  // --highpass [Hz]
   std::string bandpass;      // --bandpass LO,HI [Hz]
   std::string bandstop;      // --bandstop LO,HI [Hz]
-  int order = 5;             // --order (interfaces.md's default)
+  int order = 5;             // --order (docs/cli.md's default)
   bool causal = false;       // --causal
   bool with_metadata = false;
   std::string output;        // -o

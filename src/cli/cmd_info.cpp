@@ -1,5 +1,5 @@
 // geste info FILE [--rate HZ] [--columns SPEC] [--json]
-// What the readers make of a session file (interfaces.md, "geste info --json"): its format,
+// What the readers make of a session file (docs/cli.md, "geste info --json"): its format,
 // rows, sample rate, duration, channels and the warnings a user should see before trusting it.
 
 #include <charconv>
@@ -67,7 +67,7 @@ void printSummary(const Session& session, const InfoCommandOptions& options) {
 }
 
 nlohmann::ordered_json infoJson(const Session& session) {
-  // ordered_json: interfaces.md's keys in its order, then the additions.
+  // ordered_json: docs/cli.md's keys in its order, then the additions.
   nlohmann::ordered_json out;
   out["format"] = session.format;
   out["rows"] = session.rows();
@@ -118,7 +118,7 @@ void registerInfoCommand(CLI::App& app, int& exit_status) {
       "What a session file holds: format, rows, sample rate, duration, channels with "
       "their units, and warnings");
   addSessionInputOptions(command, options->input);
-  command->add_flag("--json", options->json, "print one JSON object (interfaces.md)");
+  command->add_flag("--json", options->json, "print one JSON object (docs/cli.md)");
   command->callback([options, &exit_status] { exit_status = runInfo(*options); });
 }
 

@@ -1,5 +1,5 @@
 // geste site --lat DEG --lon DEG [--alt M] [--date YYYY-MM-DD|DECIMAL_YEAR] [--json]
-// The Earth references at a place and date (interfaces.md, "geste site --json"): WGS 84 normal
+// The Earth references at a place and date (docs/cli.md, "geste site --json"): WGS 84 normal
 // gravity and the WMM2025 field. What `--site` gives the other commands, shown to the user.
 
 #include <cstdio>
@@ -82,7 +82,7 @@ int runSite(const SiteCommandOptions& options) {
     return kExitOk;
   }
   const earth::MagneticElements& f = site->magneticField()->field;
-  // ordered_json: the keys in interfaces.md's order, then the additions (inputs echoed, so a
+  // ordered_json: the keys in docs/cli.md's order, then the additions (inputs echoed, so a
   // script that defaulted the date knows which one was used).
   nlohmann::ordered_json out;
   out["gravity_mps2"] = site->references().gravity_mps2;
@@ -121,7 +121,7 @@ void registerSiteCommand(CLI::App& app, int& exit_status) {
   command->add_option("--date", options->date,
                       "date of the field: YYYY-MM-DD or a decimal year such as 2027.5 "
                       "(default: today, UTC); WMM2025 covers 2025.0 to 2030.0");
-  command->add_flag("--json", options->json, "print one JSON object (interfaces.md)");
+  command->add_flag("--json", options->json, "print one JSON object (docs/cli.md)");
   command->callback([options, &exit_status] { exit_status = runSite(*options); });
 }
 

@@ -1,5 +1,5 @@
 // geste — the command-line door onto the core: the same pipeline as the workbench, for
-// scripts and batch runs. Contract: ../../docs/interfaces.md (shared spec).
+// scripts and batch runs. Contract: docs/cli.md.
 
 #include <exception>
 #include <iostream>

@@ -1,4 +1,4 @@
-// geste attitude through the binary: interfaces.md's columns, the options, the failures.
+// geste attitude through the binary: docs/cli.md's columns, the options, the failures.
 
 #include <cmath>
 #include <sstream>

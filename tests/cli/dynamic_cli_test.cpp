@@ -1,4 +1,4 @@
-// geste dynamic through the binary: interfaces.md's columns, the constraint warning, the
+// geste dynamic through the binary: docs/cli.md's columns, the constraint warning, the
 // static interval, the failures.
 
 #include "cli_test_support.h"

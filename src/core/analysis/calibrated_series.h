@@ -5,7 +5,7 @@
 //
 // Medallion (ratiometric) profile: Eq. 3 / the linear model A = K (V/Vcc − b) with, per sample,
 // the measured supply (the session's vcc channel) when there is one, else the calibration's vcc.
-// Using the measured Vcc is what makes the model ratiometric (seed-methods §3): a supply that
+// Using the measured Vcc is what makes the model ratiometric (docs/method.md §3): a supply that
 // sags by 1 % moves every zero level by 1 %, and dividing by the sample's own Vcc removes it.
 // Generic profile: the channels already are physical readings (Vcc ≡ 1); a calibration entry,
 // when present, is still applied (A = K (reading − b)), and without one the readings are used

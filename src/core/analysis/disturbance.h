@@ -1,5 +1,5 @@
 #pragma once
-// Magnetic disturbance flags per sample: near metal (a weight-training bench, seed §4 and §8)
+// Magnetic disturbance flags per sample: near metal (a weight-training bench, docs/method.md §4 and §8)
 // the field's norm changes (up to 2× in the report) and so does its angle to gravity. Both are
 // compared with the site's references: |Ht| and the dip = angle(Gt, Ht) (26° for the medallion's
 // −B in Paris, 154° for a +B sensor: derived from the vectors, never hard-coded).
@@ -11,7 +11,7 @@
 // steady_window_s below steady_threshold_mps2 (which catches them, human pushes being
 // anything but constant). The norm is judged everywhere. G and H are smoothed first
 // (centred moving average of smoothing_s) so the per-sample noise (0.13° of dip, 0.2 % of norm
-// for the seed's medallion) is far below the thresholds. A field merely turned about the
+// for the report's medallion) is far below the thresholds. A field merely turned about the
 // vertical is invisible to both checks (no single-sample test can see it).
 //
 // Intervals: runs of flagged samples, joined across gaps shorter than merge_gap_s, then runs
@@ -32,17 +32,17 @@
 namespace geste::analysis {
 
 struct DisturbanceOptions {
-  // | |H| / |Ht| − 1 | above this is flagged [%]. The seed's noise is ≈ 0.2 % per sample, a
+  // | |H| / |Ht| − 1 | above this is flagged [%]. The report's noise is ≈ 0.2 % per sample, a
   // good calibration leaves 1–2 %, metal gives tens of % (the report: up to 100 %).
   double norm_threshold_pct = 5.0;
   // | dip − dip_ref | above this is flagged [deg]. Noise ≈ 0.13° per sample, a calibration's
-  // axis errors and the seed's rounded 64° a few tenths; 3° as the attitude's confidence flag.
+  // axis errors and the report's rounded 64° a few tenths; 3° as the attitude's confidence flag.
   double dip_threshold_deg = 3.0;
-  // The dip is judged only where | |G| − |Gt| | is below this [m/s²] (12σ of the seed's
+  // The dip is judged only where | |G| − |Gt| | is below this [m/s²] (12σ of the report's
   // noise, as the attitude's moving flag) ...
   double moving_threshold_mps2 = 0.25;
   // ... and where the std of the acceleration vector over a centred steady_window_s is below
-  // this [m/s²] (≈ 2× the seed's noise of 0.034 over 3 axes).
+  // this [m/s²] (≈ 2× the report's noise of 0.034 over 3 axes).
   double steady_threshold_mps2 = 0.08;
   double steady_window_s = 1.0;  // [s]
   double smoothing_s = 0.1;       // centred moving average of G and H [s]; 0 = none

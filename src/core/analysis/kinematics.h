@@ -1,5 +1,5 @@
 #pragma once
-// The report's kinematic chain (Fig. 1, seed-methods §7): v = v0 + ∫a dt, x = x0 + ∫v dt,
+// The report's kinematic chain (Fig. 1, docs/method.md §7): v = v0 + ∫a dt, x = x0 + ∫v dt,
 // F = m·a, P = F·v, W = ∫P dt, on an earth-frame motion acceleration (gravity removed).
 //
 // Integration turns every bias into a drift (a 0.01 m/s² bias is 3 cm/s after 3 s), so drift

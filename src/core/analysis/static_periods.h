@@ -1,7 +1,7 @@
 #pragma once
 // Static periods: the intervals where the sensor does not move (neither translates nor turns),
 // with their mean vectors — the gymnast's held positions, the still start the dynamic mode
-// needs, the zero-velocity instants of the kinematics (seed-methods §8).
+// needs, the zero-velocity instants of the kinematics (docs/method.md §8).
 //
 // Detection, in two passes:
 // 1. Candidates: per sample, over a centred window of window_s, the standard deviation of the
@@ -15,7 +15,7 @@
 //    from the interior's mean in units of its own noise (so the rule adapts to the sensor).
 //    A period that then lasts less than min_duration_s is dropped; periods that grow into
 //    each other are merged.
-// The thresholds are in physical units. Their defaults suit the seed's medallion (noise
+// The thresholds are in physical units. Their defaults suit the report's medallion (noise
 // σ ≈ 0.02 m/s² per accelerometer axis, ≈ 0.0012 per field axis): a vector deviation of
 // 0.08 m/s² is ≈ 2.4× the noise's 0.034, and 0.006 of field ≈ 2.8× its 0.0021, so noise
 // alone does not break a hold, while a turn of ≈ 5–10°/s (depending on the axis) or an

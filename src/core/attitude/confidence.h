@@ -18,7 +18,7 @@
 namespace geste::attitude {
 
 struct ConfidenceOptions {
-  // |(|G| − |Gt|)| above which the sample is "moving" [m/s²]. The seed's noise on |G| is
+  // |(|G| − |Gt|)| above which the sample is "moving" [m/s²]. The report's noise on |G| is
   // σ ≈ 0.02 m/s² (0.7 mV at Vcc/S ≈ 0.036 V per m/s²): 0.25 is 12σ, leaves room for the
   // ~1–2 % scale error of a calibration (report's repeatability), and bounds the tilt error an
   // unflagged acceleration along gravity can cause to atan(0.25/9.81) ≈ 1.5°.
@@ -28,7 +28,7 @@ struct ConfidenceOptions {
   double field_norm_threshold = 0.10;
   // |dip − dip_ref| above which the field is "disturbed" [deg]. The per-sample dip noise is
   // √(2.0e-3² + 1.2e-3²) rad ≈ 0.13°; 3° also tolerates a calibration's axis errors and the
-  // seed's 64° being a few tenths off the site's real inclination.
+  // report's 64° being a few tenths off the site's real inclination.
   double dip_threshold_deg = 3.0;
 
   bool isValid(std::string* why) const;  // all finite and > 0

@@ -1,5 +1,5 @@
 #pragma once
-// Dynamic mode (seed-methods §6): the sensor accelerates, so gravity can no longer be told
+// Dynamic mode (docs/method.md §6): the sensor accelerates, so gravity can no longer be told
 // from the motion, and the rotation is constrained to one free sensor axis. A static interval
 // gives M (sensor → earth) and H0 (the field, sensor frame); at each instant the magnetometer
 // gives the angle θ(t) about the free axis between the projections of H0 and H(t) on the plane
@@ -48,7 +48,7 @@ struct DynamicSetup {
   Vec3 static_field_sensor_unit = Vec3::Zero();    // H0, the interval's mean field (sensor)
   FreeAxis axis = FreeAxis::kZ;                    // the one sensor axis the motion turns about
   // |H projected on the plane normal to the axis| / |H0| below which θ is undefined [ratio].
-  // θ's noise grows as σ_H over this ratio: at 0.05 the seed's σ_H ≈ 1.2e-3 gives ≈ 1.4°.
+  // θ's noise grows as σ_H over this ratio: at 0.05 the report's σ_H ≈ 1.2e-3 gives ≈ 1.4°.
   double min_field_projection = 0.05;
 
   // M finite, H0 finite and non-zero with its projection ≥ min_field_projection · |H0|

@@ -19,11 +19,11 @@ AttitudeReferences AttitudeReferences::fromSite(double gravity_mps2, double incl
   return r;
 }
 
-AttitudeReferences AttitudeReferences::seed() {
+AttitudeReferences AttitudeReferences::reportDefaults() {
   return fromSite(kSeedGravity_mps2, kSeedInclination_deg, FieldPolarity::kMinusB);
 }
 
-Vec3 AttitudeReferences::seedFieldEarthUnit() {
+Vec3 AttitudeReferences::reportFieldEarthUnit() {
   double si, ci;
   sinCosDeg(kSeedInclination_deg, &si, &ci);
   return Vec3(-ci, 0.0, si);

@@ -13,19 +13,19 @@
 namespace geste::attitude {
 
 struct AttitudeReferences {
-  // Gt: specific force at rest, NWU [m/s²]; the seed's (0, 0, 9.81).
+  // Gt: specific force at rest, NWU [m/s²]; the report's (0, 0, 9.81).
   Vec3 gravity_earth_mps2 = Vec3(0.0, 0.0, kSeedGravity_mps2);
-  // Ht: the field as the sensor reports it, NWU [field unit, normally |Ht| = 1]; the seed's
+  // Ht: the field as the sensor reports it, NWU [field unit, normally |Ht| = 1]; the report's
   // medallion in Paris: (−cos 64°, 0, sin 64°).
-  Vec3 field_earth_unit = seedFieldEarthUnit();
+  Vec3 field_earth_unit = reportFieldEarthUnit();
 
   // g [m/s²], inclination I [deg, positive when the field points down], declination D
   // [deg, positive east; 0 makes x magnetic north], the sensor's polarity. The field is
   // normalised (|Ht| = 1): +B = (cos I cos D, −cos I sin D, −sin I) in NWU, −B its opposite.
   static AttitudeReferences fromSite(double gravity_mps2, double inclination_deg,
                                      FieldPolarity polarity, double declination_deg = 0.0);
-  // The seed's constants: 9.81 m/s², 64°, the medallion's −B polarity.
-  static AttitudeReferences seed();
+  // The report's constants: 9.81 m/s², 64°, the medallion's −B polarity.
+  static AttitudeReferences reportDefaults();
 
   // Finite, non-zero vectors at least 1° from parallel (a site at a magnetic pole has no
   // usable heading), with the reason in *why.
@@ -36,7 +36,7 @@ struct AttitudeReferences {
   double dipAngleDeg() const;
 
  private:
-  static Vec3 seedFieldEarthUnit();
+  static Vec3 reportFieldEarthUnit();
 };
 
 }  // namespace geste::attitude

@@ -1,6 +1,6 @@
 #pragma once
 // Rotations of the attitude module and their three faces: the 3×3 matrix, the unit
-// quaternion and the Z-Y-X Euler angles (seed-methods §2, interfaces.md "Euler angles").
+// quaternion and the Z-Y-X Euler angles (docs/method.md §2, docs/cli.md "Euler angles").
 //
 // Conventions, everywhere in Geste:
 // - C maps sensor → earth (NWU: x north, y west, z up): v_earth = C · v_sensor.

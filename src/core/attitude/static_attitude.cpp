@@ -110,7 +110,7 @@ PairStatus StaticSolver::solve(const Vec3& g, const Vec3& h, Mat3* sensor_to_ear
 
   // TRIAD trusts gravity first: C maps the measured gravity direction exactly onto Gt and uses
   // the field only for the rotation about the vertical. Not because the accelerometer is less
-  // noisy (at the seed's noise the field direction is the more precise, 1.2e-3 vs 2e-3 rad) but
+  // noisy (at the report's noise the field direction is the more precise, 1.2e-3 vs 2e-3 rad) but
   // because its errors are the benign ones: at rest gravity is the same everywhere up to a known
   // constant, while the field is bent by nearby metal (up to 2× near a weight bench, §4),
   // soft iron and a wrong site inclination. Field-first would let any of these tilt roll and

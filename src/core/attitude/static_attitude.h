@@ -1,5 +1,5 @@
 #pragma once
-// Static mode (inclinometer, seed-methods §5): the sensor → earth rotation from one
+// Static mode (inclinometer, docs/method.md §5): the sensor → earth rotation from one
 // accelerometer sample Gc (only gravity acting) and one magnetometer sample Hc.
 //
 // Three constructions, selectable:
@@ -45,7 +45,7 @@ std::string_view describePairStatus(PairStatus status);
 inline constexpr double kMinPairSine = 1e-6;
 
 // Angular noise of each measured direction [rad]; Wahba's weights are 1/σ². The defaults are
-// the seed's static noise (seed-methods §1): 0.7 mV on the accelerometer at Vcc/S ≈ 5/140 V per
+// the report's static noise (docs/method.md §1): 0.7 mV on the accelerometer at Vcc/S ≈ 5/140 V per
 // m/s² is σ_G ≈ 0.0196 m/s², i.e. 0.0196 / 9.81 ≈ 2.0e-3 rad; 1 mV on the magnetometer at
 // Vcc/S ≈ 5/6.1 V per field unit is σ_H ≈ 1.2e-3, i.e. 1.2e-3 rad for |H| = 1.
 struct ObservationNoise {

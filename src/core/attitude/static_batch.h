@@ -20,7 +20,7 @@
 namespace geste::attitude {
 
 struct StaticBatchOptions {
-  StaticMethod method = StaticMethod::kTriad;  // interfaces.md: the CLI's default is triad
+  StaticMethod method = StaticMethod::kTriad;  // docs/cli.md: the CLI's default is triad
   ObservationNoise noise;                      // Wahba weights (ignored by triad and raw)
   ConfidenceOptions confidence;                // moving / disturbed thresholds
   bool isValid(std::string* why) const;

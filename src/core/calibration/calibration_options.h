@@ -142,7 +142,7 @@ struct CalibrationOptions {
   SensorProfile profile = SensorProfile::medallion();
   // Nominal sensitivity of the field channels [field unit per (V/Vcc)]: only the still-sensor
   // metal check uses it, and only when the field fit is degenerate (docs/calibration.md). The
-  // default is the report's mean (seed-methods §4); nullopt for a sensor without a known scale.
+  // default is the report's mean (docs/method.md §4); nullopt for a sensor without a known scale.
   std::optional<Vec3> nominal_field_S = Vec3(6.2254, 6.2128, 5.9850);
   SelectionOptions selection;
   RobustOptions robust;

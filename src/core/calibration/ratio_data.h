@@ -1,5 +1,5 @@
 #pragma once
-// The calibration works in the ratio space r = V / Vcc (seed-methods §3, Eq. 3 rewritten
+// The calibration works in the ratio space r = V / Vcc (docs/method.md §3, Eq. 3 rewritten
 // A = S·(r − 1/O)): with the supply measured per sample (the vcc channel) the supply noise and
 // drift cancel, since the sensor's outputs are ratiometric; without a vcc channel the profile's
 // nominal supply is used. A profile whose channels are already physical (generic) has Vcc ≡ 1.

@@ -1,7 +1,7 @@
 #pragma once
-// Repeatability of a sensor's calibration over N calibrations, as the report's table (seed
-// §4: mean and standard deviation of every S and O, per method), and its drift over time (a
-// linear trend of each parameter against the sessions' dates). The CLI feeds it calibrations
+// Repeatability of a sensor's calibration over N calibrations, as the report's table
+// (docs/method.md §4: mean and standard deviation of every S and O, per method), and its drift
+// over time (a linear trend of each parameter against the sessions' dates). The CLI feeds it calibrations
 // made from N sessions (or read from calibration files); this only does the statistics and
 // the text, CSV and JSON renderings.
 

@@ -1,5 +1,5 @@
 #pragma once
-// A calibration report as the calibration file's extra keys (interfaces.md: "extra keys are
+// A calibration report as the calibration file's extra keys (docs/cli.md: "extra keys are
 // welcome"), and as the short summary `geste calibrate` prints. The keys are documented in
 // docs/calibration.md; readers ignore them, so adding one never breaks a script.
 

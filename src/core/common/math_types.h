@@ -14,9 +14,9 @@ enum class Frame { kSensor, kEarthNWU };
 inline constexpr double kPi = 3.14159265358979323846;
 inline constexpr double kDegPerRad = 180.0 / kPi;
 inline constexpr double kRadPerDeg = kPi / 180.0;
-// The seed's gravity constant [m/s²]; a site's normal gravity replaces it when given.
+// The report's gravity constant [m/s²]; a site's normal gravity replaces it when given.
 inline constexpr double kSeedGravity_mps2 = 9.81;
-// The seed's magnetic inclination for Paris [deg].
+// The report's magnetic inclination for Paris [deg].
 inline constexpr double kSeedInclination_deg = 64.0;
 
 }  // namespace geste

@@ -1,6 +1,6 @@
 #pragma once
 // Two recordings on one time base: e.g. the medallion on the archer's wrist and the one on the
-// bow, subtracted sample by sample to get the string's motion (seed report, §8). Each series is
+// bow, subtracted sample by sample to get the string's motion (the report, docs/method.md §8). Each series is
 // linearly interpolated (numpy.interp) onto a uniform grid that covers their overlap.
 //
 // Edges: the common base covers only the overlap [max(start_a, start_b), min(end_a, end_b)].

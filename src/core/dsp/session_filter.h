@@ -18,7 +18,7 @@ namespace geste::dsp {
 
 struct SessionFilterOptions {
   FilterType type = FilterType::kLowPass;
-  int order = 5;            // Butterworth order, 1..10 (interfaces.md's default 5)
+  int order = 5;            // Butterworth order, 1..10 (docs/cli.md's default 5)
   double cutoff_hz = 2.0;   // low-pass / high-pass cut-off [Hz] (the report's 2 Hz)
   double low_hz = 0.0;      // band-pass / band-stop edges [Hz]
   double high_hz = 0.0;

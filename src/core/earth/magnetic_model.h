@@ -67,7 +67,7 @@ class MagneticModel {
   static Result<MagneticModel> parseCof(std::string_view text, std::string_view source_name);
   static Result<MagneticModel> readCof(const std::string& path);
 
-  // "WMM2025" for the header's "WMM-2025": the name interfaces.md's `geste site --json` prints.
+  // "WMM2025" for the header's "WMM-2025": the name docs/cli.md's `geste site --json` prints.
   const std::string& name() const { return name_; }
   double epochYear() const { return epoch_year_; }
   double validFromYear() const { return epoch_year_; }

@@ -53,7 +53,7 @@ std::string heightProblem(double v) {
 Result<EarthReferences> resolve(const EarthReferenceOptions& options, const MagneticModel* model) {
   std::string why;
   if (!options.isValid(&why)) return Error::usage(why);
-  EarthReferences references;  // the seed's constants
+  EarthReferences references;  // the report's constants
   if (options.site) {
     auto site = Site::at(*options.site, *model);
     if (!site) return site.error();

@@ -1,9 +1,9 @@
 #pragma once
 // The Earth references of a measurement site: gravity Gt and the normalised field Ht in the
-// earth frame (x north, y west, z up: NWU), as seed-methods.md §2 uses them.
+// earth frame (x north, y west, z up: NWU), as docs/method.md §2 uses them.
 //
 // The references come from a place and a date (WGS 84 normal gravity, the WMM2025 field) or
-// are given explicitly (--gravity, --inclination; the seed's 9.81 m/s² and 64° by default).
+// are given explicitly (--gravity, --inclination; the report's 9.81 m/s² and 64° by default).
 // Yaw is relative to magnetic north unless true north is asked for: then Ht is turned by the
 // declination about z, so the same attitude code gives yaw from true north.
 
@@ -50,15 +50,15 @@ struct EarthReferences {
 
 // What a command line (or the GUI's site panel) asks for.
 struct EarthReferenceOptions {
-  std::optional<SiteSpec> site;            // --site; nullopt = the seed's constants
+  std::optional<SiteSpec> site;            // --site; nullopt = the report's constants
   std::optional<double> gravity_mps2;      // --gravity [m/s²]: always wins over the site
   std::optional<double> inclination_deg;   // --inclination [deg]: always wins over the site
 
   bool isValid(std::string* why) const;    // site valid, gravity > 0, |inclination| <= 90
 };
 
-// The rule of interfaces.md: --inclination and --gravity always win over --site; without a
-// site the defaults are the seed's 9.81 m/s² and 64°. The site's declination and intensity
+// The rule of docs/cli.md: --inclination and --gravity always win over --site; without a
+// site the defaults are the report's 9.81 m/s² and 64°. The site's declination and intensity
 // are kept even when its inclination is overridden.
 Result<EarthReferences> resolveEarthReferences(const EarthReferenceOptions& options,
                                                const MagneticModel& model);

@@ -1,5 +1,5 @@
 #pragma once
-// A file that appears whole or not at all (interfaces.md: "never a partial output file left
+// A file that appears whole or not at all (docs/cli.md: "never a partial output file left
 // behind"). Bytes go to a fresh temporary in the target's folder — the same file system, so the
 // final rename is atomic — which is flushed to disk and renamed over the target by commit().
 // Destroying an AtomicFile that was not committed (an error, a cancel) removes the temporary

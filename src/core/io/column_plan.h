@@ -1,6 +1,6 @@
 #pragma once
 // What each column of a delimited text file becomes: a channel, the time, a repeated time
-// of a LabVIEW graph export, or nothing. `--columns` decides alone when given (interfaces.md);
+// of a LabVIEW graph export, or nothing. `--columns` decides alone when given (docs/cli.md);
 // otherwise the sniffed layout and the header names do.
 
 #include <cstddef>

@@ -1,11 +1,11 @@
 #pragma once
-// CSV in another dialect than interfaces.md's: the workbench's "French Excel" export
+// CSV in another dialect than docs/cli.md's: the workbench's "French Excel" export
 // (semicolon-separated, decimal comma, a UTF-8 byte-order mark so Excel takes the file for
 // UTF-8 rather than Windows-1252). The standard dialect is not re-implemented here: it goes
 // to io::writeCsv itself, so a standard export is the CLI's bytes by construction.
 //
 // Added beside csv_writer.h rather than as an option of writeCsv, so the contract other
-// people's scripts rely on (writeCsv, interfaces.md "Output CSV") stays exactly as it is.
+// people's scripts rely on (writeCsv, docs/cli.md "Output CSV") stays exactly as it is.
 // Numbers keep std::to_chars' shortest round-trip digits with the point replaced by the
 // dialect's decimal separator: the session readers take such a file back bit for bit.
 
@@ -23,14 +23,14 @@ struct CsvDialect {
   char decimal_separator = '.';  // '.' or ','
   bool utf8_bom = false;         // EF BB BF before everything (Excel's cue for UTF-8)
 
-  // interfaces.md's: comma, point, no BOM.
+  // docs/cli.md's: comma, point, no BOM.
   bool isStandard() const;
   // A known delimiter and separator, and not the same character (the file could not be read).
   bool isValid(std::string* why) const;
   friend bool operator==(const CsvDialect&, const CsvDialect&) = default;
 };
 
-// interfaces.md: `,` and `.`, no BOM.
+// docs/cli.md: `,` and `.`, no BOM.
 CsvDialect standardCsvDialect();
 // What a French-locale Excel opens with a double click: `;` and `,`, with a BOM.
 CsvDialect frenchExcelCsvDialect();

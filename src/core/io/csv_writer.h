@@ -1,5 +1,5 @@
 #pragma once
-// The output CSV of interfaces.md: comma-separated, point decimal, one header row, UTF-8, LF,
+// The output CSV of docs/cli.md: comma-separated, point decimal, one header row, UTF-8, LF,
 // no index column, first column `time_s`; optional `# key: value` metadata lines before the
 // header (--with-metadata). Numbers are std::to_chars' shortest round-trip form, so reading
 // the file back (readSession, pandas, MATLAB) gives the same doubles bit for bit. The file
@@ -24,7 +24,7 @@ struct CsvColumn {
 
 struct CsvWriteOptions {
   // Written as "# key: value" lines before the header, in order (software version,
-  // calibration, filter, site...). Empty = none, the default (interfaces.md: only when asked).
+  // calibration, filter, site...). Empty = none, the default (docs/cli.md: only when asked).
   std::vector<std::pair<std::string, std::string>> metadata;
   // Fraction of the rows written; returning false cancels (nothing is left on disk).
   ProgressCallback progress;

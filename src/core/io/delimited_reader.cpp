@@ -38,7 +38,7 @@ std::string timeHeaderName(const TextLayout& layout, std::size_t column) {
 }
 
 // The time base from the time column, with the --rate and header-rate checks of
-// interfaces.md: the file's times win, a disagreeing rate is a warning.
+// docs/cli.md: the file's times win, a disagreeing rate is a warning.
 Result<TimeBase> timeFromColumn(RowStreamer& streamer, const TextLayout& layout,
                                 const ColumnPlan& plan, const ReadOptions& options,
                                 const std::string& path, std::vector<std::string>& warnings) {

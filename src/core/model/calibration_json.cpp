@@ -1,4 +1,4 @@
-// Reading the geste-calibration JSON (interfaces.md, "Calibration file"). The writer is in
+// Reading the geste-calibration JSON (docs/cli.md, "Calibration file"). The writer is in
 // calibration_json_write.cpp.
 //
 // nlohmann::ordered_json, not nlohmann::json: unknown keys are kept in the file's order, so a

@@ -1,5 +1,5 @@
 #pragma once
-// The calibration file: interfaces.md's "geste-calibration" JSON, version 1.
+// The calibration file: docs/cli.md's "geste-calibration" JSON, version 1.
 //
 //   {"format": "geste-calibration", "version": 1, "vcc": 5.0,
 //    "accelerometer": {"O": [..3], "S": [..3], "reference_norm": 9.81, "method": "ellipsoid"},
@@ -32,7 +32,7 @@ Result<Calibration> readCalibrationFile(const std::string& path);
 // finite and invertible, an Eq. 3 form with a zero or non-finite O/S. The message names the key.
 Status validateCalibration(const Calibration& calibration);
 
-// The file's text: 2-space indent, keys in interfaces.md's order (format, version, vcc,
+// The file's text: 2-space indent, keys in docs/cli.md's order (format, version, vcc,
 // accelerometer, magnetometer, then the extra keys in their order), numbers as the shortest
 // text that reads back as the same double. A sensor is written as O and S when its model is
 // the Eq. 3 form of those exact numbers, as K and b when it has cross-axis terms, and as all

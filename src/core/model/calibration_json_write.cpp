@@ -1,9 +1,9 @@
-// Writing the geste-calibration JSON (interfaces.md, "Calibration file"); reading is in
+// Writing the geste-calibration JSON (docs/cli.md, "Calibration file"); reading is in
 // calibration_json.cpp.
 //
 // The text is emitted by a small printer of our own over nlohmann values rather than by
 // nlohmann's dump(2), which puts every number of an array on its own line: a K matrix should
-// read as three rows, and O/S as one line each, as in interfaces.md. Each scalar is still
+// read as three rows, and O/S as one line each, as in docs/cli.md. Each scalar is still
 // nlohmann's dump (shortest round-trip doubles, correct string escaping).
 
 #include <algorithm>

@@ -1,5 +1,5 @@
 #pragma once
-// How a file's column headers become channel names (interfaces.md, "Channels are recognised
+// How a file's column headers become channel names (docs/cli.md, "Channels are recognised
 // by name"): `Ax`, `acc_x`, `Ax (V)`, `Hx`, `mag_x`, `Vcc`, ... map to the canonical names; a
 // `--columns` spec overrides everything.
 

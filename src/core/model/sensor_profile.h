@@ -11,7 +11,7 @@
 namespace geste {
 
 enum class FieldPolarity {
-  kMinusB,  // the medallion: channels report -B (seed-methods §2), Ht = (-cos I, 0, sin I)
+  kMinusB,  // the medallion: channels report -B (docs/method.md §2), Ht = (-cos I, 0, sin I)
   kPlusB,   // a standard magnetometer: +B, Ht = (cos I, 0, -sin I) in NWU
 };
 

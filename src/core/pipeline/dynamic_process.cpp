@@ -1,4 +1,4 @@
-// Dynamic mode (seed-methods §6): the static interval, M and H0, θ(t) about the free axis,
+// Dynamic mode (docs/method.md §6): the static interval, M and H0, θ(t) about the free axis,
 // at = C(t)·Ac − Gt, the constraint check, and the kinematic chain with ZUPT (§7).
 
 #include <algorithm>

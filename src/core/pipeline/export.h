@@ -1,6 +1,6 @@
 #pragma once
 // What a result looks like on disk: which curves become which CSV columns, under which names,
-// in which order (interfaces.md "Output CSV"), and the `# key: value` lines that describe the
+// in which order (docs/cli.md "Output CSV"), and the `# key: value` lines that describe the
 // run. The CLI and the workbench's export both go through here, so they write the same bytes.
 //
 //   static:  time_s,roll_deg,pitch_deg,yaw_deg

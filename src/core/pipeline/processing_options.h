@@ -4,7 +4,7 @@
 // the kinematics and the thresholds of every flag. The CLI (`geste attitude`, `geste dynamic`)
 // and the workbench fill the same struct, so both compute the same numbers.
 //
-// Every field has its unit and its default; the defaults are interfaces.md's: TRIAD, the seed's
+// Every field has its unit and its default; the defaults are docs/cli.md's: TRIAD, the report's
 // 9.81 m/s² and 64° unless a site is given, zero-phase Butterworth order 5, no filter unless a
 // cut-off is set.
 
@@ -27,7 +27,7 @@
 namespace geste::pipeline {
 
 enum class Mode : std::uint8_t {
-  kStatic,   // inclinometer: only gravity acts, the attitude of every sample (seed-methods §5)
+  kStatic,   // inclinometer: only gravity acts, the attitude of every sample (docs/method.md §5)
   kDynamic,  // one free rotation axis, the earth-frame motion acceleration (§6)
 };
 std::string_view modeName(Mode mode);  // "static" | "dynamic"

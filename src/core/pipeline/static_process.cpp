@@ -1,4 +1,4 @@
-// Static mode (seed-methods §5): the attitude of every sample, its confidence, the gaps
+// Static mode (docs/method.md §5): the attitude of every sample, its confidence, the gaps
 // interpolated, the low-pass of the angle series, the quaternions of the output angles.
 
 #include <algorithm>
@@ -187,7 +187,7 @@ Status runStatic(const Session& session, const CalibratedBlocks& blocks,
 
   if (o.filter.lowpass_hz > 0.0) {
     // Roll and yaw are unwrapped first: filtering across the ±180° seam would average 179°
-    // and −179° to 0°. (interfaces.md asks it for yaw; roll has the same seam, met by every
+    // and −179° to 0°. (docs/cli.md asks it for yaw; roll has the same seam, met by every
     // pose upside down.) Pitch has none: it stays in [−90°, 90°] (clamped after the filter,
     // whose overshoot could step past the pole).
     unwrapDeg(r.roll_deg);

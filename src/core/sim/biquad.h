@@ -1,5 +1,5 @@
 #pragma once
-// The medallion's analog bandwidth (200 Hz, seed §1) as a 2nd-order Butterworth low-pass,
+// The medallion's analog bandwidth (200 Hz, docs/method.md §1) as a 2nd-order Butterworth low-pass,
 // run on the simulator's oversampled internal signal before it is sampled at the output rate.
 // A single biquad is enough to give the outputs a realistic roll-off and group delay
 // (√2 / (2π fc) ≈ 1.1 ms at 200 Hz); the datasheets do not state the order. Bilinear transform

@@ -2,7 +2,7 @@
 // The simulated medallion's own transfer function: the per-session calibration truth.
 //
 // Eq. 3 parameters are drawn around the means of the report's ten regression calibrations
-// (seed-methods §3 table): each S gets a relative spread, each O a smaller one, because the
+// (docs/method.md §4, the repeatability table): each S gets a relative spread, each O a smaller one, because the
 // report's repeatability is ~0.4 % on S and ~0.05 % on O, and the extremum and regression
 // methods differ by 2-3 % on S. In full-model mode each sensing axis is also tilted (a random
 // direction, angle up to misalignment_deg) and picks up cross-axis sensitivity, giving a
@@ -19,7 +19,7 @@
 namespace geste::sim {
 
 struct DeviceOptions {
-  // Centre of the draw: the report's regression means, x y z (seed-methods §3).
+  // Centre of the draw: the report's regression means, x y z (docs/method.md §4).
   Vec3 accel_S_centre = Vec3(140.283, 139.404, 134.795);   // m/s² per (V/Vcc)
   Vec3 accel_O_centre = Vec3(2.04626, 2.00455, 1.93976);   // Vcc / zero-g voltage
   Vec3 field_S_centre = Vec3(6.2254, 6.2128, 5.9850);      // field units per (V/Vcc)

@@ -1,5 +1,5 @@
 #pragma once
-// Magnetic disturbance near metal (seed §4: "the field norm varied up to 2× near a
+// Magnetic disturbance near metal (docs/method.md §4: "the field norm varied up to 2× near a
 // weight-training bench"). A window adds a constant earth-frame perturbation ΔH under a smooth
 // envelope (raised-cosine ramps in and out), so the sensed field changes both its norm and its
 // dip angle. A time window was preferred to a dipole placed in space because it gives the

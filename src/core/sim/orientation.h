@@ -24,7 +24,7 @@ struct Attitude {
   Vec3 omega_sensor_radps = Vec3::Zero();
 };
 
-// Euler Z-Y-X (seed §2): C = Rz(yaw) · Ry(pitch) · Rx(roll), angles in degrees.
+// Euler Z-Y-X (docs/method.md §2): C = Rz(yaw) · Ry(pitch) · Rx(roll), angles in degrees.
 Quat quatFromEulerDeg(double roll_deg, double pitch_deg, double yaw_deg);
 // roll, pitch, yaw [deg]; roll and yaw in (−180, 180], pitch in [−90, 90].
 Vec3 eulerDegFromQuat(const Quat& q);

@@ -1,4 +1,4 @@
-// archery: the medallion on the drawing wrist (seed §8, report §VI). Rest, raise to the set
+// archery: the medallion on the drawing wrist (docs/method.md §8, report §VI). Rest, raise to the set
 // position, draw (the main pull, then a creep at draw_end_speed_mps: the coach wants the last
 // centimetres smooth at 1-2 mm/s), anchor (the creep stops, tiny tremor only), release (a
 // short minimum-jerk jolt backwards: its acceleration lobe lasts release_shock_s and peaks at

@@ -1,4 +1,4 @@
-// dynamic-x|y|z: the report's constrained mode (seed-methods §6). A still start at C0, then
+// dynamic-x|y|z: the report's constrained mode (docs/method.md §6). A still start at C0, then
 // C(t) = C0 · R_axis(θ(t)): the box only turns about one of its own axes while it is pushed
 // around (minimum-jerk pushes, peak acceleration ≤ max_acc_mps2, stops between pushes).
 // The first push is the report's example: straight south (−x, x being north), no turn, so the

@@ -1,4 +1,4 @@
-// lifting: guided bar reps (seed §8, weight training): vertical translation only at a fixed
+// lifting: guided bar reps (docs/method.md §8, weight training): vertical translation only at a fixed
 // attitude, minimum-jerk up and down, still pauses. shaker: a vibration table, for the
 // bandwidth and noise tests.
 

@@ -4,7 +4,7 @@
 //   windows, free axis, mass, reps;
 // - truth CSV: one row per output sample (attitude, angular velocity, earth-frame motion,
 //   specific force and field in the sensor frame, disturbance, phase);
-// - the true calibration alone, as a geste-calibration JSON file (interfaces.md), so
+// - the true calibration alone, as a geste-calibration JSON file (docs/cli.md), so
 //   `geste attitude --calibration` can run on simulated sessions with the exact parameters.
 // All three are written atomically.
 

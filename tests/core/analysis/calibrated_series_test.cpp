@@ -49,7 +49,7 @@ TEST(CalibratedSeries, SimulatorVoltagesGiveBackTheTruth) {
       acc_sq += (s->series.acc_sensor_mps2[i] - truth[i].specific_force_sensor_mps2).squaredNorm() / 3;
       field_sq += (s->series.field_sensor_unit[i] - truth[i].field_sensor).squaredNorm() / 3;
     }
-    // The seed's noise: 0.7 mV · S / Vcc ≈ 0.0196 m/s² and 1 mV · 6.1 / 5 ≈ 0.0012 per axis
+    // The report's noise: 0.7 mV · S / Vcc ≈ 0.0196 m/s² and 1 mV · 6.1 / 5 ≈ 0.0012 per axis
     // (plus the 200 Hz bandwidth's lag on the moving parts).
     EXPECT_NEAR(std::sqrt(acc_sq / truth.size()), 0.0196, 0.004) << sim::scenarioName(scenario);
     EXPECT_NEAR(std::sqrt(field_sq / truth.size()), 0.0012, 0.0003) << sim::scenarioName(scenario);

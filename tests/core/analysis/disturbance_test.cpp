@@ -106,7 +106,7 @@ Synthetic flatSensor(std::size_t n, std::size_t from, std::size_t to, const Vec3
 }
 
 TEST(Disturbance, EachFlagForItsReason) {
-  const auto refs = attitude::AttitudeReferences::seed();
+  const auto refs = attitude::AttitudeReferences::reportDefaults();
   EXPECT_NEAR(refs.dipAngleDeg(), 26.0, 1e-12);
   DisturbanceOptions sharp;
   sharp.smoothing_s = 0.0;
@@ -155,13 +155,13 @@ TEST(Disturbance, StandardPolarityUsesItsOwnDip) {
   auto d = flagDisturbances(s.acc, s.field, s.time, plus_b);
   ASSERT_TRUE(d.ok());
   EXPECT_EQ(d->flagged_samples, 0u);
-  d = flagDisturbances(s.acc, s.field, s.time, attitude::AttitudeReferences::seed());
+  d = flagDisturbances(s.acc, s.field, s.time, attitude::AttitudeReferences::reportDefaults());
   ASSERT_TRUE(d.ok());
   EXPECT_EQ(d->flagged_samples, 200u);
 }
 
 TEST(Disturbance, IntervalsMergeShortGapsAndDropBlips) {
-  const auto refs = attitude::AttitudeReferences::seed();
+  const auto refs = attitude::AttitudeReferences::reportDefaults();
   Synthetic s = flatSensor(1000, 0, 0, Vec3::Zero(), Vec3::Zero(), refs);
   auto disturb = [&](std::size_t from, std::size_t to) {
     for (std::size_t i = from; i < to; ++i) s.field[i] = 1.5 * refs.field_earth_unit;
@@ -185,7 +185,7 @@ TEST(Disturbance, IntervalsMergeShortGapsAndDropBlips) {
 }
 
 TEST(Disturbance, Errors) {
-  const auto refs = attitude::AttitudeReferences::seed();
+  const auto refs = attitude::AttitudeReferences::reportDefaults();
   const Synthetic s = flatSensor(100, 0, 0, Vec3::Zero(), Vec3::Zero(), refs);
   const std::vector<Vec3> shorter(50, refs.field_earth_unit);
   EXPECT_EQ(flagDisturbances(s.acc, shorter, s.time, refs).error().kind, ErrorKind::kProcessing);

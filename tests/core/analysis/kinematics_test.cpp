@@ -1,6 +1,6 @@
 // The kinematic chain with drift control: analytic cases (constant acceleration, a bias removed
 // by the zero-velocity ramp, work = kinetic energy), and the report's guided lift on the
-// simulator's `lifting` scenario with the seed's noise, over several seeds.
+// simulator's `lifting` scenario with the report's noise, over several seeds.
 
 #include "core/analysis/kinematics.h"
 
@@ -204,8 +204,8 @@ TEST(Kinematics, EarthMotionAccelerationRemovesGravity) {
   EXPECT_LT(at[1].norm(), 1e-14);
 }
 
-// The report's guided lift (seed §8, Fig. 1): the `lifting` scenario (40 kg, 0.5 m in 1.5 s up
-// and 1.5 s down, 2 s pauses), the seed's noise, the true calibration (Truth::device), static
+// The report's guided lift (docs/method.md §8, Fig. 1): the `lifting` scenario (40 kg, 0.5 m in 1.5 s up
+// and 1.5 s down, 2 s pauses), the report's noise, the true calibration (Truth::device), static
 // periods found by detectStaticPeriods, the attitude from the first one (TRIAD on its means),
 // at = C·Ac − Gt, ZUPT. Each 3 s rep: velocity error < 2 % of the peak velocity, displacement
 // error < 1 cm.

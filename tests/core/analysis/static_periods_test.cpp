@@ -1,5 +1,5 @@
 // Static periods: synthetic holds with known edges, and the simulator's `static`, `lifting` and
-// `disturbed` scenarios against their truth (Truth::holds), with the seed's noise.
+// `disturbed` scenarios against their truth (Truth::holds), with the report's noise.
 
 #include "core/analysis/static_periods.h"
 
@@ -15,7 +15,7 @@ namespace geste::analysis {
 namespace {
 
 constexpr double kRate = 200.0;
-constexpr double kAccSigma = 0.02;     // the seed's ≈ 0.0196 m/s² per axis
+constexpr double kAccSigma = 0.02;     // the report's ≈ 0.0196 m/s² per axis
 constexpr double kFieldSigma = 0.0012;
 
 struct Synthetic {

@@ -17,7 +17,7 @@ using testing::randomRotation;
 using testing::sensedAtRest;
 using testing::sensedWithNoise;
 
-const AttitudeReferences kMedallion = AttitudeReferences::seed();
+const AttitudeReferences kMedallion = AttitudeReferences::reportDefaults();
 const AttitudeReferences kPlusB = AttitudeReferences::fromSite(9.81, 64.0, FieldPolarity::kPlusB);
 
 TEST(Confidence, ARestingSampleInAnUndisturbedFieldHasNoError) {

@@ -16,12 +16,12 @@ namespace {
 using testing::maxAbs;
 using testing::randomRotation;
 
-const AttitudeReferences kRefs = AttitudeReferences::seed();
+const AttitudeReferences kRefs = AttitudeReferences::reportDefaults();
 constexpr FreeAxis kAxes[] = {FreeAxis::kX, FreeAxis::kY, FreeAxis::kZ};
 
 // A constrained motion, synthesised exactly: static pose M, angle θ(t) about the free axis,
 // earth-frame acceleration a(t). The sensor sees Ac = C(t)ᵀ (a + Gt), H = C(t)ᵀ Ht with
-// C(t) = M R(θ)ᵀ (seed-methods §6).
+// C(t) = M R(θ)ᵀ (docs/method.md §6).
 struct Motion {
   std::vector<Vec3> acc, field;
 };
@@ -156,7 +156,7 @@ TEST(DynamicMode, TheReportsExampleFlatFreeAboutZPushedSouthThenStopped) {
 }
 
 TEST(DynamicMode, TheReportsExampleWithNoiseAndAMeasuredStaticInterval) {
-  // The same push, now with the seed's noise and M, H0 taken from a 1 s static interval's means
+  // The same push, now with the report's noise and M, H0 taken from a 1 s static interval's means
   // (the way the CLI will call it).
   std::mt19937 prng(42);
   const double sigma_acc = testing::kSeedSigmaAcc_mps2, sigma_field = testing::kSeedSigmaField;

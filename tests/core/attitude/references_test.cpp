@@ -10,11 +10,11 @@ namespace geste::attitude {
 namespace {
 
 TEST(References, SeedValuesAreTheReportsOnes) {
-  const AttitudeReferences r = AttitudeReferences::seed();
+  const AttitudeReferences r = AttitudeReferences::reportDefaults();
   const double i = 64.0 * kPi / 180.0;
   EXPECT_EQ(r.gravity_earth_mps2, Vec3(0.0, 0.0, 9.81));
   EXPECT_NEAR((r.field_earth_unit - Vec3(-std::cos(i), 0.0, std::sin(i))).norm(), 0.0, 1e-16);
-  // The default-constructed references are the seed's.
+  // The default-constructed references are the report's.
   const AttitudeReferences d;
   EXPECT_EQ(d.gravity_earth_mps2, r.gravity_earth_mps2);
   EXPECT_EQ(d.field_earth_unit, r.field_earth_unit);
@@ -40,7 +40,7 @@ TEST(References, PolarityFollowsTheSensorProfile) {
 }
 
 TEST(References, DipAngleIsDerivedFromTheVectors) {
-  EXPECT_NEAR(AttitudeReferences::seed().dipAngleDeg(), 90.0 - 64.0, 1e-12);
+  EXPECT_NEAR(AttitudeReferences::reportDefaults().dipAngleDeg(), 90.0 - 64.0, 1e-12);
   EXPECT_NEAR(AttitudeReferences::fromSite(9.81, 64.0, FieldPolarity::kPlusB).dipAngleDeg(),
               90.0 + 64.0, 1e-12);
   EXPECT_NEAR(AttitudeReferences::fromSite(9.81, -20.0, FieldPolarity::kPlusB).dipAngleDeg(),
@@ -65,7 +65,7 @@ TEST(References, UnusableReferencesAreRefusedWithAReason) {
   r.gravity_earth_mps2 = Vec3::Zero();
   EXPECT_FALSE(r.isValid(&why));
   EXPECT_NE(why.find("gravity"), std::string::npos);
-  r = AttitudeReferences::seed();
+  r = AttitudeReferences::reportDefaults();
   r.field_earth_unit.x() = std::nan("");
   EXPECT_FALSE(r.isValid(&why));
   EXPECT_NE(why.find("finite"), std::string::npos);

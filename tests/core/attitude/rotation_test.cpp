@@ -17,7 +17,7 @@ TEST(Rotation, ElementaryRotationsAreTheSeedsActiveRightHandedOnes) {
   const double a = 0.3;
   const double c = std::cos(a), s = std::sin(a);
   Mat3 rx, ry, rz;
-  rx << 1, 0, 0, 0, c, -s, 0, s, c;  // seed-methods §2, written out
+  rx << 1, 0, 0, 0, c, -s, 0, s, c;  // docs/method.md §2, written out
   ry << c, 0, s, 0, 1, 0, -s, 0, c;
   rz << c, -s, 0, s, c, 0, 0, 0, 1;
   EXPECT_EQ(rotationX(a), rx);

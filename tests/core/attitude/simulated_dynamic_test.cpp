@@ -1,5 +1,5 @@
 // The dynamic mode on the simulator's dynamic-z session (src/core/sim): the whole measurement
-// chain (Eq. 3 voltages, 200 Hz bandwidth, the seed's noise, 16-bit ADC), converted back with the
+// chain (Eq. 3 voltages, 200 Hz bandwidth, the report's noise, 16-bit ADC), converted back with the
 // device's true calibration, then the way the CLI will run it: M and H0 from the still start,
 // then at(t) for the rest, compared with the simulator's truth.
 
@@ -68,7 +68,7 @@ TEST(SimulatedDynamic, DynamicZSessionGivesTheTrueEarthAcceleration) {
   EXPECT_EQ(out->summary.held_samples, 0u);
 
   // at(t) against the truth. Per sample the error is the accelerometer noise (σ ≈ 0.02 m/s²
-  // per axis, the seed's 0.7 mV) plus the heading noise turning the horizontal push
+  // per axis, the report's 0.7 mV) plus the heading noise turning the horizontal push
   // (σ_H / cos 64° ≈ 2.8e-3 rad × ≤ 2.5 m/s², mostly rest), so ≈ 0.02 per axis (measured:
   // 0.0199 for seed 42); 0.03 leaves room for the ADC and bandwidth, not for a wrong rotation.
   double sum_sq = 0.0, sum_sq_z = 0.0, sum_z = 0.0, most_south = 0.0, most_north = 0.0;

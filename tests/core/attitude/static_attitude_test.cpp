@@ -22,7 +22,7 @@ using testing::randomRotation;
 using testing::sensedAtRest;
 using testing::sensedWithNoise;
 
-const AttitudeReferences kMedallion = AttitudeReferences::seed();
+const AttitudeReferences kMedallion = AttitudeReferences::reportDefaults();
 const AttitudeReferences kPlusB = AttitudeReferences::fromSite(9.81, 64.0, FieldPolarity::kPlusB);
 
 double orthogonalityError(const Mat3& m) { return maxAbs(m.transpose() * m - Mat3::Identity()); }
@@ -173,7 +173,7 @@ TEST(StaticAttitude, WahbaClosedFormEqualsTheSvdOptimum) {
   for (const AttitudeReferences& refs : {kMedallion, kPlusB}) {
     for (int trial = 0; trial < 1000; ++trial) {
       const Mat3 c = randomRotation(prng);
-      const auto s = sensedWithNoise(c, refs, prng, 0.3, 0.05);  // far worse than the seed
+      const auto s = sensedWithNoise(c, refs, prng, 0.3, 0.05);  // far worse than the report's
       const ObservationNoise noise{std::pow(10.0, log_sigma(prng)),
                                    std::pow(10.0, log_sigma(prng))};
       const Mat3 closed = *wahbaAttitude(s.acc_mps2, s.field_unit, refs, noise);
@@ -203,7 +203,7 @@ TEST(StaticAttitude, WahbaClosedFormEqualsDavenportsQMethod) {
   for (int trial = 0; trial < 1000; ++trial) {
     const Mat3 c = randomRotation(prng);
     const auto s = sensedWithNoise(c, kMedallion, prng, 0.2, 0.03);
-    const ObservationNoise noise;  // the seed's weights
+    const ObservationNoise noise;  // the report's weights
     const Mat3 closed = *wahbaAttitude(s.acc_mps2, s.field_unit, kMedallion, noise);
     EXPECT_LT(maxAbs(closed - davenportQMethod(s.acc_mps2, s.field_unit, kMedallion, noise)),
               1e-11);

@@ -17,7 +17,7 @@ using testing::kSeedSigmaField;
 using testing::randomRotation;
 using testing::sensedWithNoise;
 
-const AttitudeReferences kRefs = AttitudeReferences::seed();
+const AttitudeReferences kRefs = AttitudeReferences::reportDefaults();
 
 struct Recording {
   std::vector<Vec3> acc, field;

@@ -1,4 +1,4 @@
-// Error statistics of TRIAD and Wahba at the seed's noise, against first-order theory.
+// Error statistics of TRIAD and Wahba at the report's noise, against first-order theory.
 // Thousands of seeded trials: the empirical covariance of the attitude error (a rotation
 // vector in the earth frame, δ with C_est = exp([δ]×) C_true) must match the predicted one
 // within 10 % in every principal direction (the sampling error of a variance over 5000
@@ -74,7 +74,7 @@ Trials runTrials(const AttitudeReferences& refs, const ObservationNoise& noise, 
   return t;
 }
 
-// The seed's noise as direction noise: σ per perpendicular component of each unit vector.
+// The report's noise as direction noise: σ per perpendicular component of each unit vector.
 const ObservationNoise kSeedNoise{kSeedSigmaAcc_mps2 / 9.81, kSeedSigmaField};
 
 TEST(AttitudeStatistics, TriadRollAndPitchErrorsAreSigmaGOverG) {
@@ -82,7 +82,7 @@ TEST(AttitudeStatistics, TriadRollAndPitchErrorsAreSigmaGOverG) {
   // the gravity direction's noise σ_G / g whatever the field does.
   std::mt19937 prng(42);
   std::uniform_real_distribution<double> yaw(-180.0, 180.0);
-  const AttitudeReferences refs = AttitudeReferences::seed();
+  const AttitudeReferences refs = AttitudeReferences::reportDefaults();
   double sum_roll = 0.0, sum_pitch = 0.0;
   for (int k = 0; k < kTrials; ++k) {
     const Mat3 c = matrixFromEuler({0.0, 0.0, yaw(prng)});
@@ -103,7 +103,7 @@ TEST(AttitudeStatistics, TriadCovarianceMatchesFirstOrderTheory) {
   //  the measured field must stay in the (r1, r2) plane: n·(ε2 + δ × r2) = 0, which gives
   //  δ∥ = (c (δ⊥·r2)/s − n·ε2)/s along r1.
   for (const AttitudeReferences& refs :
-       {AttitudeReferences::seed(), AttitudeReferences::fromSite(9.81, 64.0, FieldPolarity::kPlusB),
+       {AttitudeReferences::reportDefaults(), AttitudeReferences::fromSite(9.81, 64.0, FieldPolarity::kPlusB),
         AttitudeReferences::fromSite(9.81, 20.0, FieldPolarity::kPlusB)}) {
     const Vec3 r1 = refs.gravity_earth_mps2.normalized();
     const Vec3 r2 = refs.field_earth_unit.normalized();
@@ -124,7 +124,7 @@ TEST(AttitudeStatistics, WahbaCovarianceMatchesMarkleyAndShuster) {
   // P = (Σ wᵢ (I − rᵢ rᵢᵀ))⁻¹ with wᵢ = 1/σᵢ² (Shuster's QUEST covariance, written in the earth
   // frame with the reference vectors, where it does not depend on the attitude).
   for (const AttitudeReferences& refs :
-       {AttitudeReferences::seed(), AttitudeReferences::fromSite(9.81, 64.0, FieldPolarity::kPlusB),
+       {AttitudeReferences::reportDefaults(), AttitudeReferences::fromSite(9.81, 64.0, FieldPolarity::kPlusB),
         AttitudeReferences::fromSite(9.81, 20.0, FieldPolarity::kPlusB)}) {
     const Vec3 r1 = refs.gravity_earth_mps2.normalized();
     const Vec3 r2 = refs.field_earth_unit.normalized();
@@ -141,7 +141,7 @@ TEST(AttitudeStatistics, WahbaCovarianceMatchesMarkleyAndShuster) {
 TEST(AttitudeStatistics, WahbaIsNoWorseThanTriadInAnyDirection) {
   // The optimal estimator's covariance is below TRIAD's (P_triad − P_wahba ⪰ 0); empirically,
   // allowing the 10 % sampling margin, no direction has a larger Wahba variance.
-  const AttitudeReferences refs = AttitudeReferences::seed();
+  const AttitudeReferences refs = AttitudeReferences::reportDefaults();
   const Trials t = runTrials(refs, kSeedNoise, 44);
   const Mat3 pt = covariance(t.triad), pw = covariance(t.wahba);
   const Eigen::SelfAdjointEigenSolver<Mat3> eig(pt);

@@ -185,7 +185,7 @@ TEST(FullModel, RecoversAKnownMisalignedK) {
   }
 }
 
-// The report's regression column (seed-methods §4), σ over its 10 calibrations:
+// The report's regression column (docs/method.md §4), σ over its 10 calibrations:
 // Sx Sy Sz Ox Oy Oz for the accelerometer, then the magnetometer.
 constexpr std::array<double, 6> kReportAccSigma = {0.569, 0.277, 0.233, 0.00094, 0.00053, 0.00028};
 constexpr std::array<double, 6> kReportMagSigma = {0.0403, 0.0591, 0.0761,

@@ -27,10 +27,10 @@ TEST(Site, SeedReferencesGiveTheReportsVectorsForBothPolarities) {
   const Site site = Site::fromReferences(EarthReferences{});
   const double i = 64.0 * kPi / 180.0;
   expectNear(site.gravityNWU(), Vec3(0, 0, 9.81), 1e-15);
-  // seed-methods.md §2: the medallion reports -B, Ht = (-cos 64°, 0, sin 64°).
+  // docs/method.md §2: the medallion reports -B, Ht = (-cos 64°, 0, sin 64°).
   expectNear(site.referenceFieldNWU(SensorProfile::medallion()),
              Vec3(-std::cos(i), 0, std::sin(i)), 1e-15);
-  // interfaces.md, --profile generic: +B, Ht = (cos I, 0, -sin I).
+  // docs/cli.md, --profile generic: +B, Ht = (cos I, 0, -sin I).
   expectNear(site.referenceFieldNWU(SensorProfile::generic()), Vec3(std::cos(i), 0, -std::sin(i)),
              1e-15);
   EXPECT_FALSE(site.spec());
@@ -164,7 +164,7 @@ TEST(Site, RefusesBadSiteSpecsNamingTheItem) {
 
 TEST(Site, ResolutionRulesOverridesAlwaysWinOverTheSite) {
   const MagneticModel model = shippedModel();
-  // No site: the seed's constants.
+  // No site: the report's constants.
   auto seed = resolveEarthReferences(EarthReferenceOptions{}, model);
   ASSERT_TRUE(seed.ok());
   EXPECT_EQ(seed->gravity_mps2, 9.81);

@@ -1,4 +1,4 @@
-// The output CSV: round trips through readSession bit for bit, the interfaces.md layout, and
+// The output CSV: round trips through readSession bit for bit, the docs/cli.md layout, and
 // "never a partial output file left behind".
 
 #include "core/io/csv_writer.h"

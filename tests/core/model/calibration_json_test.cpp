@@ -18,7 +18,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// interfaces.md's example, as printed there (including its literal "...": "..." key).
+// docs/cli.md's example, as printed there (including its literal "...": "..." key).
 constexpr std::string_view kInterfacesExample = R"({
   "format": "geste-calibration", "version": 1,
   "vcc": 5.0,
@@ -84,7 +84,7 @@ std::string slurp(const fs::path& p) {
 }
 
 TEST(CalibrationJson, ParsesTheInterfacesExampleExactly) {
-  auto cal = parseCalibrationJson(kInterfacesExample, "interfaces.md");
+  auto cal = parseCalibrationJson(kInterfacesExample, "docs/cli.md");
   ASSERT_TRUE(cal.ok()) << cal.error().toString();
   EXPECT_EQ(cal->vcc_V, 5.0);
   ASSERT_TRUE(cal->accelerometer && cal->magnetometer);
@@ -112,7 +112,7 @@ TEST(CalibrationJson, ParsesTheInterfacesExampleExactly) {
 }
 
 TEST(CalibrationJson, WritesInTheInterfacesLayout) {
-  auto cal = parseCalibrationJson(kInterfacesExample, "interfaces.md");
+  auto cal = parseCalibrationJson(kInterfacesExample, "docs/cli.md");
   ASSERT_TRUE(cal.ok());
   const std::string text = calibrationToJson(*cal);
   EXPECT_EQ(text, R"({
@@ -452,7 +452,7 @@ TEST(CalibrationJson, ALoneHalfOfAPairIsKeptButNotUsed) {
 TEST(CalibrationJson, WritesAtomicallyAndReadsBack) {
   TempDir dir;
   const fs::path file = dir.path() / "cal.json";
-  auto cal = parseCalibrationJson(kInterfacesExample, "interfaces.md");
+  auto cal = parseCalibrationJson(kInterfacesExample, "docs/cli.md");
   ASSERT_TRUE(cal.ok());
   {
     std::ofstream old(file);
@@ -481,7 +481,7 @@ TEST(CalibrationJson, WritesAtomicallyAndReadsBack) {
 
 TEST(CalibrationJson, AFailedWriteLeavesNothingBehind) {
   TempDir dir;
-  auto cal = parseCalibrationJson(kInterfacesExample, "interfaces.md");
+  auto cal = parseCalibrationJson(kInterfacesExample, "docs/cli.md");
   ASSERT_TRUE(cal.ok());
   // The folder does not exist: nothing can be created.
   const fs::path missing = dir.path() / "no-such-folder" / "cal.json";

@@ -5,6 +5,21 @@
 namespace geste {
 namespace {
 
+// The words are the JSON contract's (docs/cli.md "geste info --json"); parse reads them back.
+TEST(SessionFormat, WordsRoundTripAndUnknownWordsAreRefused) {
+  EXPECT_EQ(toString(SessionFormat::kNiText), "ni-text");
+  EXPECT_EQ(toString(SessionFormat::kLvm), "lvm");
+  EXPECT_EQ(toString(SessionFormat::kCsv), "csv");
+  EXPECT_EQ(toString(SessionFormat::kSimulated), "simulated");
+  for (SessionFormat f : {SessionFormat::kNiText, SessionFormat::kLvm, SessionFormat::kCsv,
+                          SessionFormat::kSimulated}) {
+    EXPECT_EQ(parseSessionFormat(toString(f)), f);
+  }
+  EXPECT_EQ(parseSessionFormat(""), std::nullopt);
+  EXPECT_EQ(parseSessionFormat("CSV"), std::nullopt);
+  EXPECT_EQ(parseSessionFormat("xlsx"), std::nullopt);
+}
+
 TEST(TimeBase, UniformTimesAndDuration) {
   const TimeBase t = TimeBase::uniform(1000.0, 2.0, 3'600'000);
   EXPECT_TRUE(t.isUniform());

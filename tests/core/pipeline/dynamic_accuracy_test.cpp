@@ -7,7 +7,7 @@
 //   which no algorithm removes;
 // - the report's 2 Hz order-5 zero-phase low-pass on both the estimate and the truth: the noise
 //   is mostly gone, what remains is the method's and the calibration's error.
-// And the report's example (seed-methods §6): flat, free about z, pushed south then stopped.
+// And the report's example (docs/method.md §6): flat, free about z, pushed south then stopped.
 
 #include <gtest/gtest.h>
 
@@ -120,7 +120,7 @@ INSTANTIATE_TEST_SUITE_P(
                       AxisCase{sim::Scenario::kDynamicZ, attitude::FreeAxis::kZ, "z"}),
     [](const auto& param_info) { return std::string(param_info.param.name); });
 
-// seed-methods §6: "sensor flat on a table, free about z, pushed south then stopped: at shows
+// docs/method.md §6: "sensor flat on a table, free about z, pushed south then stopped: at shows
 // an acceleration then a deceleration along x and almost nothing on z". South is −x in NWU.
 TEST(DynamicAccuracy, ReportExampleFlatPushedSouthThenStopped) {
   const sim::SimulatedSession s = simulateScenario(sim::Scenario::kDynamicZ, 13, kDeviceSeed);

@@ -1,4 +1,4 @@
-// The result on disk: interfaces.md's columns in their order for each mode and option, the
+// The result on disk: docs/cli.md's columns in their order for each mode and option, the
 // flag columns, refusals for curves the run did not compute, the `# key: value` description,
 // and a CSV that reads back (readSession) to the same doubles bit for bit.
 

@@ -17,7 +17,7 @@ namespace {
 using testing::genericOptions;
 using testing::genericSession;
 
-// The seed's references for a +B (generic) sensor: Gt = (0, 0, 9.81), Ht = (cos 64°, 0, −sin 64°).
+// The report's references for a +B (generic) sensor: Gt = (0, 0, 9.81), Ht = (cos 64°, 0, −sin 64°).
 attitude::AttitudeReferences genericReferences() {
   return {Vec3(0, 0, kSeedGravity_mps2),
           earth::fieldReferenceNWU(earth::EarthReferences{}, SensorProfile::generic())};
@@ -202,7 +202,7 @@ TEST(ProcessStatic, ReferencesComeFromTheSiteUnlessOverridden) {
   ASSERT_TRUE(overridden.ok());
   EXPECT_EQ(overridden->references.gravity_mps2, 9.81);
   EXPECT_EQ(overridden->references.inclination_deg, 64.0);
-  // The readings were made against the seed's field: the seed's references give yaw 0; true
+  // The readings were made against the report's field: the report's references give yaw 0; true
   // north turns the earth frame by the declination, so yaw moves by it.
   EXPECT_NEAR(overridden->yaw_deg[0], 0.0, 1e-9);
   o.north = earth::NorthReference::kTrue;

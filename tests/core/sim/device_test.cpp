@@ -19,7 +19,7 @@ TEST(Device, EquationThreeParametersAreNearTheReportsMeans) {
     const DiagonalModel& a = *d.accelerometer.eq3;
     const DiagonalModel& m = *d.magnetometer.eq3;
     for (int k = 0; k < 3; ++k) {
-      // seed-methods §3: accelerometer S ≈ 131-141, O ≈ 1.93-2.05; magnetometer S ≈ 5.9-6.3,
+      // docs/method.md §3: accelerometer S ≈ 131-141, O ≈ 1.93-2.05; magnetometer S ≈ 5.9-6.3,
       // O ≈ 1.64-2.76.
       EXPECT_GT(a.S[k], 131.0);
       EXPECT_LT(a.S[k], 142.0);

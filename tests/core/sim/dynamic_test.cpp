@@ -1,4 +1,4 @@
-// The constrained dynamic scenarios (seed-methods §6): rotation only about the free sensor
+// The constrained dynamic scenarios (docs/method.md §6): rotation only about the free sensor
 // axis, a still start, and the report's example for dynamic-z (pushed south, then stopped).
 
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// Euler conventions against explicit matrices (seed §2), and angular velocities against
+// Euler conventions against explicit matrices (docs/method.md §2), and angular velocities against
 // finite differences of the orientation.
 
 #include "core/sim/orientation.h"
