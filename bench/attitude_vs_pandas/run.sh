@@ -1,5 +1,5 @@
 #!/bin/sh
-# The issue's speed target: the whole `geste attitude` (parse, Eq. 3, TRIAD per sample, 2 Hz
+# The speed target (docs/performance.md): the whole `geste attitude` (parse, Eq. 3, TRIAD per sample, 2 Hz
 # order-5 zero-phase low-pass of the angles, CSV out) on a 20-minute 1 kHz NI text session,
 # against the equivalent vectorized pandas / numpy / scipy script (attitude_pandas.py), both
 # timed in this one run by hyperfine, their outputs compared to 0.01°.

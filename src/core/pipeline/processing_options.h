@@ -55,7 +55,7 @@ struct DynamicOptions {
   // The static interval [first sample, static_until_s] that gives M and H0 [s, session time];
   // nullopt = the first still period lasting at least min_static_s, found automatically.
   std::optional<double> static_until_s;
-  double min_static_s = 0.5;  // shortest automatic static interval [s] (issue #5)
+  double min_static_s = 0.5;  // shortest automatic static interval [s]
   // Plane projection of H below this fraction of |H0|: θ is undefined (attitude::DynamicSetup).
   double min_field_projection = 0.05;
   // The constraint check: the field component along the free axis must stay at its static

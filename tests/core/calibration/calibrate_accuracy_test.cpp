@@ -1,4 +1,4 @@
-// Accuracy on simulated calibration sessions with the seed's noise (issue #4): ellipsoid O
+// Accuracy on simulated calibration sessions with the report's noise: ellipsoid O
 // within 0.02 % and S within 0.1 % of truth, extremum within 0.3 % / 1 %, the full model's K
 // to 0.1 %, and over 10 calibrations of one device every σ at least 3× below the report's
 // regression column. Devices are drawn at random (±8 % on S, ±4 % on O around the report's
@@ -107,7 +107,7 @@ TEST_F(RandomDevices, ExtremumAccelerometerWithinTheTargets) {
 // directions seen along each axis. The simulated tumble brings the field within 0-6.7° of each
 // axis (docs/accuracy.md), so the magnetometer's S is off by up to ~0.35 % whatever the
 // estimator; the test checks that the implementation adds nothing to that floor (0.1 %), and
-// the issue's 1 % / 0.3 % targets.
+// the 1 % / 0.3 % targets of docs/accuracy.md.
 TEST_F(RandomDevices, ExtremumMagnetometerReachesTheTumblesFloor) {
   for (const Case& c : cases(Method::kExtremum)) {
     Vec3 hi = Vec3::Constant(-2.0), lo = Vec3::Constant(2.0);
@@ -192,7 +192,7 @@ constexpr std::array<double, 6> kReportMagSigma = {0.0403, 0.0591, 0.0761,
                                                    0.00355, 0.00137, 0.00206};
 
 // Ten calibrations of one device (device seed fixed, trajectory and noise seeds 1..10). The
-// sessions are 60 s (the short end of the issue's 60-90 s) to keep the test at a few seconds;
+// sessions are 60 s (the short end of a 60-90 s tumble) to keep the test at a few seconds;
 // docs/accuracy.md has the same figure for 75 s sessions from bench_calibration.
 class TenCalibrations : public ::testing::Test {
  protected:

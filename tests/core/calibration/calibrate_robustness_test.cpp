@@ -1,4 +1,4 @@
-// What a calibration must survive or refuse (issue #4): parasitic accelerations and a passing
+// What a calibration must survive or refuse: parasitic accelerations and a passing
 // magnetic disturbance do not pull the fit; half a sphere is flagged with the right words; a
 // session near metal is refused with that reason; plus the session-level contract (no Vcc
 // channel, missing channels, cancel).

@@ -55,7 +55,7 @@ class ReportJson : public ::testing::Test {
 };
 CalibrationReport* ReportJson::report_ = nullptr;
 
-// The extra keys: method, residuals, coverage, σ of each parameter, verdict, samples
+// The extra keys docs/cli.md ("Calibration file") lists: method, residuals, coverage, σ of each parameter, verdict, samples
 // used, source file and checksum, date.
 TEST_F(ReportJson, ExtrasArePresent) {
   const auto j = nlohmann::json::parse(calibrationToJson(report_->calibration));

@@ -196,10 +196,6 @@ TEST_F(NiTextFiles, WritesAtomicallyAndLeavesNothingBehindOnFailure) {
 
 // Written by the NI text reader's engineer at the same time as this writer: until
 // session_reader.cpp has a reader, this test says so and skips.
-bool readerMissing(const Result<Session>& r) {
-  return !r.ok() && r.error().message == "no reader yet";
-}
-
 TEST_F(NiTextFiles, RoundTripsThroughReadSession) {
   for (NiTextVariant v : {NiTextVariant::kEnglish, NiTextVariant::kFrench}) {
     const Session original = smallSession(50);
@@ -208,7 +204,6 @@ TEST_F(NiTextFiles, RoundTripsThroughReadSession) {
     const fs::path file = dir_ / (v == NiTextVariant::kFrench ? "fr.txt" : "en.txt");
     ASSERT_TRUE(writeNiText(original, file.string(), o).ok());
     auto back = readSession(file.string());
-    if (readerMissing(back)) GTEST_SKIP() << "io::readSession has no reader yet";
     ASSERT_TRUE(back.ok()) << back.error().toString();
     EXPECT_EQ(back->format, toString(SessionFormat::kNiText));
     EXPECT_TRUE(back->time_column);

@@ -1,5 +1,5 @@
-// The issue's dynamic accuracy target on the simulator's dynamic-x, -y and -z sessions (the
-// whole chain, the seed's noise), with a calibration of the same device: the earth-frame
+// The dynamic accuracy target (docs/accuracy.md) on the simulator's dynamic-x, -y and -z sessions (the
+// whole chain, the report's noise), with a calibration of the same device: the earth-frame
 // acceleration's RMS error over the motion part (first push to last push) is ≤ 0.03 m/s² per
 // axis. Two comparisons, both honest about different things (docs/accuracy.md):
 // - unfiltered estimate against the unfiltered truth: what a user gets sample by sample; the
@@ -73,7 +73,7 @@ struct AxisCase {
 
 class DynamicAccuracy : public ::testing::TestWithParam<AxisCase> {};
 
-TEST_P(DynamicAccuracy, EarthAccelerationRmsErrorMeetsTheIssueTarget) {
+TEST_P(DynamicAccuracy, EarthAccelerationRmsErrorMeetsTheAccuracyTarget) {
   Vec3 worst_raw = Vec3::Zero(), worst_filtered = Vec3::Zero();
   for (std::uint64_t device_seed : {kDeviceSeed, std::uint64_t{4242}})
   for (std::uint64_t seed : {201u, 202u, 203u}) {

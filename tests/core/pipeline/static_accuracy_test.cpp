@@ -1,5 +1,5 @@
-// The issue's static accuracy target on the simulator's `static` sessions (8 holds at known
-// attitudes, the seed's noise, the whole measurement chain): with a calibration of the same
+// The static accuracy target (docs/accuracy.md) on the simulator's `static` sessions (8 holds at known
+// attitudes, the report's noise, the whole measurement chain): with a calibration of the same
 // device, the median error over each hold is ≤ 0.1° in roll and pitch and ≤ 0.2° in yaw
 // (yaw against the truth's magnetic north, which is the simulator's x axis).
 
@@ -43,7 +43,7 @@ std::vector<HoldErrors> holdErrors(const ProcessingResult& r, const sim::Truth& 
 
 class StaticAccuracy : public ::testing::TestWithParam<attitude::StaticMethod> {};
 
-TEST_P(StaticAccuracy, MedianErrorOverEachHoldMeetsTheIssueTarget) {
+TEST_P(StaticAccuracy, MedianErrorOverEachHoldMeetsTheAccuracyTarget) {
   // Per hold, the worst |median error| over the devices and seeds (docs/accuracy.md's table).
   std::vector<Vec3> worst(8, Vec3::Zero()), pose(8, Vec3::Zero());
   // Two devices (the sample data's and another), each calibrated from its own tumble.

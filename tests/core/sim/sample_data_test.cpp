@@ -1,4 +1,4 @@
-// The sample sessions in data/ are what the simulator makes today with the commands listed
+// The sample sessions in data/ are what the simulator makes with the commands listed
 // in data/README.md (scripts/make-sample-data.sh): if this fails after a change to the
 // simulator, regenerate them with that script.
 
