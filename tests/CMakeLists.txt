@@ -8,6 +8,8 @@ function(geste_add_test_suite name)
   file(GLOB sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp")
   add_executable(${name} ${sources} ${ARG_EXTRA_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_DEPENDS} GTest::gtest GTest::gtest_main)
+  # "test_support/test_support.h": what the core suites share (tests/core/test_support/).
+  target_include_directories(${name} PRIVATE "${PROJECT_SOURCE_DIR}/tests/core")
   target_compile_definitions(${name} PRIVATE
     GESTE_TEST_DATA_DIR="${GESTE_TEST_DATA_DIR}"
     GESTE_SOURCE_DATA_DIR="${GESTE_SOURCE_DATA_DIR}")

@@ -27,6 +27,7 @@
 #include "core/attitude/references.h"
 #include "core/earth/site.h"
 #include "core/model/calibration_json.h"
+#include "core/common/number_text.h"
 
 namespace geste::cli {
 namespace {
@@ -69,11 +70,7 @@ CLI::Validator positive(const std::string& unit, bool zero_allowed = false) {
 
 Json vec(const Vec3& v) { return Json::array({v.x(), v.y(), v.z()}); }
 
-std::string fmt(double v, int precision = 4) {
-  char buf[48];
-  std::snprintf(buf, sizeof buf, "%.*g", precision, v);
-  return buf;
-}
+std::string fmt(double v, int precision = 4) { return formatSignificant(v, precision); }
 
 std::string fmt3(const Vec3& v, int precision = 4) {
   return "(" + fmt(v.x(), precision) + ", " + fmt(v.y(), precision) + ", " + fmt(v.z(), precision) + ")";

@@ -10,6 +10,7 @@
 
 #include "cli/cli_common.h"
 #include "cli/commands.h"
+#include "core/common/number_text.h"
 
 namespace geste::cli {
 namespace {
@@ -19,11 +20,7 @@ struct InfoCommandOptions {
   bool json = false;  // --json
 };
 
-std::string number(double v) {
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, r.ptr);
-}
+std::string number(double v) { return formatShortest(v); }
 
 std::string rateLine(const Session& session, const InfoCommandOptions& options) {
   if (const auto rate = session.time.rateHz()) {

@@ -15,6 +15,7 @@
 
 #include "core/io/lvm_parser.h"
 #include "core/io/lvm_reader.h"
+#include "fuzz_checks.h"
 
 namespace {
 
@@ -63,23 +64,8 @@ void checkRead(const geste::io::ReadOptions& base) {
   }
   const Session& s = *r;
   check(last_progress == 1.0, "progress ends at 1");
-  check(s.format == "lvm", "format lvm");
-  check(s.rows() > 0 && !s.channels.empty(), "rows and channels");
-  for (const Channel& c : s.channels) {
-    check(c.values.size() == s.rows(), "every channel has one value per row");
-    for (double v : c.values) check(std::isfinite(v), "finite values");
-  }
-  if (s.time.isUniform()) {
-    const auto rate = s.time.rateHz();
-    check(rate && *rate > 0.0 && std::isfinite(*rate), "a uniform time base has a finite rate");
-    check(std::isfinite(s.time.startS()), "a finite start");
-  } else {
-    const auto& t = s.time.explicitTimesS();
-    for (std::size_t i = 0; i < t.size(); ++i) {
-      check(std::isfinite(t[i]), "finite times");
-      if (i > 0) check(t[i] > t[i - 1], "explicit times increase");
-    }
-  }
+  check(s.format == toString(SessionFormat::kLvm), "format lvm");
+  fuzz::checkSessionShape(s, check);
 }
 
 }  // namespace

@@ -18,6 +18,7 @@
 
 #include "core/io/csv_writer.h"
 #include "core/io/delimited_reader.h"
+#include "fuzz_checks.h"
 
 namespace {
 
@@ -55,24 +56,10 @@ io::DelimitedReadTuning smallBuffers() {
 }
 
 void checkSession(const Session& s) {
-  check(s.format == "ni-text" || s.format == "csv", "format ni-text or csv");
-  check(s.rows() > 0 && !s.channels.empty(), "rows and channels");
-  for (const Channel& c : s.channels) {
-    check(!c.name.empty(), "every channel has a name");
-    check(c.values.size() == s.rows(), "every channel has one value per row");
-    for (double v : c.values) check(std::isfinite(v), "finite values");
-  }
-  if (s.time.isUniform()) {
-    const auto rate = s.time.rateHz();
-    check(rate && *rate > 0.0 && std::isfinite(*rate), "a uniform time base has a finite rate");
-    check(std::isfinite(s.time.startS()), "a finite start");
-  } else {
-    const auto& t = s.time.explicitTimesS();
-    for (std::size_t i = 0; i < t.size(); ++i) {
-      check(std::isfinite(t[i]), "finite times");
-      if (i > 0) check(t[i] > t[i - 1], "explicit times increase");
-    }
-  }
+  check(s.format == toString(SessionFormat::kNiText) || s.format == toString(SessionFormat::kCsv),
+        "format ni-text or csv");
+  for (const Channel& c : s.channels) check(!c.name.empty(), "every channel has a name");
+  fuzz::checkSessionShape(s, check);
 }
 
 void checkCsvRoundTrip(const Session& s) {

@@ -1,4 +1,5 @@
 #include "core/calibration/repeatability.h"
+#include "core/common/number_text.h"
 
 #include <algorithm>
 #include <cmath>
@@ -60,11 +61,7 @@ std::optional<DriftTrend> trendOf(const std::vector<double>& t_days,
   return d;
 }
 
-std::string num(double x, int significant = 6) {
-  char buf[48];
-  std::snprintf(buf, sizeof buf, "%.*g", significant, x);
-  return buf;
-}
+std::string num(double x, int significant = 6) { return formatSignificant(x, significant); }
 
 std::string pad(std::string s, std::size_t width) {
   // Column widths count bytes: the cells are ASCII.

@@ -4,12 +4,13 @@
 // message names options by their field (option_text.h), so each door says them its way.
 
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <string_view>
-
 #include <vector>
 
 #include "core/common/option_text.h"
+
 namespace geste {
 
 enum class ErrorKind {
@@ -35,11 +36,11 @@ struct Error {
   // "FILE:LINE:COLUMN: message", leaving out the parts that are unknown, the options in
   // door-neutral words ("the sample rate").
   std::string toString() const;
-
   // The same, the options in a door's words (the CLI's flags).
   std::string toString(const OptionWords& words) const;
   // The options the message names (its placeholders), in order.
   std::vector<Option> options() const { return optionsNamed(message); }
+
   // FILE:LINE:COLUMN: expected <expected>, found <found>
   static Error at(std::string_view file, std::size_t line, std::size_t column,
                   std::string_view expected, std::string_view found);
@@ -49,6 +50,10 @@ struct Error {
   static Error usage(std::string message);
   static Error cancelled();
 };
+
+// `error` located in `path` (its file set to it): the writers' checks are made before they
+// know better than the path they were given.
+Error atPath(Error error, std::string_view path);
 
 // A short, printable rendering of untrusted text for "found ..." parts: quotes it, escapes
 // control and non-UTF-8 bytes as \xNN and cuts it to max_chars (so a 10 MB line or binary

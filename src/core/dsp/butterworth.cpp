@@ -7,6 +7,7 @@
 #include "core/common/math_types.h"
 #include "core/dsp/complex_numpy.h"
 #include "core/dsp/zpk.h"
+#include "core/common/number_text.h"
 
 namespace geste::dsp {
 namespace {
@@ -15,11 +16,7 @@ using detail::Complex;
 using detail::numpyDivide;
 using detail::numpyMultiply;
 
-std::string hz(double v) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%g Hz", v);
-  return buffer;
-}
+std::string hz(double v) { return formatSignificant(v, 6) + " Hz"; }
 
 bool fail(std::string* why, std::string message) {
   if (why != nullptr) *why = std::move(message);

@@ -1,4 +1,5 @@
 #include "core/dsp/detrend.h"
+#include "core/common/number_text.h"
 
 #include <cmath>
 #include <cstdio>
@@ -18,11 +19,7 @@ double pairwiseSum(std::span<const double> x) {
   return pairwiseSum(x.first(half)) + pairwiseSum(x.subspan(half));
 }
 
-std::string number(double v) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.9g", v);
-  return buffer;
-}
+std::string number(double v) { return formatSignificant(v, 9); }
 
 Error tooFew(std::size_t n) {
   return Error::input("a derivative needs at least 2 samples, found " + std::to_string(n));

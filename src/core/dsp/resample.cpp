@@ -1,4 +1,5 @@
 #include "core/dsp/resample.h"
+#include "core/common/number_text.h"
 
 #include <algorithm>
 #include <cassert>
@@ -8,11 +9,7 @@
 namespace geste::dsp {
 namespace {
 
-std::string number(double v) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.9g", v);
-  return buffer;
-}
+std::string number(double v) { return formatSignificant(v, 9); }
 
 Status checkSeries(const SeriesView& s) {
   const std::size_t n = s.times_s.size();

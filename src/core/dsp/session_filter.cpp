@@ -6,15 +6,12 @@
 #include <span>
 
 #include "core/dsp/sos_filter.h"
+#include "core/common/number_text.h"
 
 namespace geste::dsp {
 namespace {
 
-std::string number(double v) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%g", v);
-  return buffer;
-}
+std::string number(double v) { return formatSignificant(v, 6); }
 
 bool isBand(FilterType type) {
   return type == FilterType::kBandPass || type == FilterType::kBandStop;

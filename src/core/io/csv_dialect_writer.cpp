@@ -39,11 +39,6 @@ std::string quoted(const std::string& name) {
   return out + '"';
 }
 
-Error atPath(Error e, const std::string& path) {
-  e.file = path;
-  return e;
-}
-
 // writeCsv's checks, with its messages: everything is refused before the file is created.
 Status checkTable(const std::string& path, const TimeBase& time,
                   const std::vector<CsvColumn>& columns) {

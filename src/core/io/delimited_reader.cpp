@@ -10,23 +10,12 @@
 #include "core/io/lvm_reader.h"
 #include "core/io/row_streamer.h"
 #include "core/io/text_sniffer.h"
+#include "core/common/number_text.h"
 
 namespace geste::io {
 namespace {
 
-std::string hz(double rate_hz) {
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, rate_hz);
-  return std::string(buf, r.ptr) + " Hz";
-}
-
-bool endsWithCsv(const std::string& path) {
-  if (path.size() < 4) return false;
-  std::string ext = path.substr(path.size() - 4);
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return ext == ".csv";
-}
+std::string hz(double rate_hz) { return formatShortest(rate_hz) + " Hz"; }
 
 bool sameRate(double a_hz, double b_hz) { return std::abs(a_hz - b_hz) <= 1e-9 * b_hz; }
 
@@ -114,6 +103,12 @@ Result<TimeBase> timeWithoutColumn(std::size_t rows, const TextLayout& layout,
 
 }  // namespace
 
+SessionFormat delimitedFormat(const std::string& path, const TextLayout& layout) {
+  const bool plain_csv = layout.delimiter == ',' && layout.comment_metadata_only;
+  return lowerExtension(path) == ".csv" || plain_csv ? SessionFormat::kCsv
+                                                     : SessionFormat::kNiText;
+}
+
 Result<Session> readDelimitedText(const std::string& path, const ReadOptions& options,
                                   std::optional<SessionFormat> format,
                                   const DelimitedReadTuning& tuning) {
@@ -131,12 +126,7 @@ Result<Session> readDelimitedText(const std::string& path, const ReadOptions& op
 
   Session session;
   session.source_path = path;
-  if (!format.empty()) {
-    session.format = format;
-  } else {
-    const bool plain_csv = layout->delimiter == ',' && layout->comment_metadata_only;
-    session.format = endsWithCsv(path) || plain_csv ? "csv" : "ni-text";
-  }
+  session.format = toString(format ? *format : delimitedFormat(path, *layout));
   session.metadata = layout->metadata;
   session.warnings = plan->warnings;
   auto time = plan->time_column

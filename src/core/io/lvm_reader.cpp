@@ -1,7 +1,9 @@
 #include "core/io/lvm_reader.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <cstdio>
 
 #include "core/io/line_reader.h"
 #include "core/io/lvm_parser.h"
@@ -11,6 +13,28 @@ namespace geste::io {
 bool looksLikeLvm(std::string_view first_bytes) {
   if (first_bytes.substr(0, 3) == "\xEF\xBB\xBF") first_bytes.remove_prefix(3);
   return first_bytes.substr(0, 19) == "LabVIEW Measurement";
+}
+
+std::string lowerExtension(std::string_view path) {
+  const auto slash = path.find_last_of("/\\");
+  const auto dot = path.rfind('.');
+  if (dot == std::string_view::npos || (slash != std::string_view::npos && dot < slash)) return {};
+  std::string ext(path.substr(dot));
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return ext;
+}
+
+bool isLvmFile(const std::string& path) {
+  if (lowerExtension(path) == ".lvm") return true;
+  // A file that cannot be opened is not LVM here: the delimited reader then says why, with
+  // the file's name.
+  std::string first(64, '\0');
+  std::FILE* f = std::fopen(path.c_str(), "rb");
+  if (f == nullptr) return false;
+  first.resize(std::fread(first.data(), 1, first.size(), f));
+  std::fclose(f);
+  return looksLikeLvm(first);
 }
 
 Result<Session> readLvm(const std::string& path, const ReadOptions& options) {

@@ -9,15 +9,12 @@
 #include "core/io/lvm_parser.h"
 #include "core/io/lvm_time.h"
 #include "core/model/channel_names.h"
+#include "core/common/number_text.h"
 
 namespace geste::io::lvm {
 namespace {
 
-std::string number(double v) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.9g", v);
-  return buf;
-}
+std::string number(double v) { return formatSignificant(v, 9); }
 
 std::string nameList(const std::vector<std::string>& names) {
   std::string out;

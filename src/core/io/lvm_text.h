@@ -10,6 +10,8 @@
 #include <string_view>
 #include <vector>
 
+#include "core/io/text_encoding.h"
+
 namespace geste::io::lvm {
 
 // One cell of a line: its text (not trimmed) and the byte offset where it starts.
@@ -35,8 +37,6 @@ std::size_t charColumn(std::string_view line, std::size_t byte_offset);
 // The offset of the first byte that no text file holds (a C0 control other than tab, or
 // DEL), or nullopt. CR and LF never reach here: the line reader removes them.
 std::optional<std::size_t> findBinaryByte(std::string_view line);
-
-bool isValidUtf8(std::string_view text);
 
 // ASCII case-insensitive equality ("tab" == "Tab").
 bool equalsIgnoreCase(std::string_view a, std::string_view b);

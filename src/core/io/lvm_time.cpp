@@ -1,4 +1,5 @@
 #include "core/io/lvm_time.h"
+#include "core/common/number_text.h"
 
 #include <algorithm>
 #include <cmath>
@@ -8,11 +9,7 @@
 namespace geste::io::lvm {
 namespace {
 
-std::string seconds(double t_s) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.9g s", t_s);
-  return buf;
-}
+std::string seconds(double t_s) { return formatSignificant(t_s, 9) + " s"; }
 
 // Why a restarting segment is shifted rather than kept or refused: a multi-segment file is
 // several calls of LabVIEW's Write-to-Measurement-File VI into one file, and the user expects

@@ -10,6 +10,7 @@
 #include "core/io/header_metadata.h"
 #include "core/io/line_reader.h"
 #include "core/model/channel_names.h"
+#include "core/common/number_text.h"
 
 namespace geste::io {
 namespace {
@@ -43,11 +44,7 @@ std::string delimiterName(char d) {
 }
 
 
-std::string shortNumber(double v) {
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, r.ptr);
-}
+std::string shortNumber(double v) { return formatShortest(v); }
 
 }  // namespace
 

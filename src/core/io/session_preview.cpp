@@ -22,27 +22,6 @@ namespace {
 
 constexpr double kNoValue = std::numeric_limits<double>::quiet_NaN();
 
-std::string lowerExtension(const std::string& path) {
-  const auto slash = path.find_last_of("/\\");
-  const auto dot = path.rfind('.');
-  if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return {};
-  std::string ext = path.substr(dot);
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return ext;
-}
-
-// The same choice as session_reader.cpp (a name ending in .lvm, or the LVM signature after an
-// optional byte-order mark); the test reads every test file both ways to keep them equal.
-bool isLvmFile(const std::string& path) {
-  if (lowerExtension(path) == ".lvm") return true;
-  std::string first(64, '\0');
-  std::FILE* f = std::fopen(path.c_str(), "rb");
-  if (f == nullptr) return false;
-  first.resize(std::fread(first.data(), 1, first.size(), f));
-  std::fclose(f);
-  return looksLikeLvm(first);
-}
 
 // nameChannels over the channel columns' headers: the warnings a read would give about names.
 void judgeNames(const std::vector<std::string>& channel_headers, SessionPreview& preview) {
@@ -86,9 +65,7 @@ Result<SessionPreview> previewText(const std::string& path, const PreviewOptions
 
   SessionPreview p;
   p.path = path;
-  // As readDelimitedText names its result.
-  const bool plain_csv = layout->delimiter == ',' && layout->comment_metadata_only;
-  p.format = lowerExtension(path) == ".csv" || plain_csv ? "csv" : "ni-text";
+  p.format = delimitedFormat(path, *layout);
   p.encoding = layout->encoding == TextEncoding::kUtf8 ? "UTF-8" : "Windows-1252";
   p.bom = layout->bom;
   p.delimiter = layout->delimiter;
@@ -211,7 +188,7 @@ Result<SessionPreview> previewLvm(const std::string& path, const PreviewOptions&
   while (parser.rowsRead() < want && reader.next(line)) {
     const std::size_t n = reader.lineNumber();
     if (n == 1 && line.substr(0, 3) == kUtf8Bom) p.bom = true;
-    utf8 = utf8 && lvm::isValidUtf8(line);
+    utf8 = utf8 && isValidUtf8(line);
     const std::size_t before = parser.rowsRead();
     if (Status s = parser.feed(line, n, reader.lastLineUnterminated()); !s) return s.error();
     if (parser.rowsRead() == before) {

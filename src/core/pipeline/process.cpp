@@ -8,6 +8,7 @@
 #include "core/pipeline/calibrated_blocks.h"
 #include "core/pipeline/series_ops.h"
 #include "core/pipeline/steps.h"
+#include "core/common/number_text.h"
 
 namespace geste::pipeline {
 namespace detail {
@@ -27,11 +28,7 @@ void allocateCurve(std::vector<double>& curve, std::size_t n) {
   curve.resize(n);
 }
 
-std::string number(double value, int digits) {
-  char buf[48];
-  std::snprintf(buf, sizeof buf, "%.*g", digits, value);
-  return buf;
-}
+std::string number(double value, int digits) { return formatSignificant(value, digits); }
 
 }  // namespace detail
 

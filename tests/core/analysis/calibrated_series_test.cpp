@@ -9,7 +9,7 @@
 #include <cmath>
 #include <vector>
 
-#include "analysis_test_helpers.h"
+#include "analysis_test_support.h"
 
 namespace geste::analysis {
 namespace {

@@ -11,7 +11,7 @@
 #include <random>
 #include <vector>
 
-#include "analysis_test_helpers.h"
+#include "analysis_test_support.h"
 #include "core/attitude/static_attitude.h"
 
 namespace geste::analysis {

@@ -9,7 +9,7 @@
 #include <random>
 #include <vector>
 
-#include "analysis_test_helpers.h"
+#include "analysis_test_support.h"
 
 namespace geste::analysis {
 namespace {

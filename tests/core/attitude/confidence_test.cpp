@@ -6,7 +6,7 @@
 #include <limits>
 #include <random>
 
-#include "attitude_test_helpers.h"
+#include "attitude_test_support.h"
 
 namespace geste::attitude {
 namespace {

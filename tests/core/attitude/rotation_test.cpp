@@ -5,7 +5,7 @@
 #include <cmath>
 #include <random>
 
-#include "attitude_test_helpers.h"
+#include "attitude_test_support.h"
 
 namespace geste::attitude {
 namespace {

@@ -7,7 +7,7 @@
 #include <random>
 #include <vector>
 
-#include "attitude_test_helpers.h"
+#include "attitude_test_support.h"
 
 namespace geste::attitude {
 namespace {

@@ -12,7 +12,7 @@
 #include <random>
 #include <vector>
 
-#include "attitude_test_helpers.h"
+#include "attitude_test_support.h"
 #include "core/attitude/static_attitude.h"
 
 namespace geste::attitude {

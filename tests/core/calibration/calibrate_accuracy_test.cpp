@@ -11,7 +11,7 @@
 #include <optional>
 #include <random>
 
-#include "sim_helpers.h"
+#include "calibration_test_support.h"
 
 namespace geste::calib {
 namespace {

@@ -8,7 +8,7 @@
 #include <Eigen/LU>
 #include <cmath>
 
-#include "sim_helpers.h"
+#include "calibration_test_support.h"
 
 namespace geste::calib {
 namespace {

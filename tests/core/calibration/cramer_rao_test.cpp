@@ -5,7 +5,7 @@
 #include <random>
 
 #include "core/calibration/robust_fit.h"
-#include "synthetic.h"
+#include "calibration_test_support.h"
 
 namespace geste::calib {
 namespace {

@@ -5,7 +5,7 @@
 #include <Eigen/LU>
 #include <random>
 
-#include "synthetic.h"
+#include "calibration_test_support.h"
 
 namespace geste::calib {
 namespace {

@@ -8,7 +8,7 @@
 
 #include "core/calibration/source_checksum.h"
 #include "core/model/calibration_json.h"
-#include "sim_helpers.h"
+#include "calibration_test_support.h"
 
 namespace geste::calib {
 namespace {

@@ -4,7 +4,7 @@
 
 #include <random>
 
-#include "synthetic.h"
+#include "calibration_test_support.h"
 
 namespace geste::calib {
 namespace {

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <random>
 
-#include "synthetic.h"
+#include "calibration_test_support.h"
 
 namespace geste::calib {
 namespace {

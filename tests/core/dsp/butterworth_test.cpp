@@ -6,7 +6,7 @@
 #include <random>
 
 #include "core/dsp/sos.h"
-#include "golden.h"
+#include "dsp_test_support.h"
 
 namespace geste::dsp {
 namespace {
@@ -192,16 +192,7 @@ TEST(Butterworth, InvalidSpecsAreRefusedWithAReason) {
     ButterworthSpec spec;
     std::string words;  // what the message must say
   };
-  const auto make = [](FilterType type, int order, double f1, double f2, double fs) {
-    ButterworthSpec s;
-    s.type = type;
-    s.order = order;
-    s.cutoff_hz = f1;
-    s.low_hz = f1;
-    s.high_hz = f2;
-    s.sample_rate_hz = fs;
-    return s;
-  };
+  const auto make = testing::butterworthSpec;
   const Case cases[] = {
       {make(FilterType::kLowPass, 0, 2, 0, 100), "order must be 1 to 10, found 0"},
       {make(FilterType::kLowPass, 11, 2, 0, 100), "order must be 1 to 10, found 11"},

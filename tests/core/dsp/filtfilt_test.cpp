@@ -6,7 +6,7 @@
 #include <random>
 
 #include "core/dsp/butterworth.h"
-#include "golden.h"
+#include "dsp_test_support.h"
 
 namespace geste::dsp {
 namespace {
@@ -20,13 +20,7 @@ using testing::sosFromJson;
 constexpr double kPi = 3.14159265358979323846;
 
 Sos lowPass(int order, double cutoff_hz, double fs_hz) {
-  ButterworthSpec s;
-  s.order = order;
-  s.cutoff_hz = cutoff_hz;
-  s.sample_rate_hz = fs_hz;
-  Result<Sos> sos = designButterworth(s);
-  EXPECT_TRUE(sos.ok());
-  return sos.ok() ? *sos : Sos{};
+  return testing::design(FilterType::kLowPass, order, cutoff_hz, 0.0, fs_hz);
 }
 
 std::vector<double> randomWalk(std::mt19937& prng, std::size_t n, double offset) {

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "golden.h"
+#include "dsp_test_support.h"
 
 namespace geste::dsp {
 namespace {

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <random>
 
-#include "golden.h"
+#include "dsp_test_support.h"
 
 namespace geste::dsp {
 namespace {

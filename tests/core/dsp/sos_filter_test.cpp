@@ -6,7 +6,7 @@
 #include <random>
 
 #include "core/dsp/butterworth.h"
-#include "golden.h"
+#include "dsp_test_support.h"
 
 namespace geste::dsp {
 namespace {
@@ -17,18 +17,7 @@ using testing::maxAbsDiff;
 using testing::rangeOf;
 using testing::sosFromJson;
 
-Sos design(FilterType type, int order, double f1, double f2, double fs) {
-  ButterworthSpec s;
-  s.type = type;
-  s.order = order;
-  s.cutoff_hz = f1;
-  s.low_hz = f1;
-  s.high_hz = f2;
-  s.sample_rate_hz = fs;
-  Result<Sos> sos = designButterworth(s);
-  EXPECT_TRUE(sos.ok());
-  return sos.ok() ? *sos : Sos{};
-}
+using testing::design;
 
 std::vector<double> noise(std::mt19937& prng, std::size_t n, double offset) {
   std::normal_distribution<double> normal(0.0, 1.0);

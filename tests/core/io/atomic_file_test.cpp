@@ -5,20 +5,15 @@
 #include <fstream>
 #include <sstream>
 
-#include "text_test_files.h"
+#include "io_test_support.h"
 
 namespace geste::io {
 namespace {
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using test_support::slurp;
 
 TEST(AtomicFile, CommitMakesTheWholeFileAppear) {
-  text_test::TempDir dir;
+  testing::TempDir dir;
   const std::string path = dir.path("out.txt");
   {
     auto f = AtomicFile::create(path);
@@ -36,7 +31,7 @@ TEST(AtomicFile, CommitMakesTheWholeFileAppear) {
 }
 
 TEST(AtomicFile, WithoutCommitNothingIsLeftAndTheOldFileStays) {
-  text_test::TempDir dir;
+  testing::TempDir dir;
   const std::string path = dir.write("keep.txt", "old\n");
   {
     auto f = AtomicFile::create(path);
@@ -48,7 +43,7 @@ TEST(AtomicFile, WithoutCommitNothingIsLeftAndTheOldFileStays) {
 }
 
 TEST(AtomicFile, CommitReplacesAnExistingFile) {
-  text_test::TempDir dir;
+  testing::TempDir dir;
   const std::string path = dir.write("r.txt", "old\n");
   auto f = AtomicFile::create(path);
   ASSERT_TRUE(f.ok());
@@ -62,16 +57,16 @@ TEST(AtomicFile, MissingFolderOrAFolderAsTargetIsAnIoError) {
   ASSERT_FALSE(missing.ok());
   EXPECT_EQ(missing.error().kind, ErrorKind::kIo);
   EXPECT_EQ(missing.error().file, "/nonexistent/geste/out.txt");
-  text_test::TempDir dir;
+  testing::TempDir dir;
   std::filesystem::create_directories(dir.path("sub"));
   auto folder = AtomicFile::create(dir.path("sub"));
   ASSERT_FALSE(folder.ok());
-  EXPECT_TRUE(text_test::contains(folder.error().message, "folder"));
+  EXPECT_TRUE(testing::contains(folder.error().message, "folder"));
 }
 
 TEST(AtomicFile, RenameFailureLeavesNoTemporary) {
   // The target became a non-empty folder after the temporary was made: rename fails.
-  text_test::TempDir dir;
+  testing::TempDir dir;
   const std::string path = dir.path("late");
   auto f = AtomicFile::create(path);
   ASSERT_TRUE(f.ok());

@@ -9,7 +9,7 @@
 #include <string>
 
 #include "core/io/session_reader.h"
-#include "text_test_files.h"
+#include "io_test_support.h"
 
 namespace geste::io {
 namespace {
@@ -79,7 +79,7 @@ TEST(CellParse, FastPathGivesFastFloatsBitsOnEveryShapeOfDecimal) {
       continue;
     }
     ASSERT_EQ(end, r.ptr) << cell;
-    ASSERT_TRUE(text_test::sameBits(mine, oracle)) << cell << ": " << mine << " vs " << oracle;
+    ASSERT_TRUE(testing::sameBits(mine, oracle)) << cell << ": " << mine << " vs " << oracle;
     ++checked;
   }
   EXPECT_GT(checked, 150000);
@@ -158,7 +158,7 @@ TEST(CellParse, ResolutionOfFixedAndOfZeroDroppingWriters) {
 }
 
 TEST(CellParse, TimesFromEveryKindOfWriterAreJudgedRight) {
-  text_test::TempDir dir;
+  testing::TempDir dir;
   // Excel's general format: uniform 200 Hz.
   std::string excel = "t,ax\n";
   // Python's repr of random steps: irregular, although "0.0" alone would allow ±0.1 s.

@@ -15,19 +15,14 @@
 #include <sstream>
 
 #include "core/io/session_reader.h"
-#include "text_test_files.h"
+#include "io_test_support.h"
 
 namespace geste::io {
 namespace {
 
-using text_test::sameBits;
+using testing::sameBits;
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using test_support::slurp;
 
 // Finite doubles of every exponent, subnormals, ±0 and ordinary magnitudes.
 std::vector<double> awkwardDoubles(std::mt19937_64& prng, std::size_t n) {
@@ -84,7 +79,7 @@ TEST(CsvDialectWriter, PresetsAreWhatTheyClaim) {
 
 TEST(CsvDialectWriter, StandardDialectIsWriteCsvByteForByte) {
   std::mt19937_64 prng(42);
-  text_test::TempDir dir;
+  testing::TempDir dir;
   for (int trial = 0; trial < 4; ++trial) {
     const Table t = randomTable(prng, 300 + 97 * trial, trial % 2 == 1);
     CsvWriteOptions options;
@@ -99,7 +94,7 @@ TEST(CsvDialectWriter, StandardDialectIsWriteCsvByteForByte) {
 
 TEST(CsvDialectWriter, FrenchIsTheStandardFileWithItsCharactersMapped) {
   std::mt19937_64 prng(7);
-  text_test::TempDir dir;
+  testing::TempDir dir;
   for (int trial = 0; trial < 4; ++trial) {
     const Table t = randomTable(prng, 250 + 61 * trial, trial % 2 == 0);
     const std::string standard = dir.path("std.csv");
@@ -120,7 +115,7 @@ TEST(CsvDialectWriter, FrenchIsTheStandardFileWithItsCharactersMapped) {
 
 TEST(CsvDialectWriter, EveryDialectReadsBackBitForBit) {
   std::mt19937_64 prng(42);
-  text_test::TempDir dir;
+  testing::TempDir dir;
   const CsvDialect dialects[] = {
       frenchExcelCsvDialect(),
       CsvDialect{.delimiter = ';', .decimal_separator = ',', .utf8_bom = false},
@@ -141,7 +136,7 @@ TEST(CsvDialectWriter, EveryDialectReadsBackBitForBit) {
       ASSERT_TRUE(sameBits(s->time.at(i), t.time.at(i)) || !explicit_times) << i;
     }
     for (std::size_t k = 0; k < t.columns.size(); ++k) {
-      const std::vector<double>& back = text_test::values(*s, t.columns[k].name);
+      const std::vector<double>& back = testing::values(*s, t.columns[k].name);
       ASSERT_EQ(back.size(), t.time.size());
       for (std::size_t i = 0; i < back.size(); ++i) {
         ASSERT_TRUE(sameBits(back[i], t.data[k][i]))
@@ -152,7 +147,7 @@ TEST(CsvDialectWriter, EveryDialectReadsBackBitForBit) {
 }
 
 TEST(CsvDialectWriter, MetadataLinesComeAfterTheBomAndReadBack) {
-  text_test::TempDir dir;
+  testing::TempDir dir;
   const std::string path = dir.path("meta.csv");
   const std::vector<double> roll = {0.5, -1.25};
   CsvWriteOptions options;
@@ -178,7 +173,7 @@ TEST(CsvDialectWriter, HeaderCellHoldingTheDelimiterIsQuoted) {
 }
 
 TEST(CsvDialectWriter, InvalidDialectIsRefusedAndNothingIsWritten) {
-  text_test::TempDir dir;
+  testing::TempDir dir;
   const std::vector<double> v = {1.0};
   const CsvDialect bad[] = {
       CsvDialect{.delimiter = ',', .decimal_separator = ',', .utf8_bom = false},
@@ -198,19 +193,19 @@ TEST(CsvDialectWriter, InvalidDialectIsRefusedAndNothingIsWritten) {
 }
 
 TEST(CsvDialectWriter, NonFiniteValueIsRefusedNamingColumnAndRow) {
-  text_test::TempDir dir;
+  testing::TempDir dir;
   const std::vector<double> v = {1.0, 2.0, std::numeric_limits<double>::infinity()};
   const Status s = writeCsvInDialect(dir.path("inf.csv"), TimeBase::uniform(1.0, 0.0, 3),
                                      {{"yaw_deg", v}}, frenchExcelCsvDialect());
   ASSERT_FALSE(s.ok());
   EXPECT_EQ(s.error().kind, ErrorKind::kProcessing);
-  EXPECT_TRUE(text_test::contains(s.error().message, "\"yaw_deg\", row 3, is infinite"))
+  EXPECT_TRUE(testing::contains(s.error().message, "\"yaw_deg\", row 3, is infinite"))
       << s.error().toString();
   EXPECT_TRUE(dir.entries().empty());
 }
 
 TEST(CsvDialectWriter, CancelLeavesTheOldFileAndNoTemporary) {
-  text_test::TempDir dir;
+  testing::TempDir dir;
   const std::string path = dir.write("keep.csv", "old contents\n");
   std::vector<double> v(300000, 1.25);
   CsvWriteOptions options;

@@ -3,13 +3,13 @@
 #include <gtest/gtest.h>
 
 #include "core/io/session_reader.h"
-#include "text_test_files.h"
+#include "io_test_support.h"
 
 namespace geste::io {
 namespace {
 
-using text_test::csvData;
-using text_test::values;
+using testing::csvData;
+using testing::values;
 
 const std::vector<std::string> kMedallion6 = {"ax", "ay", "az", "hx", "hy", "hz"};
 
@@ -59,7 +59,7 @@ TEST(CsvReader, QuotedHeaderCellsWithCommasAndQuotes) {
 }
 
 TEST(CsvReader, QuotedNumbersAreNumbers) {
-  text_test::TempDir dir;
+  testing::TempDir dir;
   const std::string path = dir.write("q.csv", "\"t\",\"ax\"\n\"0.0\",\"1.25\"\n\"0.5\",\"1.5\"\n");
   auto s = readSession(path);
   ASSERT_TRUE(s.ok()) << s.error().toString();
@@ -77,7 +77,7 @@ TEST(CsvReader, NoHeaderAConstantStepFirstColumnIsTime) {
 }
 
 TEST(CsvReader, NonMonotonicFirstColumnIsNotTime) {
-  text_test::TempDir dir;
+  testing::TempDir dir;
   const std::string path = dir.write("n.csv", "0.5,1\n0.2,2\n0.9,3\n0.1,4\n");
   ReadOptions options;
   options.rate_hz = 10.0;
@@ -94,7 +94,7 @@ TEST(CsvReader, IrregularTimeColumnKeepsItsTimesAndHasNoRate) {
   EXPECT_TRUE(s->time_column);
   EXPECT_FALSE(s->time.rateHz().has_value());
   EXPECT_EQ(s->time.explicitTimesS(), (std::vector<double>{0.0, 0.010, 0.023, 0.029, 0.041}));
-  EXPECT_TRUE(text_test::anyWarningContains(*s, "irregular"));
+  EXPECT_TRUE(testing::anyWarningContains(*s, "irregular"));
 }
 
 TEST(CsvReader, FrenchExcelSemicolonsInACsvFile) {
@@ -113,7 +113,7 @@ TEST(CsvReader, TrailingCommaOnEveryLineMakesNoEmptyColumn) {
 }
 
 TEST(CsvReader, FormatNaming) {
-  text_test::TempDir dir;
+  testing::TempDir dir;
   const std::string body = "time_s,ax\n0,1\n1,2\n2,3\n";
   auto txt = readSession(dir.write("plain.txt", body));
   ASSERT_TRUE(txt.ok());
@@ -132,7 +132,7 @@ TEST(CsvReader, FormatNaming) {
 }
 
 TEST(CsvReader, SpacesAroundCellsAreIgnored) {
-  text_test::TempDir dir;
+  testing::TempDir dir;
   const std::string path = dir.write("s.csv", "t , ax , ay\n0.0, 1.5 ,-2.5\n 0.1 , +1.75, 3e-2 \n");
   auto s = readSession(path);
   ASSERT_TRUE(s.ok()) << s.error().toString();

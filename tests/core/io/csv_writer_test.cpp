@@ -15,19 +15,14 @@
 #include <sstream>
 
 #include "core/io/session_reader.h"
-#include "text_test_files.h"
+#include "io_test_support.h"
 
 namespace geste::io {
 namespace {
 
-using text_test::sameBits;
+using testing::sameBits;
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using test_support::slurp;
 
 // Doubles of every kind a computation can produce: random bit patterns (all exponents),
 // subnormals, ±0, the extremes, and ordinary magnitudes.
@@ -63,7 +58,7 @@ std::vector<double> awkwardDoubles(std::mt19937_64& prng, std::size_t n) {
 
 TEST(CsvWriter, RoundTripIsBitIdentical) {
   std::mt19937_64 prng(42);
-  text_test::TempDir dir;
+  testing::TempDir dir;
   for (int trial = 0; trial < 5; ++trial) {
     const std::size_t n = 500 + trial * 301;
     const TimeBase time = TimeBase::uniform(200.0, 0.0, n);
@@ -81,7 +76,7 @@ TEST(CsvWriter, RoundTripIsBitIdentical) {
     ASSERT_TRUE(s->time.rateHz().has_value());
     EXPECT_EQ(*s->time.rateHz(), 200.0);
     for (int k = 0; k < 5; ++k) {
-      const std::vector<double>& back = text_test::values(*s, names[k]);
+      const std::vector<double>& back = testing::values(*s, names[k]);
       ASSERT_EQ(back.size(), n);
       for (std::size_t i = 0; i < n; ++i) {
         ASSERT_TRUE(sameBits(back[i], data[k][i]))
@@ -97,7 +92,7 @@ TEST(CsvWriter, ExplicitTimesRoundTripBitIdentical) {
   for (int i = 1; i < 400; ++i)
     t.push_back(t.back() + std::uniform_real_distribution<double>(1e-3, 9e-3)(prng));
   const std::vector<double> roll = awkwardDoubles(prng, t.size());
-  text_test::TempDir dir;
+  testing::TempDir dir;
   const std::string path = dir.path("attitude.csv");
   ASSERT_TRUE(writeCsv(path, TimeBase::explicitTimes(t), {{"roll_deg", roll}}).ok());
   auto s = readSession(path);
@@ -112,7 +107,7 @@ TEST(CsvWriter, ExplicitTimesRoundTripBitIdentical) {
 }
 
 TEST(CsvWriter, LayoutIsTheInterfacesContract) {
-  text_test::TempDir dir;
+  testing::TempDir dir;
   const std::string path = dir.path("out.csv");
   const std::vector<double> roll = {0.5, -0.0}, pitch = {1e-7, 2.0};
   CsvWriteOptions options;
@@ -136,7 +131,7 @@ TEST(CsvWriter, SessionCsvKeepsNamesAndUnits) {
     session.channels.push_back({name, "V", "", {1.0, 2.0, 3.5}});
   }
   session.channels.push_back({"label, with comma", "", "", {4.0, 5.0, 6.0}});
-  text_test::TempDir dir;
+  testing::TempDir dir;
   const std::string path = dir.path("session.csv");
   ASSERT_TRUE(writeSessionCsv(path, session).ok());
   const std::string text = slurp(path);
@@ -152,18 +147,18 @@ TEST(CsvWriter, SessionCsvKeepsNamesAndUnits) {
 }
 
 TEST(CsvWriter, NonFiniteValueIsRefusedAndNothingIsWritten) {
-  text_test::TempDir dir;
+  testing::TempDir dir;
   const std::string path = dir.path("nan.csv");
   const std::vector<double> v = {1.0, std::nan(""), 3.0};
   const Status s = writeCsv(path, TimeBase::uniform(1.0, 0.0, 3), {{"yaw_deg", v}});
   ASSERT_FALSE(s.ok());
   EXPECT_EQ(s.error().kind, ErrorKind::kProcessing);
-  EXPECT_TRUE(text_test::contains(s.error().message, "\"yaw_deg\", row 2")) << s.error().toString();
+  EXPECT_TRUE(testing::contains(s.error().message, "\"yaw_deg\", row 2")) << s.error().toString();
   EXPECT_TRUE(dir.entries().empty());
 }
 
 TEST(CsvWriter, ColumnOfTheWrongLengthIsRefused) {
-  text_test::TempDir dir;
+  testing::TempDir dir;
   const std::vector<double> v = {1.0, 2.0};
   const Status s = writeCsv(dir.path("short.csv"), TimeBase::uniform(1.0, 0.0, 3), {{"a", v}});
   ASSERT_FALSE(s.ok());
@@ -173,7 +168,7 @@ TEST(CsvWriter, ColumnOfTheWrongLengthIsRefused) {
 TEST(CsvWriter, CancelLeavesNoFileAndKeepsTheOldOne) {
   for (const int threads : {1, 2, 3}) {
     SCOPED_TRACE(std::string("threads ") + std::to_string(threads));
-    text_test::TempDir dir;
+    testing::TempDir dir;
     const std::string path = dir.write("keep.csv", "old contents\n");
     std::vector<double> v(300000, 1.25);
     CsvWriteOptions options;
@@ -209,7 +204,7 @@ std::string expectedBody(const std::vector<double>& time,
 
 TEST(CsvWriter, ThreadCountDoesNotChangeTheBytes) {
   std::mt19937_64 prng(42);
-  text_test::TempDir dir;
+  testing::TempDir dir;
   // Row counts 0, 1, fewer than the threads, a few per thread, and (with many columns, whose
   // blocks are shorter) several rounds of blocks.
   std::vector<std::size_t> row_counts = {0, 1, 2, 3, 6, 7, 8, 13, 20000, 30011};
@@ -264,7 +259,7 @@ TEST(CsvWriter, ProgressGoesFromZeroToOneWithAnyThreadCount) {
   for (int k = 0; k < 24; ++k) columns.push_back({std::string("c") + std::to_string(k), v});
   for (const int threads : {1, 2, 3, 7}) {
     SCOPED_TRACE(std::string("threads ") + std::to_string(threads));
-    text_test::TempDir dir;
+    testing::TempDir dir;
     std::vector<double> seen;
     CsvWriteOptions options;
     options.threads = threads;
@@ -291,7 +286,7 @@ TEST(CsvWriter, NonFiniteErrorNamesTheSameCellWithAnyThreadCount) {
   a[8] = std::numeric_limits<double>::infinity();
   b[4] = std::nan("");
   for (const int threads : {1, 2, 3, 7, 0}) {
-    text_test::TempDir dir;
+    testing::TempDir dir;
     CsvWriteOptions options;
     options.threads = threads;
     const Status s =
@@ -311,9 +306,9 @@ TEST(CsvWriter, NegativeThreadCountIsAUsageError) {
   options.threads = -1;
   std::string why;
   EXPECT_FALSE(options.isValid(&why));
-  EXPECT_TRUE(text_test::contains(why, "threads")) << why;
+  EXPECT_TRUE(testing::contains(why, "threads")) << why;
   EXPECT_TRUE(CsvWriteOptions{}.isValid(nullptr));
-  text_test::TempDir dir;
+  testing::TempDir dir;
   const std::vector<double> v = {1.0};
   const Status s = writeCsv(dir.path("x.csv"), TimeBase::uniform(1.0, 0.0, 1), {{"a", v}}, options);
   ASSERT_FALSE(s.ok());
@@ -346,7 +341,7 @@ TEST(CsvWriter, NamesThatLookLikeNumbersSurviveTheRoundTrip) {
   session.time = TimeBase::uniform(10.0, 0.0, 3);
   session.channels.push_back({"2.5", "", "", {7.0, 8.0, 9.0}});
   session.channels.push_back({"ax", "", "", {1.0, 2.0, 3.0}});
-  text_test::TempDir dir;
+  testing::TempDir dir;
   const std::string path = dir.path("numbers.csv");
   ASSERT_TRUE(writeSessionCsv(path, session).ok());
   auto s = readSession(path);

@@ -10,17 +10,17 @@
 #include <vector>
 
 #include "core/io/lvm_reader.h"
-#include "lvm_test_files.h"
+#include "io_test_support.h"
 
 namespace geste::io {
 namespace {
 
-using lvm_test::dataPath;
-using lvm_test::fileHeader;
-using lvm_test::kFirstDataLine;
-using lvm_test::segmentHeader;
-using lvm_test::TempFiles;
-using lvm_test::twoChannelFile;
+using testing::dataPath;
+using testing::fileHeader;
+using testing::kFirstDataLine;
+using testing::segmentHeader;
+using testing::TempFiles;
+using testing::twoChannelFile;
 
 struct Refusal {
   std::size_t line;

@@ -17,15 +17,15 @@
 #include <vector>
 
 #include "core/io/lvm_parser.h"
-#include "lvm_test_files.h"
+#include "io_test_support.h"
 
 namespace geste::io {
 namespace {
 
-using lvm_test::dataPath;
-using lvm_test::fileHeader;
-using lvm_test::segmentHeader;
-using lvm_test::TempFiles;
+using testing::dataPath;
+using testing::fileHeader;
+using testing::segmentHeader;
+using testing::TempFiles;
 
 struct Golden {
   const char* file;
@@ -258,20 +258,20 @@ TEST(LvmReader, MultiXColumnsThatDifferUseTheFirstAndNameTheOther) {
 
 TEST(LvmReader, PartlyEmptyChannelIsAnErrorAtItsFirstEmptyCell) {
   TempFiles files;
-  const std::string path = files.write(lvm_test::twoChannelFile({"\t1\t2", "\t3\t", "\t5\t6"}));
+  const std::string path = files.write(testing::twoChannelFile({"\t1\t2", "\t3\t", "\t5\t6"}));
   auto r = readLvm(path, {});
   ASSERT_FALSE(r.ok());
-  EXPECT_EQ(r.error().line, lvm_test::kFirstDataLine + 1);
+  EXPECT_EQ(r.error().line, testing::kFirstDataLine + 1);
   EXPECT_EQ(r.error().column, 4u);
   EXPECT_NE(r.error().message.find("found an empty cell"), std::string::npos);
 }
 
 TEST(LvmReader, ChannelEmptyFirstThenFilledIsAnErrorAtTheFirstEmptyCell) {
   TempFiles files;
-  const std::string path = files.write(lvm_test::twoChannelFile({"\t1\t", "\t3\t", "\t5\t6"}));
+  const std::string path = files.write(testing::twoChannelFile({"\t1\t", "\t3\t", "\t5\t6"}));
   auto r = readLvm(path, {});
   ASSERT_FALSE(r.ok());
-  EXPECT_EQ(r.error().line, lvm_test::kFirstDataLine);
+  EXPECT_EQ(r.error().line, testing::kFirstDataLine);
   EXPECT_EQ(r.error().column, 4u);
   EXPECT_NE(r.error().message.find("line 22"), std::string::npos) << r.error().message;
 }
@@ -333,7 +333,7 @@ TEST(LvmReader, SpecialBlocksAreSkippedWithAWarning) {
 TEST(LvmReader, XValuesInAnXColumnsNoFileAreIgnoredWithAWarning) {
   TempFiles files;
   const Session s =
-      readOk(files.write(lvm_test::twoChannelFile({"7\t1\t2", "8\t3\t4", "9\t5\t6"})));
+      readOk(files.write(testing::twoChannelFile({"7\t1\t2", "8\t3\t4", "9\t5\t6"})));
   EXPECT_EQ(s.time.at(1), 0.01);
   EXPECT_TRUE(anyWarning(s, {"line 20", "X_Columns is No", "ignored"}));
 }
@@ -352,7 +352,7 @@ TEST(LvmReader, ColumnsOptionCanMakeAValueColumnTheTime) {
   options.columns = *parseColumnSpec("-,time,vcc");
   TempFiles files;
   const Session s =
-      readOk(files.write(lvm_test::twoChannelFile({"\t0.0\t5", "\t0.5\t6", "\t1.5\t7"})), options);
+      readOk(files.write(testing::twoChannelFile({"\t0.0\t5", "\t0.5\t6", "\t1.5\t7"})), options);
   EXPECT_EQ(s.channelNames(), (std::vector<std::string>{"vcc"}));
   EXPECT_EQ(s.time.explicitTimesS(), (std::vector<double>{0.0, 0.5, 1.5}));
 }

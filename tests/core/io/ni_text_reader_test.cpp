@@ -8,13 +8,13 @@
 #include <random>
 
 #include "core/io/session_reader.h"
-#include "text_test_files.h"
+#include "io_test_support.h"
 
 namespace geste::io {
 namespace {
 
-using text_test::niText;
-using text_test::values;
+using testing::niText;
+using testing::values;
 
 // The closed form of tests/data/ni-text/make_files.py, printed with 7 decimals as there, read
 // back with std::from_chars (the oracle: not the reader's parser).
@@ -115,7 +115,7 @@ TEST(NiTextReader, DaqmxChannelNamesAreReadInMedallionOrderWithAWarning) {
   EXPECT_EQ(s->channels[6].source_name, "Dev1/ai6");
   EXPECT_EQ(*s->time.rateHz(), 1000.0);
   ASSERT_EQ(s->warnings.size(), 1u);
-  EXPECT_TRUE(text_test::contains(s->warnings[0], "medallion order"));
+  EXPECT_TRUE(testing::contains(s->warnings[0], "medallion order"));
   expectTable(*s, 8, 7);
 }
 
@@ -151,7 +151,7 @@ TEST(NiTextReader, LabviewGraphExportPairsShareOneTimeBase) {
 }
 
 TEST(NiTextReader, GraphExportWhoseTimesDisagreeIsRefusedWithThePosition) {
-  text_test::TempDir dir;
+  testing::TempDir dir;
   const std::string path = dir.write("g.txt",
                                      "0.0\t1.0\t0.0\t2.0\t0.0\t3.0\t0.0\t4.0\n"
                                      "0.1\t1.1\t0.1\t2.1\t0.1\t3.1\t0.1\t4.1\n"
@@ -160,7 +160,7 @@ TEST(NiTextReader, GraphExportWhoseTimesDisagreeIsRefusedWithThePosition) {
                                      "0.4\t1.4\t0.4\t2.4\t0.9\t3.4\t0.4\t4.4\n");
   auto s = readSession(path);
   ASSERT_FALSE(s.ok());
-  EXPECT_EQ(text_test::position(s.error()), path + ":5:17") << s.error().toString();
+  EXPECT_EQ(testing::position(s.error()), path + ":5:17") << s.error().toString();
 }
 
 TEST(NiTextReader, SpaceAlignedColumnsWithNamesContainingSpaces) {
@@ -187,7 +187,7 @@ TEST(NiTextReader, HeaderlessFileNeedsRateAndReadsMedallionOrder) {
   EXPECT_FALSE(s->time_column);
   EXPECT_EQ(*s->time.rateHz(), 100.0);
   EXPECT_EQ(s->channelNames(), kMedallion7);
-  EXPECT_TRUE(text_test::anyWarningContains(*s, "no channel names"));
+  EXPECT_TRUE(testing::anyWarningContains(*s, "no channel names"));
   expectTable(*s, 6, 7);
 }
 
@@ -257,7 +257,7 @@ TEST(NiTextReader, EveryDelimiterDecimalEndingEncodingAndHeaderReadsTheSameTable
       expected[k].push_back(x);
     }
   }
-  text_test::TempDir dir;
+  testing::TempDir dir;
   int files = 0;
   for (char delimiter : {'\t', ';', ',', ' '}) {
     for (char decimal : {'.', ','}) {

@@ -14,6 +14,7 @@
 
 #include "core/io/number_parse.h"
 #include "core/io/session_reader.h"
+#include "test_support/test_support.h"
 
 namespace geste::io {
 namespace {
@@ -167,12 +168,7 @@ class NiTextFiles : public ::testing::Test {
   fs::path dir_;
 };
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using test_support::slurp;
 
 TEST_F(NiTextFiles, WritesAtomicallyAndLeavesNothingBehindOnFailure) {
   const fs::path target = dir_ / "session.txt";

@@ -14,13 +14,13 @@
 #include "core/io/delimited_reader.h"
 #include "core/io/row_streamer.h"
 #include "core/io/text_sniffer.h"
-#include "text_test_files.h"
+#include "io_test_support.h"
 
 namespace geste::io {
 namespace {
 
-using text_test::sameBits;
-using text_test::TempDir;
+using testing::sameBits;
+using testing::TempDir;
 
 Result<Session> readWith(const std::string& path, int threads, ReadOptions options = {}) {
   options.threads = threads;

@@ -8,7 +8,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "text_test_files.h"
+#include "io_test_support.h"
 
 namespace geste::io {
 namespace {
@@ -17,12 +17,7 @@ std::string lvmFile(const std::string& name) {
   return std::string(GESTE_TEST_DATA_DIR) + "/lvm/" + name;
 }
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using test_support::slurp;
 
 TEST(SessionReaderDispatch, LvmExtensionGoesToTheLvmReader) {
   auto s = readSession(lvmFile("ladisk_short.lvm"));
@@ -31,7 +26,7 @@ TEST(SessionReaderDispatch, LvmExtensionGoesToTheLvmReader) {
 }
 
 TEST(SessionReaderDispatch, LvmSignatureInATxtFileGoesToTheLvmReader) {
-  text_test::TempDir dir;
+  testing::TempDir dir;
   const std::string path = dir.write("saved_by_labview.txt", slurp(lvmFile("ladisk_short.lvm")));
   auto s = readSession(path);
   ASSERT_TRUE(s.ok()) << s.error().toString();
@@ -40,21 +35,21 @@ TEST(SessionReaderDispatch, LvmSignatureInATxtFileGoesToTheLvmReader) {
 
 TEST(SessionReaderDispatch, ForcedFormatsName) {
   ReadOptions options;
-  options.format = "csv";
-  auto s = readSession(text_test::niText("english_200hz.txt"), options);
+  options.format = SessionFormat::kCsv;
+  auto s = readSession(testing::niText("english_200hz.txt"), options);
   ASSERT_TRUE(s.ok()) << s.error().toString();
   EXPECT_EQ(s->format, "csv");
-  options.format = "ni-text";
-  auto t = readSession(text_test::csvData("plain.csv"), options);
+  options.format = SessionFormat::kNiText;
+  auto t = readSession(testing::csvData("plain.csv"), options);
   ASSERT_TRUE(t.ok());
   EXPECT_EQ(t->format, "ni-text");
 }
 
 TEST(SessionReaderDispatch, EverythingElseIsDelimitedText) {
-  auto s = readSession(text_test::niText("english_200hz.txt"));
+  auto s = readSession(testing::niText("english_200hz.txt"));
   ASSERT_TRUE(s.ok());
   EXPECT_EQ(s->format, "ni-text");
-  EXPECT_EQ(s->source_path, text_test::niText("english_200hz.txt"));
+  EXPECT_EQ(s->source_path, testing::niText("english_200hz.txt"));
 }
 
 }  // namespace

@@ -4,14 +4,14 @@
 #include <gtest/gtest.h>
 
 #include "core/io/session_reader.h"
-#include "text_test_files.h"
+#include "io_test_support.h"
 
 namespace geste::io {
 namespace {
 
-using text_test::contains;
-using text_test::niText;
-using text_test::position;
+using testing::contains;
+using testing::niText;
+using testing::position;
 
 // Lines 1-7 of the hand-made NI files: five metadata lines, a blank line, the names row.
 const std::string kHeader =
@@ -32,7 +32,7 @@ Error readError(const std::string& path, const ReadOptions& options = {}) {
 }
 
 TEST(TextReaderBadInput, EmptyFile) {
-  text_test::TempDir dir;
+  testing::TempDir dir;
   const std::string path = dir.write("empty.txt", "");
   const Error e = readError(path);
   EXPECT_EQ(e.toString(), path + ":1:1: expected a header or rows of numbers, found an empty file");
@@ -40,7 +40,7 @@ TEST(TextReaderBadInput, EmptyFile) {
 }
 
 TEST(TextReaderBadInput, OnlyBlankLines) {
-  text_test::TempDir dir;
+  testing::TempDir dir;
   const std::string path = dir.write("blank.txt", "\n  \n\t\n");
   EXPECT_EQ(position(readError(path)), path + ":1:1");
 }
@@ -52,7 +52,7 @@ TEST(TextReaderBadInput, BinaryBytes) {
 }
 
 TEST(TextReaderBadInput, BinaryByteColumnCountsCharacters) {
-  text_test::TempDir dir;
+  testing::TempDir dir;
   const std::string path = dir.write("b.txt",
                                      "T\xC3\xA2"
                                      "che\x01\n0\t1\n");
@@ -60,7 +60,7 @@ TEST(TextReaderBadInput, BinaryByteColumnCountsCharacters) {
 }
 
 TEST(TextReaderBadInput, Utf16IsNamedNotMisread) {
-  text_test::TempDir dir;
+  testing::TempDir dir;
   const std::string path = dir.write("u16.txt", std::string("\xFF\xFET\0i\0m\0e\0\n\0", 12));
   const Error e = readError(path);
   EXPECT_EQ(position(e), path + ":1:1");
@@ -74,7 +74,7 @@ TEST(TextReaderBadInput, TextWithoutNumbers) {
 }
 
 TEST(TextReaderBadInput, HeaderWithoutData) {
-  text_test::TempDir dir;
+  testing::TempDir dir;
   const std::string path = dir.write("h.txt", kHeader);
   EXPECT_EQ(position(readError(path)), path + ":8:1");
 }
@@ -92,7 +92,7 @@ TEST(TextReaderBadInput, RaggedRow) {
 }
 
 TEST(TextReaderBadInput, RowWithAnExtraCell) {
-  text_test::TempDir dir;
+  testing::TempDir dir;
   const std::string path =
       dir.write("x.txt", kHeader + kRow0 + kRow1.substr(0, kRow1.size() - 1) + "\t9.9\n" + kRow2);
   const Error e = readError(path);
@@ -107,7 +107,7 @@ TEST(TextReaderBadInput, NanInfAndOverflow) {
             niText("bad_overflow.txt") +
                 ":9:50: expected a finite number (within \xC2\xB1"
                 "1.8e308), found \"1e999\"");
-  text_test::TempDir dir;
+  testing::TempDir dir;
   for (const std::string cell : {"inf", "-Inf", "+infinity", "1.#INF", "-1e400"}) {
     std::string row = kRow1;
     row.replace(row.find("2.5108744"), 9, cell);
@@ -119,7 +119,7 @@ TEST(TextReaderBadInput, NanInfAndOverflow) {
 }
 
 TEST(TextReaderBadInput, EmptyCellAndWrongDecimalSeparator) {
-  text_test::TempDir dir;
+  testing::TempDir dir;
   std::string row = kRow1;
   row.replace(row.find("2.5108744"), 9, "");
   const std::string a = dir.write("a.txt", kHeader + kRow0 + row + kRow2);
@@ -157,7 +157,7 @@ TEST(TextReaderBadInput, TruncatedLastLineKeepsTheCompleteRowsWithAPositionedWar
 }
 
 TEST(TextReaderBadInput, LastLineWithoutNewlineButCompleteIsKept) {
-  text_test::TempDir dir;
+  testing::TempDir dir;
   const std::string path =
       dir.write("ok.txt", kHeader + kRow0 + kRow1 + kRow2.substr(0, kRow2.size() - 1));
   auto s = readSession(path);
@@ -167,7 +167,7 @@ TEST(TextReaderBadInput, LastLineWithoutNewlineButCompleteIsKept) {
 }
 
 TEST(TextReaderBadInput, CutNumberWithAnExponentAtTheEnd) {
-  text_test::TempDir dir;
+  testing::TempDir dir;
   const std::string path = dir.write("e.txt", "t,a\n0,1.5e-3\n1,2.5e-3\n2,3.5e-");
   auto s = readSession(path);
   ASSERT_TRUE(s.ok()) << s.error().toString();
@@ -178,7 +178,7 @@ TEST(TextReaderBadInput, CutNumberWithAnExponentAtTheEnd) {
 }
 
 TEST(TextReaderBadInput, ATenMegabyteLine) {
-  text_test::TempDir dir;
+  testing::TempDir dir;
   const std::string path =
       dir.write("long.txt", kHeader + kRow0 + std::string(10'000'000, '7') + "\n" + kRow1);
   const Error e = readError(path);
@@ -190,14 +190,14 @@ TEST(TextReaderBadInput, ATenMegabyteLineAfterTheSniffWindow) {
   std::string body = kHeader;
   for (int i = 0; i < 3000; ++i) body += std::to_string(i) + "\t1\n";
   body += std::string(10'000'000, '7') + "\n";
-  text_test::TempDir dir;
+  testing::TempDir dir;
   const std::string path = dir.write("late.txt", body);
   const Error e = readError(path);
   EXPECT_EQ(position(e), path + ":3008:1048577") << e.toString();
 }
 
 TEST(TextReaderBadInput, BlankLineInsideTheDataIsNotSkipped) {
-  text_test::TempDir dir;
+  testing::TempDir dir;
   const std::string path = dir.write("gap.txt", kHeader + kRow0 + "\n" + kRow1 + kRow2);
   const Error e = readError(path);
   EXPECT_EQ(e.toString(), path +
@@ -211,7 +211,7 @@ TEST(TextReaderBadInput, BlankLineInsideTheDataIsNotSkipped) {
 }
 
 TEST(TextReaderBadInput, FirstDataRowDamagedIsReportedNotTakenForHeader) {
-  text_test::TempDir dir;
+  testing::TempDir dir;
   std::string row = kRow0;
   row.replace(row.find("2.5103320"), 9, "2.51x3320");
   const std::string path = dir.write("first.txt", kHeader + row + kRow1 + kRow2);
@@ -223,7 +223,7 @@ TEST(TextReaderBadInput, FirstDataRowDamagedIsReportedNotTakenForHeader) {
 }
 
 TEST(TextReaderBadInput, NamedTimeColumnGoingBackwards) {
-  text_test::TempDir dir;
+  testing::TempDir dir;
   std::string row = kRow2;
   row.replace(0, 8, "0.004000");
   const std::string path = dir.write("back.txt", kHeader + kRow0 + kRow1 + row);
@@ -234,7 +234,7 @@ TEST(TextReaderBadInput, NamedTimeColumnGoingBackwards) {
 }
 
 TEST(TextReaderBadInput, DateTimeColumnWithANumberInIt) {
-  text_test::TempDir dir;
+  testing::TempDir dir;
   const std::string path = dir.write(
       "dt.csv", "when,ax\n2026-12-13 10:31:12.000,1\n2026-12-13 10:31:12.010,2\n12.02,3\n");
   const Error e = readError(path);
@@ -243,7 +243,7 @@ TEST(TextReaderBadInput, DateTimeColumnWithANumberInIt) {
 
 TEST(TextReaderBadInput, OnlyATimeColumnHasNoChannel) {
   // Found by the fuzzer: a session with a time base and no channel reached the callers.
-  text_test::TempDir dir;
+  testing::TempDir dir;
   const std::string path = dir.write("t.txt", "Time (s)\n0.0\n0.1\n0.2\n");
   EXPECT_EQ(readError(path).toString(),
             path +

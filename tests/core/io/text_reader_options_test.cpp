@@ -7,15 +7,15 @@
 #include <string>
 
 #include "core/io/session_reader.h"
-#include "text_test_files.h"
+#include "io_test_support.h"
 
 namespace geste::io {
 namespace {
 
-using text_test::anyWarningContains;
-using text_test::contains;
-using text_test::niText;
-using text_test::values;
+using testing::anyWarningContains;
+using testing::contains;
+using testing::niText;
+using testing::values;
 
 ReadOptions withColumns(const std::string& spec) {
   ReadOptions options;
@@ -52,7 +52,7 @@ TEST(TextReaderColumns, DashDropsAColumnAndNoTimeRoleMeansNoTimeColumn) {
 }
 
 TEST(TextReaderColumns, TimeMayBeAnyColumn) {
-  text_test::TempDir dir;
+  testing::TempDir dir;
   const std::string path = dir.write("t.csv", "a,b,c\n1.5,0.00,7\n1.6,0.01,8\n1.7,0.02,9\n");
   auto s = readSession(path, withColumns("ax,time,ay"));
   ASSERT_TRUE(s.ok()) << s.error().toString();
@@ -124,7 +124,7 @@ TEST(TextReaderRate, DisagreeingRateWithATimeColumnIsAWarningAndTheFileWins) {
 }
 
 TEST(TextReaderRate, HeaderRateIsCheckedAgainstTheTimeColumn) {
-  text_test::TempDir dir;
+  testing::TempDir dir;
   const std::string path = dir.write(
       "h.txt", "Sample Rate (Hz)\t250\n\nTime (s)\tAx\n0.000\t1\n0.005\t2\n0.010\t3\n0.015\t4\n");
   auto s = readSession(path);
@@ -136,7 +136,7 @@ TEST(TextReaderRate, HeaderRateIsCheckedAgainstTheTimeColumn) {
 }
 
 TEST(TextReaderRate, HeaderIntervalAndRateSpellings) {
-  text_test::TempDir dir;
+  testing::TempDir dir;
   const std::pair<std::string, double> cases[] = {
       {"dt\t0.004\n", 250.0},
       {"Delta_X\t1.000000E-3\t1.000000E-3\n", 1000.0},
@@ -171,7 +171,7 @@ TEST(TextReaderRate, InvalidRateOrFormatOptionIsAUsageError) {
 }
 
 // A file large enough for many progress reports (~200 KB).
-std::string bigFile(const text_test::TempDir& dir) {
+std::string bigFile(const testing::TempDir& dir) {
   std::string body = "Time (s)\tAx\tAy\n";
   char row[96];
   for (int i = 0; i < 8000; ++i) {
@@ -183,7 +183,7 @@ std::string bigFile(const text_test::TempDir& dir) {
 }
 
 TEST(TextReaderProgress, FractionsAreNonDecreasingAndEndAtOne) {
-  text_test::TempDir dir;
+  testing::TempDir dir;
   const std::string path = bigFile(dir);
   std::vector<double> seen;
   ReadOptions options;
@@ -201,7 +201,7 @@ TEST(TextReaderProgress, FractionsAreNonDecreasingAndEndAtOne) {
 }
 
 TEST(TextReaderProgress, CancelReturnsCancelledAndNoSession) {
-  text_test::TempDir dir;
+  testing::TempDir dir;
   const std::string path = bigFile(dir);
   int calls = 0;
   ReadOptions options;
@@ -228,7 +228,7 @@ TEST(TextReaderLocale, ParsingDoesNotDependOnTheCLocale) {
     EXPECT_STREQ(buf, "1,5");  // the locale is really active
   }
   auto en = readSession(niText("english_200hz.txt"));
-  auto csv = readSession(text_test::csvData("plain.csv"));
+  auto csv = readSession(testing::csvData("plain.csv"));
   auto fr = readSession(niText("french_200hz.txt"));
   std::setlocale(LC_ALL, saved.c_str());
   ASSERT_TRUE(en.ok()) << en.error().toString();

@@ -12,6 +12,7 @@
 #include <random>
 #include <sstream>
 #include <string>
+#include "test_support/test_support.h"
 
 namespace geste {
 namespace {
@@ -76,12 +77,7 @@ class TempDir {
   fs::path path_;
 };
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using test_support::slurp;
 
 TEST(CalibrationJson, ParsesTheInterfacesExampleExactly) {
   auto cal = parseCalibrationJson(kInterfacesExample, "docs/cli.md");
@@ -283,6 +279,10 @@ TEST(CalibrationJson, ExtraKeysSurviveAReadModifyWrite) {
   EXPECT_EQ(back->accelerometer->extra, acc_extra);
   EXPECT_NE(written.find("\"notes\": {\n    \"z\": 1,\n    \"a\": [\n      [1, 2],\n"
                          "      {\n        \"deep\": \"é\"\n      }\n    ]\n  }"),
+            std::string::npos)
+      << written;
+}
+
 // A file written by another program may name a method Geste does not know: it is read (the
 // contract refuses only incomplete pairs) and written back with the same word.
 TEST(CalibrationJson, AMethodGesteDoesNotKnowIsReadAndWrittenBack) {
@@ -317,10 +317,6 @@ TEST(CalibrationMethodWords, EveryMethodRoundTrips) {
   EXPECT_EQ(parseCalibrationMethod("regression"), std::nullopt);
   EXPECT_EQ(toString(SensorKind::kAccelerometer), "accelerometer");
   EXPECT_EQ(toString(SensorKind::kMagnetometer), "magnetometer");
-}
-
-            std::string::npos)
-      << written;
 }
 
 TEST(CalibrationJson, RefusesMalformedSensorValuesNamingTheKey) {

@@ -14,7 +14,7 @@
 #include <cstdio>
 
 #include "core/pipeline/series_ops.h"
-#include "pipeline_test_helpers.h"
+#include "pipeline_test_support.h"
 
 namespace geste::pipeline {
 namespace {

@@ -10,7 +10,7 @@
 #include <fstream>
 
 #include "core/io/session_reader.h"
-#include "pipeline_test_helpers.h"
+#include "pipeline_test_support.h"
 
 namespace geste::pipeline {
 namespace {

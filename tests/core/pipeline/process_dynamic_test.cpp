@@ -5,7 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "core/analysis/static_periods.h"
-#include "pipeline_test_helpers.h"
+#include "pipeline_test_support.h"
 
 namespace geste::pipeline {
 namespace {

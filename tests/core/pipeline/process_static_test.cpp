@@ -9,7 +9,7 @@
 #include <random>
 
 #include "core/earth/site.h"
-#include "pipeline_test_helpers.h"
+#include "pipeline_test_support.h"
 
 namespace geste::pipeline {
 namespace {

@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include "pipeline_test_helpers.h"
+#include "pipeline_test_support.h"
 
 namespace geste::pipeline {
 namespace {

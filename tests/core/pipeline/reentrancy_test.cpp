@@ -10,7 +10,7 @@
 #include <thread>
 #include <vector>
 
-#include "pipeline_test_helpers.h"
+#include "pipeline_test_support.h"
 
 namespace geste::pipeline {
 namespace {

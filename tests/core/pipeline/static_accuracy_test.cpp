@@ -7,7 +7,7 @@
 
 #include <cstdio>
 
-#include "pipeline_test_helpers.h"
+#include "pipeline_test_support.h"
 
 namespace geste::pipeline {
 namespace {

@@ -7,8 +7,7 @@
 #include <vector>
 
 #include "core/common/math_types.h"
-#include "sim_test_util.h"
-#include "test_rotation.h"
+#include "sim_test_support.h"
 
 namespace geste::sim {
 namespace {
@@ -52,9 +51,9 @@ class SphereCells {
 
 TEST(CalibrationTumble, GravityAndFieldVisitTheWholeSphere) {
   for (std::uint64_t seed = 1; seed <= 4; ++seed) {
-    ScenarioOptions o = test::idealOptions(Scenario::kCalibration);
+    ScenarioOptions o = testing::idealOptions(Scenario::kCalibration);
     o.seed = seed;
-    const SimulatedSession s = test::run(o);
+    const SimulatedSession s = testing::run(o);
     EXPECT_EQ(s.truth.duration_s, 75.0);
     SphereCells gravity(100), field(100);
     for (const TruthSample& ts : s.truth.series) {
@@ -86,9 +85,9 @@ TEST(CalibrationTumble, GravityAndFieldVisitTheWholeSphere) {
 }
 
 TEST(CalibrationTumble, HemisphereOptionCoversOnlyHalfTheSphere) {
-  ScenarioOptions o = test::idealOptions(Scenario::kCalibration);
+  ScenarioOptions o = testing::idealOptions(Scenario::kCalibration);
   o.calibration.hemisphere = true;
-  const SimulatedSession s = test::run(o);
+  const SimulatedSession s = testing::run(o);
   SphereCells gravity(100);
   double lowest = 1.0;
   for (const TruthSample& ts : s.truth.series) {
@@ -102,7 +101,7 @@ TEST(CalibrationTumble, HemisphereOptionCoversOnlyHalfTheSphere) {
 }
 
 TEST(CalibrationTumble, HasTremorAndStillPauses) {
-  const SimulatedSession s = test::run(test::idealOptions(Scenario::kCalibration));
+  const SimulatedSession s = testing::run(testing::idealOptions(Scenario::kCalibration));
   // Translational tremor of a few 0.01 m/s², never more than 0.03 m/s² per axis.
   double peak_acc = 0.0;
   for (const TruthSample& ts : s.truth.series) {
@@ -118,7 +117,7 @@ TEST(CalibrationTumble, HasTremorAndStillPauses) {
     const Quat a = s.trajectory->at(p.start_s).attitude.q_sensor_to_earth;
     for (double t = p.start_s; t <= p.end_s; t += 0.05) {
       const Quat b = s.trajectory->at(t).attitude.q_sensor_to_earth;
-      EXPECT_LT(test::rotationAngle(a, b) * kDegPerRad, 2.0 * std::sqrt(3.0) * 0.3 + 1e-9);
+      EXPECT_LT(testing::rotationAngle(a, b) * kDegPerRad, 2.0 * std::sqrt(3.0) * 0.3 + 1e-9);
     }
   }
   EXPECT_EQ(pauses, 6);

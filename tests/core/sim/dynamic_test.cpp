@@ -6,8 +6,7 @@
 #include <cmath>
 
 #include "core/common/math_types.h"
-#include "sim_test_util.h"
-#include "test_rotation.h"
+#include "sim_test_support.h"
 
 namespace geste::sim {
 namespace {
@@ -20,7 +19,7 @@ Scenario scenarioFor(int axis) {
 
 TEST_P(FreeAxis, RotatesOnlyAboutTheFreeAxis) {
   const int axis = GetParam();
-  const SimulatedSession s = test::run(test::idealOptions(scenarioFor(axis)));
+  const SimulatedSession s = testing::run(testing::idealOptions(scenarioFor(axis)));
   ASSERT_TRUE(s.truth.free_axis.has_value());
   EXPECT_EQ(*s.truth.free_axis, axis);
   const Quat c0 = *s.truth.initial_attitude;
@@ -39,7 +38,7 @@ TEST_P(FreeAxis, RotatesOnlyAboutTheFreeAxis) {
         ASSERT_EQ(ts.omega_sensor_radps[k], 0.0);
       }
     }
-    turned = std::max(turned, test::rotationAngle(c0, ts.q_sensor_to_earth));
+    turned = std::max(turned, testing::rotationAngle(c0, ts.q_sensor_to_earth));
   }
   EXPECT_GT(turned * kDegPerRad, 20.0);  // it does turn
 }
@@ -49,7 +48,7 @@ TEST_P(FreeAxis, FieldAngleAboutTheAxisRebuildsTheAttitudeAndGravity) {
   // the axis (atan2 of the cross and dot products), C = C0 · R(θ); then C · Ac − Gt is the
   // motion alone and C · Gc stays (0, 0, g).
   const int axis = GetParam();
-  const SimulatedSession s = test::run(test::idealOptions(scenarioFor(axis)));
+  const SimulatedSession s = testing::run(testing::idealOptions(scenarioFor(axis)));
   const Quat c0 = *s.truth.initial_attitude;
   const int i1 = (axis + 1) % 3, i2 = (axis + 2) % 3;
   const Vec3 h0 = s.truth.series.front().field_sensor;
@@ -60,7 +59,7 @@ TEST_P(FreeAxis, FieldAngleAboutTheAxisRebuildsTheAttitudeAndGravity) {
     const double cos_t = h0[i1] * h[i1] + h0[i2] * h[i2];
     const double theta = std::atan2(sin_t, cos_t);
     const Quat c = c0 * axisAngle(Vec3::Unit(axis), theta);
-    ASSERT_LT(test::rotationAngle(c, ts.q_sensor_to_earth), 1e-9);
+    ASSERT_LT(testing::rotationAngle(c, ts.q_sensor_to_earth), 1e-9);
     const Vec3 at = c * ts.specific_force_sensor_mps2 - Vec3(0, 0, 9.81);
     ASSERT_LT((at - ts.acc_earth_mps2).norm(), 1e-8);
     const Vec3 gc = ts.q_sensor_to_earth.conjugate() * Vec3(0, 0, 9.81);
@@ -69,7 +68,7 @@ TEST_P(FreeAxis, FieldAngleAboutTheAxisRebuildsTheAttitudeAndGravity) {
 }
 
 TEST_P(FreeAxis, StartsStillForAtLeastTwoSeconds) {
-  const SimulatedSession s = test::run(test::idealOptions(scenarioFor(GetParam())));
+  const SimulatedSession s = testing::run(testing::idealOptions(scenarioFor(GetParam())));
   ASSERT_FALSE(s.truth.holds.empty());
   EXPECT_EQ(s.truth.holds.front().start_s, 0.0);
   EXPECT_GE(s.truth.holds.front().end_s, 2.0);
@@ -89,9 +88,9 @@ TEST_P(FreeAxis, StartsStillForAtLeastTwoSeconds) {
 INSTANTIATE_TEST_SUITE_P(Sim, FreeAxis, ::testing::Values(0, 1, 2));
 
 TEST(DynamicZ, FirstPushGoesSouthThenStops) {
-  const SimulatedSession s = test::run(test::idealOptions(Scenario::kDynamicZ));
+  const SimulatedSession s = testing::run(testing::idealOptions(Scenario::kDynamicZ));
   // Flat on the table by default.
-  EXPECT_LT(test::rotationAngle(*s.truth.initial_attitude, Quat::Identity()), 1e-15);
+  EXPECT_LT(testing::rotationAngle(*s.truth.initial_attitude, Quat::Identity()), 1e-15);
   const Phase* push = nullptr;
   int push_id = -1;
   for (std::size_t i = 0; i < s.truth.phases.size(); ++i) {
@@ -129,9 +128,9 @@ TEST(DynamicZ, FirstPushGoesSouthThenStops) {
 }
 
 TEST(DynamicZ, DurationOptionFitsThePushes) {
-  ScenarioOptions o = test::idealOptions(Scenario::kDynamicZ);
+  ScenarioOptions o = testing::idealOptions(Scenario::kDynamicZ);
   o.duration_s = 40.0;
-  const SimulatedSession s = test::run(o);
+  const SimulatedSession s = testing::run(o);
   EXPECT_EQ(s.session.rows(), 8000u);
   EXPECT_EQ(s.truth.phases.back().label, "still");
   EXPECT_EQ(s.truth.phases.back().end_s, 40.0);

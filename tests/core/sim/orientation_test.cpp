@@ -8,7 +8,7 @@
 #include <cmath>
 #include <random>
 
-#include "test_rotation.h"
+#include "sim_test_support.h"
 
 namespace geste::sim {
 namespace {
@@ -70,7 +70,7 @@ TEST(AxisChain, AngularVelocityMatchesTheOrientationsDerivative) {
   }
   auto at = [&](double t) { return evaluateAxisChain(chain, t); };
   for (double t = 0.0; t < 1.0; t += 0.0173) {
-    EXPECT_LT((test::finiteDifferenceOmega(at, t) - at(t).omega_sensor_radps).norm(), 1e-6);
+    EXPECT_LT((testing::finiteDifferenceOmega(at, t) - at(t).omega_sensor_radps).norm(), 1e-6);
   }
 }
 
@@ -86,14 +86,14 @@ TEST(KeyframePath, TurnsReachTheirTargetWithTheRightAngularVelocity) {
   }
   auto at = [&](double t) { return path.at(t); };
   for (double t = 0.0; t < path.endTimeS() + 1.0; t += 0.0113) {
-    EXPECT_LT((test::finiteDifferenceOmega(at, t) - at(t).omega_sensor_radps).norm(), 1e-6);
+    EXPECT_LT((testing::finiteDifferenceOmega(at, t) - at(t).omega_sensor_radps).norm(), 1e-6);
   }
   // Each hold after a turn is at the target (up to the quaternion's sign).
   // Turn i runs over [0.5 + 1.5 i, 1.5 + 1.5 i]; a quarter second later the path holds.
   for (int i = 0; i < 6; ++i) {
     const double t_hold = 1.5 + 1.5 * i + 0.25;
     const Quat q = path.at(t_hold).q_sensor_to_earth;
-    EXPECT_LT(test::rotationAngle(q, targets[static_cast<std::size_t>(i)]), 1e-12) << i;
+    EXPECT_LT(testing::rotationAngle(q, targets[static_cast<std::size_t>(i)]), 1e-12) << i;
     EXPECT_EQ(path.at(t_hold).omega_sensor_radps, Vec3::Zero());
   }
 }

@@ -12,16 +12,12 @@
 #include "core/model/calibration_json.h"
 #include "core/sim/device.h"
 #include "core/sim/simulator.h"
+#include "test_support/test_support.h"
 
 namespace geste::sim {
 namespace {
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using test_support::slurp;
 
 const std::string kData = GESTE_SOURCE_DATA_DIR;
 

@@ -7,8 +7,7 @@
 #include <cmath>
 
 #include "core/common/math_types.h"
-#include "sim_test_util.h"
-#include "test_rotation.h"
+#include "sim_test_support.h"
 
 namespace geste::sim {
 namespace {
@@ -21,20 +20,20 @@ int phaseId(const Truth& t, const std::string& label) {
 }
 
 TEST(StaticScenario, HoldsAreStillAtTheListedAttitudes) {
-  const ScenarioOptions o = test::idealOptions(Scenario::kStatic);
-  const SimulatedSession s = test::run(o);
+  const ScenarioOptions o = testing::idealOptions(Scenario::kStatic);
+  const SimulatedSession s = testing::run(o);
   ASSERT_EQ(s.truth.holds.size(), 8u);
   EXPECT_NEAR(s.truth.duration_s, 8 * 5.0 + 7 * 2.0, 1e-12);
   for (std::size_t k = 0; k < 8; ++k) {
     const HoldTruth& h = s.truth.holds[k];
     const Pose& p = o.static_poses.poses[k];
     EXPECT_NEAR(h.end_s - h.start_s, 5.0, 1e-12);
-    EXPECT_LT(test::rotationAngle(h.q_sensor_to_earth,
+    EXPECT_LT(testing::rotationAngle(h.q_sensor_to_earth,
                                   quatFromEulerDeg(p.roll_deg, p.pitch_deg, p.yaw_deg)),
               1e-12);
     for (const TruthSample& ts : s.truth.series) {
       if (ts.time_s < h.start_s || ts.time_s >= h.end_s) continue;
-      ASSERT_LT(test::rotationAngle(ts.q_sensor_to_earth, h.q_sensor_to_earth), 1e-12);
+      ASSERT_LT(testing::rotationAngle(ts.q_sensor_to_earth, h.q_sensor_to_earth), 1e-12);
       ASSERT_EQ(ts.omega_sensor_radps, Vec3::Zero());
       ASSERT_EQ(ts.phase_id, static_cast<int>(2 * k));
     }
@@ -50,7 +49,7 @@ TEST(StaticScenario, HoldsAreStillAtTheListedAttitudes) {
 }
 
 TEST(DisturbedScenario, FieldReachesTwiceTheReferenceAndIsFlagged) {
-  const SimulatedSession s = test::run(test::idealOptions(Scenario::kDisturbed));
+  const SimulatedSession s = testing::run(testing::idealOptions(Scenario::kDisturbed));
   ASSERT_EQ(s.truth.disturbances.size(), 3u);
   double peak = 0.0;
   bool peak_flagged = false;
@@ -82,9 +81,9 @@ TEST(DisturbedScenario, FieldReachesTwiceTheReferenceAndIsFlagged) {
 }
 
 TEST(DisturbedScenario, ExtraWindowsWorkOnAnyScenario) {
-  ScenarioOptions o = test::idealOptions(Scenario::kLifting);
+  ScenarioOptions o = testing::idealOptions(Scenario::kLifting);
   o.extra_disturbances.push_back({5.0, 12.0, 1.7, 1.0});
-  const SimulatedSession s = test::run(o);
+  const SimulatedSession s = testing::run(o);
   ASSERT_EQ(s.truth.disturbances.size(), 1u);
   double peak = 0.0;
   for (const TruthSample& ts : s.truth.series) {
@@ -94,13 +93,13 @@ TEST(DisturbedScenario, ExtraWindowsWorkOnAnyScenario) {
   EXPECT_NEAR(peak, 1.7, 1e-9);
   // The trajectory is the same as without the window.
   o.extra_disturbances.clear();
-  const SimulatedSession plain = test::run(o);
+  const SimulatedSession plain = testing::run(o);
   EXPECT_EQ(plain.truth.series[1000].pos_earth_m, s.truth.series[1000].pos_earth_m);
 }
 
 TEST(ArcheryScenario, PhasesDrawAndRelease) {
-  const ScenarioOptions o = test::idealOptions(Scenario::kArchery);
-  const SimulatedSession s = test::run(o);
+  const ScenarioOptions o = testing::idealOptions(Scenario::kArchery);
+  const SimulatedSession s = testing::run(o);
   std::vector<std::string> labels;
   for (const Phase& p : s.truth.phases) labels.push_back(p.label);
   EXPECT_EQ(labels, (std::vector<std::string>{"rest", "raise", "set", "draw", "anchor", "release",
@@ -147,7 +146,7 @@ TEST(ArcheryScenario, PhasesDrawAndRelease) {
 }
 
 TEST(LiftingScenario, VerticalRepsWithAKnownMass) {
-  const SimulatedSession s = test::run(test::idealOptions(Scenario::kLifting));
+  const SimulatedSession s = testing::run(testing::idealOptions(Scenario::kLifting));
   const Truth& t = s.truth;
   ASSERT_TRUE(t.mass_kg.has_value());
   EXPECT_EQ(*t.mass_kg, 40.0);
@@ -181,9 +180,9 @@ TEST(LiftingScenario, VerticalRepsWithAKnownMass) {
 }
 
 TEST(ShakerScenario, SinusoidalSpecificForceAlongTheAxis) {
-  ScenarioOptions o = test::idealOptions(Scenario::kShaker);
+  ScenarioOptions o = testing::idealOptions(Scenario::kShaker);
   o.shaker.axis = 1;
-  const SimulatedSession s = test::run(o);
+  const SimulatedSession s = testing::run(o);
   for (const TruthSample& ts : s.truth.series) {
     const double expected = std::sin(2.0 * kPi * 50.0 * ts.time_s);
     ASSERT_NEAR(ts.specific_force_sensor_mps2.y(), expected, 1e-12);
@@ -192,18 +191,18 @@ TEST(ShakerScenario, SinusoidalSpecificForceAlongTheAxis) {
 }
 
 TEST(DurationOption, PadsOrCutsTheSession) {
-  ScenarioOptions o = test::idealOptions(Scenario::kStatic);
+  ScenarioOptions o = testing::idealOptions(Scenario::kStatic);
   o.duration_s = 10.0;
-  EXPECT_EQ(test::run(o).session.rows(), 2000u);
+  EXPECT_EQ(testing::run(o).session.rows(), 2000u);
   o.duration_s = 80.0;  // longer than the 54 s of poses: the last pose is held
-  const SimulatedSession s = test::run(o);
+  const SimulatedSession s = testing::run(o);
   EXPECT_EQ(s.session.rows(), 16000u);
-  EXPECT_LT(test::rotationAngle(s.truth.series.back().q_sensor_to_earth,
+  EXPECT_LT(testing::rotationAngle(s.truth.series.back().q_sensor_to_earth,
                                 s.truth.holds.back().q_sensor_to_earth),
             1e-12);
   o.scenario = Scenario::kCalibration;
   o.duration_s = 60.0;  // the tumble fits itself to the duration
-  const SimulatedSession c = test::run(o);
+  const SimulatedSession c = testing::run(o);
   EXPECT_EQ(c.session.rows(), 12000u);
   EXPECT_EQ(c.truth.phases.back().end_s, 60.0);
 }

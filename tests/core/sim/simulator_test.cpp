@@ -9,14 +9,14 @@
 #include <set>
 
 #include "core/common/math_types.h"
-#include "sim_test_util.h"
+#include "sim_test_support.h"
 
 namespace geste::sim {
 namespace {
 
-using test::channels3;
-using test::idealOptions;
-using test::run;
+using testing::channels3;
+using testing::idealOptions;
+using testing::run;
 
 // The report's Eq. 3 written out here, independently of sensor_model.h.
 Vec3 equationThree(const Vec3& v, double vcc, const DiagonalModel& d) {
@@ -97,7 +97,7 @@ TEST(SimulatorChain, SupplyNoiseCancelsRatiometrically) {
   const SimulatedSession s = run(o);
   const DiagonalModel& acc = *s.truth.device.accelerometer.eq3;
   const std::vector<double>& vcc = s.session.find("vcc")->values;
-  EXPECT_NEAR(test::stddev(vcc), 0.2e-3, 0.2e-3 * 0.03);
+  EXPECT_NEAR(testing::stddev(vcc), 0.2e-3, 0.2e-3 * 0.03);
   for (std::size_t i = 0; i < s.session.rows(); ++i) {
     const Vec3 a = equationThree(channels3(s.session, "ax", "ay", "az", i), vcc[i], acc);
     ASSERT_LT((a - s.truth.series[i].specific_force_sensor_mps2).norm(), 1e-9) << i;
@@ -118,17 +118,17 @@ TEST(SimulatorChain, NoiseOfAStillSegmentHasTheReportsSigmas) {
   o.chain.quantize = false;
   const SimulatedSession s = run(o);
   ASSERT_EQ(s.session.rows(), 20000u);
-  const double vcc_sigma = test::stddev(s.session.find("vcc")->values);
+  const double vcc_sigma = testing::stddev(s.session.find("vcc")->values);
   EXPECT_NEAR(vcc_sigma, 0.2e-3, 0.2e-3 * 0.03);
-  EXPECT_NEAR(test::mean(s.session.find("vcc")->values), 5.0, 1e-5);
+  EXPECT_NEAR(testing::mean(s.session.find("vcc")->values), 5.0, 1e-5);
   for (const char* name : {"ax", "ay", "az", "hx", "hy", "hz"}) {
     const std::vector<double>& v = s.session.find(name)->values;
     const double own = name[0] == 'a' ? 0.7e-3 : 1.0e-3;
     // The supply's noise rides on top, scaled by the channel's ratio V/Vcc (≈ 0.4-0.7).
-    const double ratio = test::mean(v) / 5.0;
+    const double ratio = testing::mean(v) / 5.0;
     const double expected = std::hypot(own, ratio * 0.2e-3);
-    EXPECT_NEAR(test::stddev(v), expected, expected * 0.03) << name;
-    EXPECT_NEAR(test::stddev(v), own, own * 0.03) << name;  // "≈ 0.7 mV / 1 mV"
+    EXPECT_NEAR(testing::stddev(v), expected, expected * 0.03) << name;
+    EXPECT_NEAR(testing::stddev(v), own, own * 0.03) << name;  // "≈ 0.7 mV / 1 mV"
   }
 }
 
@@ -185,7 +185,7 @@ TEST(SimulatorChain, AdcAndSupplyClip) {
 // samples [from, to).
 double lockInAmplitude(const std::vector<double>& v, double rate_hz, double f_hz, std::size_t from,
                        std::size_t to) {
-  const double m = test::mean(v, from, to);
+  const double m = testing::mean(v, from, to);
   double ss = 0, cc = 0, sc = 0, ys = 0, yc = 0;
   for (std::size_t i = from; i < to; ++i) {
     const double w = 2.0 * kPi * f_hz * static_cast<double>(i) / rate_hz;

@@ -8,8 +8,7 @@
 
 #include "core/common/math_types.h"
 #include "core/sim/simulator.h"
-#include "sim_test_util.h"
-#include "test_rotation.h"
+#include "sim_test_support.h"
 
 namespace geste::sim {
 namespace {
@@ -17,8 +16,8 @@ namespace {
 class EveryScenario : public ::testing::TestWithParam<Scenario> {
  protected:
   SimulatedSession make() const {
-    ScenarioOptions o = test::idealOptions(GetParam());
-    return test::run(o);
+    ScenarioOptions o = testing::idealOptions(GetParam());
+    return testing::run(o);
   }
 };
 
@@ -53,7 +52,7 @@ TEST_P(EveryScenario, AngularVelocityIsTheDerivativeOfTheOrientation) {
   double worst = 0;
   for (double t = 0.01; t < s.truth.duration_s - 0.01; t += 0.0097) {
     const Vec3 w = at(t).omega_sensor_radps;
-    const double err = (test::finiteDifferenceOmega(at, t) - w).norm();
+    const double err = (testing::finiteDifferenceOmega(at, t) - w).norm();
     worst = std::max(worst, err / (1e-3 + w.norm()));
   }
   EXPECT_LT(worst, 1e-5) << scenarioName(GetParam());
@@ -76,7 +75,7 @@ TEST_P(EveryScenario, SeriesIsTheTrajectoryAtTheSampleTimesWithEulerInRange) {
     ASSERT_GT(e.z(), -180.0);
     ASSERT_LE(e.z(), 180.0);
     const Quat from_euler = quatFromEulerDeg(e.x(), e.y(), e.z());
-    ASSERT_LT(test::rotationAngle(from_euler, ts.q_sensor_to_earth), 1e-7);
+    ASSERT_LT(testing::rotationAngle(from_euler, ts.q_sensor_to_earth), 1e-7);
     ASSERT_NEAR(ts.q_sensor_to_earth.norm(), 1.0, 1e-12);
     // What the sensor feels is the earth-frame motion plus gravity, seen from the sensor.
     const Vec3 earth = ts.q_sensor_to_earth * ts.specific_force_sensor_mps2;

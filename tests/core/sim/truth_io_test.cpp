@@ -12,7 +12,8 @@
 #include <sstream>
 
 #include "core/model/calibration_json.h"
-#include "sim_test_util.h"
+#include "sim_test_support.h"
+#include "test_support/test_support.h"
 
 namespace geste::sim {
 namespace {
@@ -32,19 +33,14 @@ class TruthFiles : public ::testing::Test {
   fs::path dir_;
 };
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using test_support::slurp;
 
 TEST_F(TruthFiles, JsonCarriesTheSessionsTruth) {
   ScenarioOptions o;
   o.scenario = Scenario::kDynamicZ;
   o.seed = 17;
   o.device_seed = 2007;
-  const SimulatedSession s = test::run(o);
+  const SimulatedSession s = testing::run(o);
   ASSERT_TRUE(writeTruthJson(path("t.json"), s).ok());
   const auto j = nlohmann::json::parse(slurp(path("t.json")));
   EXPECT_EQ(j["format"], "geste-simulation-truth");
@@ -77,12 +73,12 @@ TEST_F(TruthFiles, JsonCarriesTheSessionsTruth) {
 TEST_F(TruthFiles, JsonOfLiftingAndDisturbed) {
   ScenarioOptions o;
   o.scenario = Scenario::kLifting;
-  const auto lift = nlohmann::json::parse(truthJsonText(test::run(o)));
+  const auto lift = nlohmann::json::parse(truthJsonText(testing::run(o)));
   EXPECT_EQ(lift["mass_kg"], 40.0);
   EXPECT_EQ(lift["reps"].size(), 5u);
   EXPECT_EQ(lift["parameters"]["lift_m"], 0.5);
   o.scenario = Scenario::kDisturbed;
-  const auto dist = nlohmann::json::parse(truthJsonText(test::run(o)));
+  const auto dist = nlohmann::json::parse(truthJsonText(testing::run(o)));
   ASSERT_EQ(dist["disturbances"].size(), 3u);
   EXPECT_NEAR(dist["disturbances"][1]["peak_field_norm"].get<double>(), 2.0, 1e-12);
   EXPECT_NE(dist["disturbances"][1]["peak_inclination_deg"].get<double>(), 64.0);
@@ -91,7 +87,7 @@ TEST_F(TruthFiles, JsonOfLiftingAndDisturbed) {
 TEST_F(TruthFiles, CsvHasOneRowPerSampleWithExactNumbers) {
   ScenarioOptions o;
   o.scenario = Scenario::kArchery;
-  const SimulatedSession s = test::run(o);
+  const SimulatedSession s = testing::run(o);
   ASSERT_TRUE(writeTruthCsv(path("t.csv"), s).ok());
   std::ifstream in(path("t.csv"));
   std::string line;
@@ -124,7 +120,7 @@ TEST_F(TruthFiles, CsvHasOneRowPerSampleWithExactNumbers) {
 TEST_F(TruthFiles, CsvNeedsTheRecordedSeries) {
   ScenarioOptions o;
   o.record_truth_samples = false;
-  const SimulatedSession s = test::run(o);
+  const SimulatedSession s = testing::run(o);
   EXPECT_TRUE(s.truth.series.empty());
   EXPECT_FALSE(writeTruthCsv(path("t.csv"), s).ok());
   EXPECT_FALSE(fs::exists(path("t.csv")));
@@ -136,7 +132,7 @@ TEST_F(TruthFiles, TrueCalibrationReadsBackExactly) {
     o.device_seed = 2007;
     o.device.full_model = full;
     o.duration_s = 1.0;
-    const SimulatedSession s = test::run(o);
+    const SimulatedSession s = testing::run(o);
     ASSERT_TRUE(writeTrueCalibration(path("cal.json"), s.truth).ok());
     auto cal = readCalibrationFile(path("cal.json"));
     ASSERT_TRUE(cal.ok()) << cal.error().toString();

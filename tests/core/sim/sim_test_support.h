@@ -1,12 +1,16 @@
 #pragma once
-// Shared by the simulator tests: options for an ideal chain and small statistics.
+// Shared pieces of the simulator tests: an ideal chain, small statistics and independent
+// checks of rotations.
 
 #include <cmath>
 #include <vector>
 
+#include "core/sim/orientation.h"
 #include "core/sim/simulator.h"
 
-namespace geste::sim::test {
+namespace geste::sim::testing {
+
+// Shared by the simulator tests: options for an ideal chain and small statistics.
 
 // No bandwidth, no noise, no quantization, no clipping: the voltages are Eq. 3 exactly.
 inline ScenarioOptions idealOptions(Scenario scenario) {
@@ -48,4 +52,24 @@ inline Vec3 channels3(const Session& s, const char* a, const char* b, const char
   return Vec3(s.find(a)->values[i], s.find(b)->values[i], s.find(c)->values[i]);
 }
 
-}  // namespace geste::sim::test
+// Helpers shared by the simulator tests: independent checks of rotations.
+
+// Angle of the rotation between two attitudes [rad] (sign of the quaternion irrelevant).
+inline double rotationAngle(const Quat& a, const Quat& b) {
+  const Quat d = a.conjugate() * b;
+  return 2.0 * std::atan2(d.vec().norm(), std::abs(d.w()));
+}
+
+// Body-frame angular velocity from a central difference of the orientation:
+// ω ≈ log(C(t−h)ᵀ C(t+h)) / 2h (the rotation vector of the relative rotation).
+template <typename F>
+Vec3 finiteDifferenceOmega(F at, double t, double h = 1e-5) {
+  Quat d = at(t - h).q_sensor_to_earth.conjugate() * at(t + h).q_sensor_to_earth;
+  if (d.w() < 0) d.coeffs() *= -1.0;
+  const double n = d.vec().norm();
+  if (n == 0.0) return Vec3::Zero();
+  const double angle = 2.0 * std::atan2(n, d.w());
+  return d.vec() / n * angle / (2.0 * h);
+}
+
+}  // namespace geste::sim::testing

@@ -34,10 +34,10 @@ inline sim::SimulatedSession simulateScenario(sim::Scenario scenario, std::uint6
   return std::move(*simulated);
 }
 
-// The device's calibration as the accuracy tests use it: "a calibration from the calibration
-// issue", i.e. the calibration module's ellipsoid fit (its defaults: robust axis-aligned Eq. 3
+// The device's calibration as the accuracy tests use it, as a user would make it: the
+// calibration module's ellipsoid fit (its defaults: robust axis-aligned Eq. 3
 // fit, quasi-static selection) on a simulated 75 s hand tumble of the same device (the same
-// device seed), with the seed's noise. Cached per device seed: the fit takes ~1 s.
+// device seed), with the report's noise. Cached per device seed: the fit takes ~1 s.
 inline Calibration deviceCalibration(std::uint64_t device_seed) {
   static std::map<std::uint64_t, Calibration> cache;
   if (auto it = cache.find(device_seed); it != cache.end()) return it->second;
@@ -77,7 +77,7 @@ inline Session genericSession(const std::vector<Vec3>& acc, const std::vector<Ve
                               double rate_hz) {
   Session s;
   s.source_path = "synthetic.csv";
-  s.format = "simulated";
+  s.format = toString(SessionFormat::kSimulated);
   s.time = TimeBase::uniform(rate_hz, 0.0, acc.size());
   const char* names[] = {"ax", "ay", "az", "hx", "hy", "hz"};
   for (int k = 0; k < 6; ++k) {
@@ -91,7 +91,7 @@ inline Session genericSession(const std::vector<Vec3>& acc, const std::vector<Ve
   return s;
 }
 
-// Options for a generic session without calibration, the seed's references.
+// Options for a generic session without calibration, the report's references.
 inline ProcessingOptions genericOptions(Mode mode = Mode::kStatic) {
   ProcessingOptions o;
   o.profile = SensorProfile::generic();

@@ -1,5 +1,5 @@
 #pragma once
-// Shared pieces of the attitude tests: seeded random rotations, the seed's sensor noise, and
+// Shared pieces of the attitude tests: seeded random rotations, the report's sensor noise, and
 // synthetic static samples.
 
 #include <cmath>
@@ -11,7 +11,7 @@
 
 namespace geste::attitude::testing {
 
-// The seed's static noise in physical units (seed-methods §1 with the report's typical
+// The report's static noise in physical units (docs/method.md §1 with the report's typical
 // calibration, Vcc = 5 V): 0.7 mV / (5/140 V per m/s²) and 1 mV / (5/6.1 V per field unit).
 inline constexpr double kSeedSigmaAcc_mps2 = 0.7e-3 / (5.0 / 140.0);  // ≈ 0.0196
 inline constexpr double kSeedSigmaField = 1.0e-3 / (5.0 / 6.1);       // ≈ 0.00122

@@ -1,18 +1,58 @@
 #pragma once
-// Helpers of the LVM reader tests: temporary files, the reference data folder, and a small
-// LVM text builder whose line numbers are fixed, so the tests can state exact positions.
+// Shared pieces of the io tests: the data folders, short accessors on a read Session, and
+// an LVM text builder.
 
-#include <gtest/gtest.h>
-#include <unistd.h>
-
+#include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <gtest/gtest.h>
 #include <string>
+#include <unistd.h>
 #include <vector>
 
 #include "core/io/lvm_reader.h"
+#include "core/io/session_reader.h"
+#include "test_support/test_support.h"
 
-namespace geste::io::lvm_test {
+namespace geste::io::testing {
+
+// Helpers of the delimited-text reader and CSV writer tests: the data folders, temporary files
+// and folders removed when a test ends, and short accessors on a read Session.
+
+inline std::string niText(const std::string& name) {
+  return std::string(GESTE_TEST_DATA_DIR) + "/ni-text/" + name;
+}
+inline std::string csvData(const std::string& name) {
+  return std::string(GESTE_TEST_DATA_DIR) + "/csv/" + name;
+}
+
+using test_support::contains;
+using test_support::TempDir;
+
+inline const std::vector<double>& values(const Session& s, const std::string& name) {
+  const Channel* c = s.find(name);
+  EXPECT_NE(c, nullptr) << "no channel " << name;
+  static const std::vector<double> kEmpty;
+  return c ? c->values : kEmpty;
+}
+
+inline bool sameBits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+// "FILE:LINE:COLUMN: ..." of an error, for exact position checks.
+inline std::string position(const Error& e) {
+  return e.file + ":" + std::to_string(e.line) + ":" + std::to_string(e.column);
+}
+
+
+inline bool anyWarningContains(const Session& s, const std::string& part) {
+  for (const auto& w : s.warnings) {
+    if (contains(w, part)) return true;
+  }
+  return false;
+}
+
+// Helpers of the LVM reader tests: temporary files, the reference data folder, and a small
+// LVM text builder whose line numbers are fixed, so the tests can state exact positions.
 
 inline std::string dataPath(const std::string& name) {
   return std::string(GESTE_TEST_DATA_DIR) + "/lvm/" + name;
@@ -90,4 +130,4 @@ inline std::string twoChannelFile(const std::vector<std::string>& rows) {
   return out;
 }
 
-}  // namespace geste::io::lvm_test
+}  // namespace geste::io::testing

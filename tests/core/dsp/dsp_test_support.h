@@ -52,6 +52,27 @@ inline ButterworthSpec specFromJson(const nlohmann::json& c) {
   return spec;
 }
 
+// A Butterworth spec: f1 is the cut-off (low- and high-pass) and the band's low edge, f2 the
+// band's high edge [Hz].
+inline ButterworthSpec butterworthSpec(FilterType type, int order, double f1, double f2,
+                                       double fs_hz) {
+  ButterworthSpec s;
+  s.type = type;
+  s.order = order;
+  s.cutoff_hz = f1;
+  s.low_hz = f1;
+  s.high_hz = f2;
+  s.sample_rate_hz = fs_hz;
+  return s;
+}
+
+// The filter of butterworthSpec(); a failed design fails the test (and gives no sections).
+inline Sos design(FilterType type, int order, double f1, double f2, double fs_hz) {
+  Result<Sos> sos = designButterworth(butterworthSpec(type, order, f1, f2, fs_hz));
+  EXPECT_TRUE(sos.ok());
+  return sos.ok() ? *sos : Sos{};
+}
+
 inline double rangeOf(const std::vector<double>& v) {
   const auto [lo, hi] = std::minmax_element(v.begin(), v.end());
   return *hi - *lo;
