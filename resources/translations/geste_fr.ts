@@ -2608,4 +2608,67 @@ Corrigez le fichier, ou chargez, calculez ou choisissez un autre étalonnage.</t
         <translation>Aucun</translation>
     </message>
 </context>
+<context>
+    <name>geste::app::OptionWords</name>
+    <message>
+        <source>the sample rate (File &gt; Import…)</source>
+        <translation>la fréquence d’échantillonnage (Fichier &gt; Importer…)</translation>
+    </message>
+    <message>
+        <source>the column roles (File &gt; Import…)</source>
+        <translation>les rôles des colonnes (Fichier &gt; Importer…)</translation>
+    </message>
+    <message>
+        <source>the site fields of the Processing panel</source>
+        <translation>les champs du lieu, dans le panneau Calcul</translation>
+    </message>
+    <message>
+        <source>the gravity field of the Processing panel</source>
+        <translation>le champ de la pesanteur, dans le panneau Calcul</translation>
+    </message>
+    <message>
+        <source>the inclination field of the Processing panel</source>
+        <translation>le champ de l’inclinaison, dans le panneau Calcul</translation>
+    </message>
+    <message>
+        <source>the calibration of the Processing panel</source>
+        <translation>l’étalonnage du panneau Calcul</translation>
+    </message>
+    <message>
+        <source>the results&apos; low-pass cut-off of the Processing panel</source>
+        <translation>la coupure du passe-bas des résultats, dans le panneau Calcul</translation>
+    </message>
+    <message>
+        <source>the readings&apos; low-pass cut-off of the Processing panel</source>
+        <translation>la coupure du passe-bas des mesures, dans le panneau Calcul</translation>
+    </message>
+    <message>
+        <source>the end of the still interval (“From the start until”, Processing panel)</source>
+        <translation>la fin de l’intervalle immobile (« Du début jusqu’à », panneau Calcul)</translation>
+    </message>
+    <message>
+        <source>the sensors to calibrate (Calibration, Compute…)</source>
+        <translation>les capteurs à étalonner (Étalonnage, Calculer…)</translation>
+    </message>
+    <message>
+        <source>the sample rate of %1 (File &gt; Import…)</source>
+        <translation>la fréquence d’échantillonnage de %1 (Fichier &gt; Importer…)</translation>
+    </message>
+    <message>
+        <source>the still interval ending at %1</source>
+        <translation>l’intervalle immobile finissant à %1</translation>
+    </message>
+    <message>
+        <source>both sensors</source>
+        <translation>les deux capteurs</translation>
+    </message>
+    <message>
+        <source>%1 sensors</source>
+        <translation>les capteurs %1</translation>
+    </message>
+    <message>
+        <source>%1 (%2)</source>
+        <translation>%1 (%2)</translation>
+    </message>
+</context>
 </TS>

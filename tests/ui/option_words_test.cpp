@@ -15,6 +15,7 @@
 #include "core/io/session_reader.h"
 #include "core/pipeline/process.h"
 #include "ui/controllers/import_controller.h"
+#include "ui/controllers/language_controller.h"
 
 using namespace geste;
 using namespace geste::app;
@@ -63,6 +64,7 @@ class OptionWordsTest : public QObject {
   void aLowpassTooLongForTheSessionNamesTheProcessingPanel();
   void aBadSiteNamesTheSiteFields();
   void aRateWarningSaysTheValueInTheWorkbenchWords();
+  void theWordsAreTranslated();
 };
 
 void OptionWordsTest::everyOptionHasWorkbenchWords() {
@@ -142,6 +144,16 @@ void OptionWordsTest::aRateWarningSaysTheValueInTheWorkbenchWords() {
   checkWorkbenchWords(text);
   QVERIFY2(text.startsWith(QStringLiteral("the sample rate of 100 Hz (File > Import…) disagrees")),
            qPrintable(text));
+}
+
+void OptionWordsTest::theWordsAreTranslated() {
+  LanguageController::instance()->choose(LanguageController::Choice::kFrench);
+  const QString rate = OptionWords::name(Option::kRateHz);
+  const QString both = OptionWords::withValue(Option::kSensors, QStringLiteral("both"));
+  LanguageController::instance()->choose(LanguageController::Choice::kEnglish);
+  QCOMPARE(rate, QStringLiteral("la fréquence d’échantillonnage (Fichier > Importer…)"));
+  QCOMPARE(both, QStringLiteral("les deux capteurs"));
+  QCOMPARE(OptionWords::name(Option::kRateHz), QStringLiteral("the sample rate (File > Import…)"));
 }
 
 QTEST_MAIN(OptionWordsTest)

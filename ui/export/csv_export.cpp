@@ -14,11 +14,6 @@ std::string shortest(double v) {
   return std::string(buf, r.ptr);
 }
 
-Error atPath(Error e, const std::string& path) {
-  e.file = path;
-  return e;
-}
-
 }  // namespace
 
 bool CsvExportRequest::isValid(std::string* why) const {

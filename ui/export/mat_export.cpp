@@ -46,11 +46,6 @@ MatVar stringCell(const char* name, const std::vector<std::string>& texts, size_
   return cell;
 }
 
-Error atPath(Error e, const std::string& path) {
-  e.file = path;
-  return e;
-}
-
 }  // namespace
 
 std::string matVariableName(const std::string& column) {

@@ -8,7 +8,6 @@
 #include <QSettings>
 #include <QStandardPaths>
 #include <algorithm>
-#include <nlohmann/json.hpp>
 
 #include "ui/models/processing_state.h"
 #include "core/model/calibration_json.h"
@@ -19,13 +18,8 @@ namespace {
 
 const QString kFolderKey = QStringLiteral("calibration/libraryFolder");
 
-QString extraString(const ExtraJson& extra, const char* key) {
-  for (const auto& [k, raw] : extra) {
-    if (k != key) continue;
-    const nlohmann::json j = nlohmann::json::parse(raw, nullptr, false);
-    if (j.is_string()) return QString::fromStdString(j.get<std::string>());
-  }
-  return QString();
+QString extraText(const ExtraJson& extra, const char* key) {
+  return QString::fromStdString(extraString(extra, key));
 }
 
 QDateTime parseDate(const QString& text) {
@@ -62,7 +56,7 @@ CalibrationEntry readCalibrationEntry(const QString& path) {
   e.method = calibrationMethodName(*calibration);
   e.verdict = calibrationVerdict(*calibration);
   for (const char* key : {"date", "created_utc", "session_date"}) {
-    const QDateTime t = parseDate(extraString(calibration->extra, key));
+    const QDateTime t = parseDate(extraText(calibration->extra, key));
     if (t.isValid()) {
       e.date = t;
       break;

@@ -23,7 +23,9 @@ QString OptionWords::withValue(Option option, const QString& value) {
   switch (option) {
     case Option::kRateHz: return tr("the sample rate of %1 (File > Import…)").arg(value);
     case Option::kStaticUntil: return tr("the still interval ending at %1").arg(value);
-    case Option::kSensors: return tr("%1 sensors").arg(value);
+    case Option::kSensors:
+      // The core's only value is the CLI's word "both"; other values are shown as they are.
+      return value == QLatin1String("both") ? tr("both sensors") : tr("%1 sensors").arg(value);
     default: return tr("%1 (%2)").arg(name(option), value);
   }
 }

@@ -15,7 +15,7 @@
 namespace geste::app {
 
 class OptionWords {
-  Q_DECLARE_TR_FUNCTIONS(OptionWords)
+  Q_DECLARE_TR_FUNCTIONS(geste::app::OptionWords)
 
  public:
   // "the sample rate (File > Import…)", "the site fields of the Processing panel", ...

@@ -1,8 +1,7 @@
 #include "ui/models/processing_state.h"
 
-#include <nlohmann/json.hpp>
-
 #include "core/earth/model_files.h"
+#include "core/model/calibration_json.h"
 
 namespace geste::app {
 
@@ -27,13 +26,8 @@ bool sameFilter(const pipeline::FilterOptions& a, const pipeline::FilterOptions&
 
 // A string value of the calibration's extra keys (raw JSON text), "" when absent or not a
 // string.
-QString extraString(const ExtraJson& extra, const char* key) {
-  for (const auto& [k, raw] : extra) {
-    if (k != key) continue;
-    const nlohmann::json j = nlohmann::json::parse(raw, nullptr, false);
-    if (j.is_string()) return QString::fromStdString(j.get<std::string>());
-  }
-  return QString();
+QString extraText(const ExtraJson& extra, const char* key) {
+  return QString::fromStdString(extraString(extra, key));
 }
 
 }  // namespace
@@ -137,11 +131,11 @@ QString calibrationMethodName(const Calibration& calibration) {
       return QString::fromStdString(methodWord(**sensor));
     }
   }
-  return extraString(calibration.extra, "method");
+  return extraText(calibration.extra, "method");
 }
 
 QString calibrationVerdict(const Calibration& calibration) {
-  return extraString(calibration.extra, "verdict");
+  return extraText(calibration.extra, "verdict");
 }
 
 }  // namespace geste::app

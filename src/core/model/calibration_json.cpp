@@ -355,4 +355,13 @@ Result<Calibration> readCalibrationFile(const std::string& path) {
   return parseCalibrationJson(text, path);
 }
 
+std::string extraString(const ExtraJson& extra, std::string_view key) {
+  for (const auto& [k, raw] : extra) {
+    if (k != key) continue;
+    const Json j = Json::parse(raw, nullptr, /*allow_exceptions=*/false);
+    if (j.is_string()) return j.get<std::string>();
+  }
+  return {};
+}
+
 }  // namespace geste

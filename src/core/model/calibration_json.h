@@ -28,6 +28,10 @@ Result<Calibration> parseCalibrationJson(std::string_view text, std::string_view
 // Reads and parses a calibration file (errors name `path`).
 Result<Calibration> readCalibrationFile(const std::string& path);
 
+// The text of an extra key that holds a JSON string ("verdict": "good" gives "good"); "" when
+// the key is absent or holds something else. The doors show the report's words this way.
+std::string extraString(const ExtraJson& extra, std::string_view key);
+
 // What a writer would refuse: a non-finite or non-positive vcc, a sensor model that is not
 // finite and invertible, an Eq. 3 form with a zero or non-finite O/S. The message names the key.
 Status validateCalibration(const Calibration& calibration);
