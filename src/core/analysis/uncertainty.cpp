@@ -4,6 +4,8 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
+#include "core/common/enum_words.h"
+
 namespace geste::analysis {
 namespace {
 
@@ -149,12 +151,11 @@ Eq3Sigma reportRepeatabilitySigma(SensorKind sensor, RepeatabilityColumn column)
 }
 
 std::string_view toString(SigmaSource source) {
-  switch (source) {
-    case SigmaSource::kCalibration: return "calibration";
-    case SigmaSource::kReportExtremum: return "report-extremum";
-    case SigmaSource::kReportRegression: return "report-regression";
-  }
-  return "";
+  static constexpr EnumWord<SigmaSource> kWords[] = {
+      {SigmaSource::kCalibration, "calibration"},
+      {SigmaSource::kReportExtremum, "report-extremum"},
+      {SigmaSource::kReportRegression, "report-regression"}};
+  return wordOf(kWords, source);
 }
 
 Result<ParameterSigma> parameterSigma(const SensorCalibration& sensor, SensorKind kind) {

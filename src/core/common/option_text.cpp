@@ -2,8 +2,17 @@
 
 #include <algorithm>
 
+#include "core/common/enum_words.h"
+
 namespace geste {
 namespace {
+
+constexpr EnumWord<Option> kOptionKeys[] = {
+    {Option::kRateHz, "rate_hz"},          {Option::kColumns, "columns"},
+    {Option::kSite, "site"},               {Option::kGravity, "gravity_mps2"},
+    {Option::kInclination, "inclination_deg"}, {Option::kCalibration, "calibration"},
+    {Option::kLowpass, "lowpass_hz"},      {Option::kPrefilter, "prefilter_hz"},
+    {Option::kStaticUntil, "static_until_s"}, {Option::kSensors, "sensors"}};
 
 // The placeholder starting at text[open] ('{'): its mention and its length, or nullopt when
 // the brace opens no known option's field.
@@ -44,28 +53,9 @@ void scan(std::string_view text, Found found, Kept kept) {
 
 }  // namespace
 
-std::string_view optionKey(Option option) {
-  switch (option) {
-    case Option::kRateHz: return "rate_hz";
-    case Option::kColumns: return "columns";
-    case Option::kSite: return "site";
-    case Option::kGravity: return "gravity_mps2";
-    case Option::kInclination: return "inclination_deg";
-    case Option::kCalibration: return "calibration";
-    case Option::kLowpass: return "lowpass_hz";
-    case Option::kPrefilter: return "prefilter_hz";
-    case Option::kStaticUntil: return "static_until_s";
-    case Option::kSensors: return "sensors";
-  }
-  return "";
-}
+std::string_view optionKey(Option option) { return wordOf(kOptionKeys, option); }
 
-std::optional<Option> optionFromKey(std::string_view key) {
-  for (Option o : kAllOptions) {
-    if (optionKey(o) == key) return o;
-  }
-  return std::nullopt;
-}
+std::optional<Option> optionFromKey(std::string_view key) { return valueOf(kOptionKeys, key); }
 
 std::string renderOptions(std::string_view text, const OptionWords& words) {
   std::string out;

@@ -1,27 +1,25 @@
 #include "core/model/calibration.h"
 
+#include "core/common/enum_words.h"
+
 namespace geste {
 
 std::string_view toString(SensorKind kind) {
   return kind == SensorKind::kAccelerometer ? "accelerometer" : "magnetometer";
 }
 
-std::string_view toString(CalibrationMethod method) {
-  switch (method) {
-    case CalibrationMethod::kExtremum: return "extremum";
-    case CalibrationMethod::kEllipsoid: return "ellipsoid";
-    case CalibrationMethod::kFull: return "full";
-    case CalibrationMethod::kTruth: return "truth";
-  }
-  return "";
-}
+namespace {
+constexpr EnumWord<CalibrationMethod> kMethodWords[] = {
+    {CalibrationMethod::kExtremum, "extremum"},
+    {CalibrationMethod::kEllipsoid, "ellipsoid"},
+    {CalibrationMethod::kFull, "full"},
+    {CalibrationMethod::kTruth, "truth"}};
+}  // namespace
+
+std::string_view toString(CalibrationMethod method) { return wordOf(kMethodWords, method); }
 
 std::optional<CalibrationMethod> parseCalibrationMethod(std::string_view word) {
-  for (CalibrationMethod m : {CalibrationMethod::kExtremum, CalibrationMethod::kEllipsoid,
-                              CalibrationMethod::kFull, CalibrationMethod::kTruth}) {
-    if (word == toString(m)) return m;
-  }
-  return std::nullopt;
+  return valueOf(kMethodWords, word);
 }
 
 std::string methodWord(const SensorCalibration& sensor) {

@@ -2,24 +2,21 @@
 
 #include <cassert>
 
+#include "core/common/enum_words.h"
+
 namespace geste {
 
-std::string_view toString(SessionFormat format) {
-  switch (format) {
-    case SessionFormat::kNiText: return "ni-text";
-    case SessionFormat::kLvm: return "lvm";
-    case SessionFormat::kCsv: return "csv";
-    case SessionFormat::kSimulated: return "simulated";
-  }
-  return "ni-text";
-}
+namespace {
+constexpr EnumWord<SessionFormat> kFormatWords[] = {{SessionFormat::kNiText, "ni-text"},
+                                                    {SessionFormat::kLvm, "lvm"},
+                                                    {SessionFormat::kCsv, "csv"},
+                                                    {SessionFormat::kSimulated, "simulated"}};
+}  // namespace
+
+std::string_view toString(SessionFormat format) { return wordOf(kFormatWords, format); }
 
 std::optional<SessionFormat> parseSessionFormat(std::string_view word) {
-  for (SessionFormat f : {SessionFormat::kNiText, SessionFormat::kLvm, SessionFormat::kCsv,
-                          SessionFormat::kSimulated}) {
-    if (word == toString(f)) return f;
-  }
-  return std::nullopt;
+  return valueOf(kFormatWords, word);
 }
 
 TimeBase TimeBase::uniform(double rate_hz, double start_s, std::size_t count) {
