@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "core/dsp/butterworth.h"
+#include "core/common/validity.h"
 
 namespace geste::calib {
 
@@ -28,40 +29,28 @@ std::optional<SensorSelection> SensorSelection::parse(std::string_view text) {
   return std::nullopt;
 }
 
-namespace {
-
-bool fail(std::string* why, std::string text) {
-  if (why) *why = std::move(text);
-  return false;
-}
-bool positive(double x) { return std::isfinite(x) && x > 0.0; }
-bool nonNegative(double x) { return std::isfinite(x) && x >= 0.0; }
-bool fraction(double x) { return std::isfinite(x) && x >= 0.0 && x <= 1.0; }
-
-}  // namespace
-
 bool SelectionOptions::isValid(std::string* why) const {
-  if (!positive(window_s)) return fail(why, "selection window must be positive");
-  if (!positive(motion_std_factor)) return fail(why, "motion std factor must be positive");
-  if (!positive(motion_std_min_fraction) || !positive(motion_std_max_fraction) ||
+  if (!isPositiveFinite(window_s)) return fail(why, "selection window must be positive");
+  if (!isPositiveFinite(motion_std_factor)) return fail(why, "motion std factor must be positive");
+  if (!isPositiveFinite(motion_std_min_fraction) || !isPositiveFinite(motion_std_max_fraction) ||
       motion_std_min_fraction > motion_std_max_fraction) {
     return fail(why, "motion std bounds must be positive, min <= max");
   }
-  if (!positive(accel_norm_tolerance) || !positive(field_norm_tolerance)) {
+  if (!isPositiveFinite(accel_norm_tolerance) || !isPositiveFinite(field_norm_tolerance)) {
     return fail(why, "norm tolerances must be positive");
   }
-  if (!positive(norm_lowpass_hz)) return fail(why, "norm low-pass must be positive");
-  if (!nonNegative(guard_s)) return fail(why, "guard time must be non-negative");
+  if (!isPositiveFinite(norm_lowpass_hz)) return fail(why, "norm low-pass must be positive");
+  if (!isNonNegativeFinite(guard_s)) return fail(why, "guard time must be non-negative");
   if (rounds < 0 || rounds > 10) return fail(why, "selection rounds must be in [0, 10]");
   return true;
 }
 
 bool RobustOptions::isValid(std::string* why) const {
-  if (!positive(scale_sigmas)) return fail(why, "robust loss scale must be positive");
+  if (!isPositiveFinite(scale_sigmas)) return fail(why, "robust loss scale must be positive");
   if (max_iterations < 1 || max_iterations > 10000) {
     return fail(why, "max iterations must be in [1, 10000]");
   }
-  if (!positive(covariance_inlier_sigmas)) {
+  if (!isPositiveFinite(covariance_inlier_sigmas)) {
     return fail(why, "covariance inlier bound must be positive");
   }
   return true;
@@ -71,7 +60,7 @@ bool ExtremumOptions::isValid(std::string* why) const {
   if (order < dsp::kMinButterworthOrder || order > dsp::kMaxButterworthOrder) {
     return fail(why, "extremum low-pass order must be in [1, 10]");
   }
-  if (!positive(cutoff_hz)) return fail(why, "extremum low-pass cut-off must be positive");
+  if (!isPositiveFinite(cutoff_hz)) return fail(why, "extremum low-pass cut-off must be positive");
   return true;
 }
 
@@ -79,27 +68,27 @@ bool QualityOptions::isValid(std::string* why) const {
   if (icosahedron_subdivisions < 0 || icosahedron_subdivisions > 4) {
     return fail(why, "icosahedron subdivisions must be in [0, 4]");
   }
-  if (!nonNegative(min_cell_time_s)) return fail(why, "minimum cell time must be non-negative");
-  if (!fraction(good_coverage) || !fraction(usable_coverage) || usable_coverage > good_coverage) {
+  if (!isNonNegativeFinite(min_cell_time_s)) return fail(why, "minimum cell time must be non-negative");
+  if (!isFraction(good_coverage) || !isFraction(usable_coverage) || usable_coverage > good_coverage) {
     return fail(why, "coverage thresholds must be fractions, usable <= good");
   }
-  if (!positive(good_residual_percent) || good_residual_percent > usable_residual_percent) {
+  if (!isPositiveFinite(good_residual_percent) || good_residual_percent > usable_residual_percent) {
     return fail(why, "residual thresholds must be positive, good <= usable");
   }
-  if (!positive(good_condition) || good_condition > usable_condition) {
+  if (!isPositiveFinite(good_condition) || good_condition > usable_condition) {
     return fail(why, "condition thresholds must be positive, good <= usable");
   }
-  if (!fraction(good_rejected_fraction) || !fraction(usable_rejected_fraction) ||
+  if (!isFraction(good_rejected_fraction) || !isFraction(usable_rejected_fraction) ||
       good_rejected_fraction > usable_rejected_fraction) {
     return fail(why, "rejected-fraction thresholds must be fractions, good <= usable");
   }
-  if (!fraction(metal_rejected_fraction) || !positive(metal_still_change)) {
+  if (!isFraction(metal_rejected_fraction) || !isPositiveFinite(metal_still_change)) {
     return fail(why, "metal thresholds must be positive fractions");
   }
-  if (!positive(still_std_fraction) || !positive(still_min_s)) {
+  if (!isPositiveFinite(still_std_fraction) || !isPositiveFinite(still_min_s)) {
     return fail(why, "still thresholds must be positive");
   }
-  if (!positive(dip_tolerance_deg)) return fail(why, "dip tolerance must be positive");
+  if (!isPositiveFinite(dip_tolerance_deg)) return fail(why, "dip tolerance must be positive");
   if (min_samples < 10) return fail(why, "at least 10 samples must be required");
   return true;
 }
@@ -112,15 +101,15 @@ bool CalibrationOptions::isValid(std::string* why) const {
   if (!sensors.accelerometer && !sensors.magnetometer) {
     return fail(why, "no sensor to calibrate (choose accel, mag or both)");
   }
-  if (!positive(gravity_mps2)) return fail(why, "gravity must be a positive number of m/s²");
-  if (!positive(field_norm)) return fail(why, "field norm must be positive");
+  if (!isPositiveFinite(gravity_mps2)) return fail(why, "gravity must be a positive number of m/s²");
+  if (!isPositiveFinite(field_norm)) return fail(why, "field norm must be positive");
   if (!std::isfinite(inclination_deg) || std::abs(inclination_deg) > 90.0) {
     return fail(why, "inclination must be in [-90, 90] degrees");
   }
   if (nominal_field_S && (!nominal_field_S->allFinite() || (nominal_field_S->array() <= 0).any())) {
     return fail(why, "nominal field sensitivity must be positive");
   }
-  if (!positive(profile.nominal_vcc_V)) return fail(why, "nominal vcc must be positive");
+  if (!isPositiveFinite(profile.nominal_vcc_V)) return fail(why, "nominal vcc must be positive");
   return selection.isValid(why) && robust.isValid(why) && extremum.isValid(why) &&
          quality.isValid(why);
 }

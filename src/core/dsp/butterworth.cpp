@@ -8,6 +8,7 @@
 #include "core/dsp/complex_numpy.h"
 #include "core/dsp/zpk.h"
 #include "core/common/number_text.h"
+#include "core/common/validity.h"
 
 namespace geste::dsp {
 namespace {
@@ -17,11 +18,6 @@ using detail::numpyDivide;
 using detail::numpyMultiply;
 
 std::string hz(double v) { return formatSignificant(v, 6) + " Hz"; }
-
-bool fail(std::string* why, std::string message) {
-  if (why != nullptr) *why = std::move(message);
-  return false;
-}
 
 bool isLowOrHigh(FilterType type) {
   return type == FilterType::kLowPass || type == FilterType::kHighPass;

@@ -3,14 +3,10 @@
 #include <cmath>
 
 #include "core/dsp/butterworth.h"
+#include "core/common/validity.h"
 
 namespace geste::pipeline {
 namespace {
-
-bool fail(std::string* why, std::string text) {
-  if (why) *why = std::move(text);
-  return false;
-}
 
 bool prefixed(std::string* why, const char* prefix, bool ok, const std::string& reason) {
   if (ok) return true;

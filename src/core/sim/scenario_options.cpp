@@ -1,4 +1,5 @@
 #include "core/sim/scenario_options.h"
+#include "core/common/validity.h"
 
 #include <cmath>
 
@@ -27,13 +28,6 @@ double ChainOptions::lsbV() const { return 2.0 * adc_range_V / std::ldexp(1.0, a
 
 namespace {
 
-bool fail(std::string* why, std::string text) {
-  if (why) *why = std::move(text);
-  return false;
-}
-bool positive(double x) { return std::isfinite(x) && x > 0.0; }
-bool nonNegative(double x) { return std::isfinite(x) && x >= 0.0; }
-
 bool posesValid(const std::vector<Pose>& poses, const char* what, std::string* why) {
   if (poses.empty()) return fail(why, std::string(what) + ": at least one pose is needed");
   for (const Pose& p : poses) {
@@ -47,24 +41,24 @@ bool posesValid(const std::vector<Pose>& poses, const char* what, std::string* w
 }  // namespace
 
 bool ChainOptions::isValid(std::string* why) const {
-  if (!positive(vcc_nominal_V)) return fail(why, "vcc must be positive");
-  if (!positive(bandwidth_hz)) return fail(why, "bandwidth must be positive");
-  if (!positive(internal_min_rate_hz)) return fail(why, "internal rate must be positive");
-  if (!nonNegative(accel_noise_V) || !nonNegative(field_noise_V) || !nonNegative(vcc_noise_V)) {
+  if (!isPositiveFinite(vcc_nominal_V)) return fail(why, "vcc must be positive");
+  if (!isPositiveFinite(bandwidth_hz)) return fail(why, "bandwidth must be positive");
+  if (!isPositiveFinite(internal_min_rate_hz)) return fail(why, "internal rate must be positive");
+  if (!isNonNegativeFinite(accel_noise_V) || !isNonNegativeFinite(field_noise_V) || !isNonNegativeFinite(vcc_noise_V)) {
     return fail(why, "noise sigmas must be finite and non-negative");
   }
-  if (!positive(adc_range_V)) return fail(why, "ADC range must be positive");
+  if (!isPositiveFinite(adc_range_V)) return fail(why, "ADC range must be positive");
   if (adc_bits < 2 || adc_bits > 32) return fail(why, "ADC bits must be in [2, 32]");
   return true;
 }
 
 bool ScenarioOptions::isValid(std::string* why) const {
-  if (!positive(rate_hz) || rate_hz > 1e6) return fail(why, "rate must be in (0, 1e6] Hz");
-  if (duration_s && !positive(*duration_s)) return fail(why, "duration must be positive");
+  if (!isPositiveFinite(rate_hz) || rate_hz > 1e6) return fail(why, "rate must be in (0, 1e6] Hz");
+  if (duration_s && !isPositiveFinite(*duration_s)) return fail(why, "duration must be positive");
   if (duration_s && *duration_s * rate_hz > kMaxOutputSamples) {
     return fail(why, "duration x rate exceeds 50 million samples");
   }
-  if (!positive(gravity_mps2)) return fail(why, "gravity must be positive");
+  if (!isPositiveFinite(gravity_mps2)) return fail(why, "gravity must be positive");
   if (!std::isfinite(inclination_deg) || std::abs(inclination_deg) > 90.0) {
     return fail(why, "inclination must be in [-90, 90] degrees");
   }
@@ -76,45 +70,45 @@ bool ScenarioOptions::isValid(std::string* why) const {
     }
   }
   const CalibrationScenario& c = calibration;
-  if (!positive(c.duration_s) || !nonNegative(c.still_s) || c.pauses < 0 ||
-      !nonNegative(c.pause_s) || !(c.spiral_turns >= 0.0 && c.spiral_turns <= 100.0) ||
-      !nonNegative(c.wander_deg) || c.wander_deg > 30.0 || !nonNegative(c.tremor_deg) ||
-      !nonNegative(c.tremor_acc_mps2)) {
+  if (!isPositiveFinite(c.duration_s) || !isNonNegativeFinite(c.still_s) || c.pauses < 0 ||
+      !isNonNegativeFinite(c.pause_s) || !(c.spiral_turns >= 0.0 && c.spiral_turns <= 100.0) ||
+      !isNonNegativeFinite(c.wander_deg) || c.wander_deg > 30.0 || !isNonNegativeFinite(c.tremor_deg) ||
+      !isNonNegativeFinite(c.tremor_acc_mps2)) {
     return fail(why, "calibration scenario: invalid parameter (durations >= 0, wander <= 30 deg)");
   }
   if (!posesValid(static_poses.poses, "static scenario", why)) return false;
-  if (!positive(static_poses.hold_s) || !positive(static_poses.transition_s) ||
-      !nonNegative(static_poses.tremor_deg)) {
+  if (!isPositiveFinite(static_poses.hold_s) || !isPositiveFinite(static_poses.transition_s) ||
+      !isNonNegativeFinite(static_poses.tremor_deg)) {
     return fail(why, "static scenario: hold and transition must be positive");
   }
   const DynamicScenario& d = dynamic;
-  if (!nonNegative(d.still_s) || d.pushes < 0 || !positive(d.push_min_m) ||
-      d.push_max_m < d.push_min_m || !positive(d.max_acc_mps2) || !nonNegative(d.rest_min_s) ||
-      d.rest_max_s < d.rest_min_s || !nonNegative(d.turn_min_deg) ||
-      d.turn_max_deg < d.turn_min_deg || !positive(d.tilt_limit_deg) ||
-      !nonNegative(d.elevation_max_deg) || d.elevation_max_deg > 90.0 ||
-      !nonNegative(d.end_rest_s)) {
+  if (!isNonNegativeFinite(d.still_s) || d.pushes < 0 || !isPositiveFinite(d.push_min_m) ||
+      d.push_max_m < d.push_min_m || !isPositiveFinite(d.max_acc_mps2) || !isNonNegativeFinite(d.rest_min_s) ||
+      d.rest_max_s < d.rest_min_s || !isNonNegativeFinite(d.turn_min_deg) ||
+      d.turn_max_deg < d.turn_min_deg || !isPositiveFinite(d.tilt_limit_deg) ||
+      !isNonNegativeFinite(d.elevation_max_deg) || d.elevation_max_deg > 90.0 ||
+      !isNonNegativeFinite(d.end_rest_s)) {
     return fail(why, "dynamic scenario: invalid parameter (ranges must be ordered)");
   }
   const ArcheryScenario& a = archery;
   for (double x : {a.rest_s, a.raise_s, a.set_s, a.draw_length_m, a.draw_s, a.creep_s,
                    a.anchor_s, a.release_peak_acc_mps2, a.release_shock_s, a.follow_through_s,
                    a.end_rest_s}) {
-    if (!positive(x)) return fail(why, "archery scenario: durations and lengths must be positive");
+    if (!isPositiveFinite(x)) return fail(why, "archery scenario: durations and lengths must be positive");
   }
-  if (!nonNegative(a.draw_end_speed_mps) || !nonNegative(a.follow_through_m) ||
-      !nonNegative(a.tremor_acc_mps2) || !nonNegative(a.tremor_deg) ||
+  if (!isNonNegativeFinite(a.draw_end_speed_mps) || !isNonNegativeFinite(a.follow_through_m) ||
+      !isNonNegativeFinite(a.tremor_acc_mps2) || !isNonNegativeFinite(a.tremor_deg) ||
       !std::isfinite(a.target_azimuth_deg)) {
     return fail(why, "archery scenario: invalid parameter");
   }
   const LiftingScenario& l = lifting;
-  if (!positive(l.mass_kg) || l.reps < 1 || !positive(l.lift_m) || !positive(l.up_s) ||
-      !positive(l.down_s) || !nonNegative(l.pause_s) || !nonNegative(l.still_s)) {
+  if (!isPositiveFinite(l.mass_kg) || l.reps < 1 || !isPositiveFinite(l.lift_m) || !isPositiveFinite(l.up_s) ||
+      !isPositiveFinite(l.down_s) || !isNonNegativeFinite(l.pause_s) || !isNonNegativeFinite(l.still_s)) {
     return fail(why, "lifting scenario: mass, reps, lift and phases must be positive");
   }
   if (!posesValid(disturbed.poses, "disturbed scenario", why)) return false;
-  if (!positive(disturbed.hold_s) || !positive(disturbed.move_s) ||
-      !nonNegative(disturbed.ramp_s)) {
+  if (!isPositiveFinite(disturbed.hold_s) || !isPositiveFinite(disturbed.move_s) ||
+      !isNonNegativeFinite(disturbed.ramp_s)) {
     return fail(why, "disturbed scenario: hold and move must be positive");
   }
   if (disturbed.poses.size() < disturbedHoldsNeeded(disturbed.peak_ratios.size())) {
@@ -128,14 +122,14 @@ bool ScenarioOptions::isValid(std::string* why) const {
       return fail(why, "disturbance ratios must be in [1, 10]");
     }
   }
-  if (shaker.axis < 0 || shaker.axis > 2 || !positive(shaker.frequency_hz) ||
-      !nonNegative(shaker.amplitude_mps2) || !positive(shaker.duration_s)) {
+  if (shaker.axis < 0 || shaker.axis > 2 || !isPositiveFinite(shaker.frequency_hz) ||
+      !isNonNegativeFinite(shaker.amplitude_mps2) || !isPositiveFinite(shaker.duration_s)) {
     return fail(why, "shaker scenario: axis 0..2, positive frequency and duration");
   }
   for (const ExtraDisturbance& e : extra_disturbances) {
-    if (!nonNegative(e.start_s) || !(e.end_s > e.start_s) || !std::isfinite(e.end_s) ||
+    if (!isNonNegativeFinite(e.start_s) || !(e.end_s > e.start_s) || !std::isfinite(e.end_s) ||
         !std::isfinite(e.peak_ratio) || e.peak_ratio < 1.0 || e.peak_ratio > 10.0 ||
-        !nonNegative(e.ramp_s)) {
+        !isNonNegativeFinite(e.ramp_s)) {
       return fail(why, "disturbance window: need 0 <= start < end and a ratio in [1, 10]");
     }
   }
