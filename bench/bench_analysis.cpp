@@ -56,8 +56,10 @@ struct Fixture {
     a.S = Vec3(140.283, 139.404, 134.795);
     m.O = Vec3(2.74272, 1.65162, 2.26297);
     m.S = Vec3(6.2254, 6.2128, 5.9850);
-    calibration.accelerometer = SensorCalibration{toLinear(a), a, 9.81, "ellipsoid", {}};
-    calibration.magnetometer = SensorCalibration{toLinear(m), m, 1.0, "ellipsoid", {}};
+    calibration.accelerometer = SensorCalibration{toLinear(a), a, 9.81,
+        CalibrationMethod::kEllipsoid, {}, {}};
+    calibration.magnetometer = SensorCalibration{toLinear(m), m, 1.0,
+        CalibrationMethod::kEllipsoid, {}, {}};
     session.time = time;
     const char* names[] = {"ax", "ay", "az", "hx", "hy", "hz", "vcc"};
     for (const char* name : names) session.channels.push_back({name, "V", name, {}});

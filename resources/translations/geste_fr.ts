@@ -2609,7 +2609,7 @@ Corrigez le fichier, ou chargez, calculez ou choisissez un autre étalonnage.</t
     </message>
 </context>
 <context>
-    <name>geste::app::OptionWords</name>
+    <name>geste::app::WorkbenchWords</name>
     <message>
         <source>the sample rate (File &gt; Import…)</source>
         <translation>la fréquence d’échantillonnage (Fichier &gt; Importer…)</translation>

@@ -1,4 +1,4 @@
-// OptionWords: the core's errors and warnings in the workbench's words. Real core failures (a
+// WorkbenchWords (ui/models/option_words.h): the core's errors and warnings in the workbench's words. Real core failures (a
 // file without a time column, a low-pass too long for the session, a bad site, a rate that
 // disagrees with the file's times) rendered for the window name its widgets, never a `--flag`
 // nor a "{field}" placeholder; the import controller knows a rate would fix the first one from
@@ -69,9 +69,9 @@ class OptionWordsTest : public QObject {
 
 void OptionWordsTest::everyOptionHasWorkbenchWords() {
   for (Option o : kAllOptions) {
-    checkWorkbenchWords(OptionWords::name(o));
-    checkWorkbenchWords(OptionWords::withValue(o, QStringLiteral("42")));
-    QVERIFY(OptionWords::withValue(o, QStringLiteral("42")).contains(QStringLiteral("42")));
+    checkWorkbenchWords(WorkbenchWords::name(o));
+    checkWorkbenchWords(WorkbenchWords::withValue(o, QStringLiteral("42")));
+    QVERIFY(WorkbenchWords::withValue(o, QStringLiteral("42")).contains(QStringLiteral("42")));
   }
 }
 
@@ -85,12 +85,12 @@ void OptionWordsTest::aFileWithoutTimeAsksForTheImportRate() {
   QVERIFY(!read.ok());
   const Error& e = read.error();
   QVERIFY(ImportController::needsRate(e));  // from fixed_by, not from the text
-  const QString text = OptionWords::render(e);
+  const QString text = WorkbenchWords::render(e);
   checkWorkbenchWords(text);
   QVERIFY2(text.contains(QStringLiteral("give the sample rate with the sample rate (File > Import…)")),
            qPrintable(text));
   QVERIFY2(text.startsWith(QString::fromStdString(file) + QStringLiteral(": ")), qPrintable(text));
-  QVERIFY(!OptionWords::message(e).contains(QString::fromStdString(file)));
+  QVERIFY(!WorkbenchWords::message(e).contains(QString::fromStdString(file)));
   // A bad cell is not something a rate fixes.
   const std::string bad = writeFile(dir, "bad.txt", "Time (s)\tAx (V)\n0\t1\n0.005\tx\n");
   const auto refused = io::readSession(bad);
@@ -105,16 +105,16 @@ void OptionWordsTest::aLowpassTooLongForTheSessionNamesTheProcessingPanel() {
   const auto r = pipeline::process(levelSession(10), o);
   QVERIFY(!r.ok());
   QVERIFY(r.error().options() == std::vector<Option>{Option::kLowpass});
-  const QString text = OptionWords::render(r.error());
+  const QString text = WorkbenchWords::render(r.error());
   checkWorkbenchWords(text);
-  QVERIFY2(text.contains(OptionWords::name(Option::kLowpass)), qPrintable(text));
+  QVERIFY2(text.contains(WorkbenchWords::name(Option::kLowpass)), qPrintable(text));
   QVERIFY2(text.contains(QStringLiteral("too short")), qPrintable(text));
 }
 
 void OptionWordsTest::aBadSiteNamesTheSiteFields() {
   const auto site = earth::parseSiteSpec("95,3");
   QVERIFY(!site.ok());
-  const QString text = OptionWords::message(site.error());
+  const QString text = WorkbenchWords::message(site.error());
   checkWorkbenchWords(text);
   QCOMPARE(text, QStringLiteral("the site fields of the Processing panel: item 1 (latitude): "
                                 "expected degrees from -90 to 90, found \"95\""));
@@ -124,8 +124,8 @@ void OptionWordsTest::aBadSiteNamesTheSiteFields() {
   o.north = earth::NorthReference::kTrue;
   std::string why;
   QVERIFY(!o.isValid(&why));
-  checkWorkbenchWords(OptionWords::render(why));
-  QVERIFY(OptionWords::render(why).contains(OptionWords::name(Option::kSite)));
+  checkWorkbenchWords(WorkbenchWords::render(why));
+  QVERIFY(WorkbenchWords::render(why).contains(WorkbenchWords::name(Option::kSite)));
 }
 
 void OptionWordsTest::aRateWarningSaysTheValueInTheWorkbenchWords() {
@@ -140,7 +140,7 @@ void OptionWordsTest::aRateWarningSaysTheValueInTheWorkbenchWords() {
   const auto read = io::readSession(file, options);
   QVERIFY2(read.ok(), read.ok() ? "" : read.error().toString().c_str());
   QVERIFY(!read->warnings.empty());
-  const QString text = OptionWords::render(read->warnings.front());
+  const QString text = WorkbenchWords::render(read->warnings.front());
   checkWorkbenchWords(text);
   QVERIFY2(text.startsWith(QStringLiteral("the sample rate of 100 Hz (File > Import…) disagrees")),
            qPrintable(text));
@@ -148,12 +148,12 @@ void OptionWordsTest::aRateWarningSaysTheValueInTheWorkbenchWords() {
 
 void OptionWordsTest::theWordsAreTranslated() {
   LanguageController::instance()->choose(LanguageController::Choice::kFrench);
-  const QString rate = OptionWords::name(Option::kRateHz);
-  const QString both = OptionWords::withValue(Option::kSensors, QStringLiteral("both"));
+  const QString rate = WorkbenchWords::name(Option::kRateHz);
+  const QString both = WorkbenchWords::withValue(Option::kSensors, QStringLiteral("both"));
   LanguageController::instance()->choose(LanguageController::Choice::kEnglish);
   QCOMPARE(rate, QStringLiteral("la fréquence d’échantillonnage (Fichier > Importer…)"));
   QCOMPARE(both, QStringLiteral("les deux capteurs"));
-  QCOMPARE(OptionWords::name(Option::kRateHz), QStringLiteral("the sample rate (File > Import…)"));
+  QCOMPARE(WorkbenchWords::name(Option::kRateHz), QStringLiteral("the sample rate (File > Import…)"));
 }
 
 QTEST_MAIN(OptionWordsTest)

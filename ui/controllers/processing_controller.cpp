@@ -128,7 +128,7 @@ void ProcessingController::runNow() {
           if (computed) {
             bounds = std::move(*computed);
           } else {
-            done->bands_note = OptionWords::message(computed.error());
+            done->bands_note = WorkbenchWords::message(computed.error());
           }
         }
         auto plots = ResultPlotData::build(result, std::move(bounds),

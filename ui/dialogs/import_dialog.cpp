@@ -161,7 +161,7 @@ void ImportDialog::buildSummary(QFormLayout* form) {
   }
   add(QStringLiteral("rate"), tr("Rate:"), rate_text);
   QStringList warnings;
-  for (const std::string& w : p.naming_warnings) warnings << OptionWords::render(w);
+  for (const std::string& w : p.naming_warnings) warnings << WorkbenchWords::render(w);
   if (!warnings.isEmpty()) {
     add(QStringLiteral("warnings"), tr("Names:"), warnings.join(QLatin1Char('\n')));
   }
@@ -285,7 +285,7 @@ std::optional<io::ReadOptions> ImportDialog::readOptions(QString* why) const {
   if (!preview_) return fail(tr("The file cannot be read."));
   const std::vector<std::string> chosen = roles();
   const Result<ColumnSpec> spec = io::columnSpecFromRoles(chosen);
-  if (!spec) return fail(OptionWords::message(spec.error()));
+  if (!spec) return fail(WorkbenchWords::message(spec.error()));
   io::ReadOptions options;
   std::vector<std::string> detected;
   for (const io::PreviewColumn& c : preview_->columns) detected.push_back(c.role);

@@ -2,7 +2,7 @@
 
 namespace geste::app {
 
-QString OptionWords::name(Option option) {
+QString WorkbenchWords::name(Option option) {
   switch (option) {
     case Option::kRateHz: return tr("the sample rate (File > Import…)");
     case Option::kColumns: return tr("the column roles (File > Import…)");
@@ -19,7 +19,7 @@ QString OptionWords::name(Option option) {
   return {};
 }
 
-QString OptionWords::withValue(Option option, const QString& value) {
+QString WorkbenchWords::withValue(Option option, const QString& value) {
   switch (option) {
     case Option::kRateHz: return tr("the sample rate of %1 (File > Import…)").arg(value);
     case Option::kStaticUntil: return tr("the still interval ending at %1").arg(value);
@@ -30,22 +30,22 @@ QString OptionWords::withValue(Option option, const QString& value) {
   }
 }
 
-QString OptionWords::words(const OptionMention& mention) {
+QString WorkbenchWords::words(const OptionMention& mention) {
   if (mention.value.empty()) return name(mention.option);
   return withValue(mention.option, QString::fromUtf8(mention.value.data(),
                                                      static_cast<qsizetype>(mention.value.size())));
 }
 
-QString OptionWords::render(std::string_view core_text) {
+QString WorkbenchWords::render(std::string_view core_text) {
   return QString::fromStdString(renderOptions(
       core_text, [](const OptionMention& m) { return words(m).toStdString(); }));
 }
 
-QString OptionWords::render(const Error& error) {
+QString WorkbenchWords::render(const Error& error) {
   return QString::fromStdString(
       error.toString([](const OptionMention& m) { return words(m).toStdString(); }));
 }
 
-QString OptionWords::message(const Error& error) { return render(error.message); }
+QString WorkbenchWords::message(const Error& error) { return render(error.message); }
 
 }  // namespace geste::app

@@ -2,7 +2,7 @@
 // The workbench's words for the options that core texts name (core/common/option_text.h):
 // where the CLI says "--rate", the workbench names the widget that sets the option ("the
 // sample rate (File > Import…)"), so a message tells a user of the window what to change
-// there. One table (OptionWords::name), translatable with tr(); every error or warning the
+// there. One table (WorkbenchWords::name), translatable with tr(); every error or warning the
 // core hands over is shown through render().
 
 #include <QCoreApplication>
@@ -14,8 +14,8 @@
 
 namespace geste::app {
 
-class OptionWords {
-  Q_DECLARE_TR_FUNCTIONS(geste::app::OptionWords)
+class WorkbenchWords {
+  Q_DECLARE_TR_FUNCTIONS(geste::app::WorkbenchWords)
 
  public:
   // "the sample rate (File > Import…)", "the site fields of the Processing panel", ...

@@ -70,7 +70,7 @@ QString sessionSummary(const Session& session) {
 
 QString warningsText(const Session& session) {
   QStringList lines;
-  for (const std::string& warning : session.warnings) lines << OptionWords::render(warning);
+  for (const std::string& warning : session.warnings) lines << WorkbenchWords::render(warning);
   return lines.join(QLatin1Char('\n'));
 }
 

@@ -377,7 +377,7 @@ void MainWindow::connectProcessing() {
           &ProgressStrip::finish);
   connect(processing, &ProcessingController::failed, statusBar(), [this](const Error& error) {
     statusBar()->showMessage(
-        tr("Processing failed: %1").arg(OptionWords::message(error)), kStatusMessageMs);
+        tr("Processing failed: %1").arg(WorkbenchWords::message(error)), kStatusMessageMs);
   });
   CalibrationPanel* calibration = views_.work_panel->calibrationPanel();
   QLabel* status = views_.calibration_status;

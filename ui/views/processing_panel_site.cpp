@@ -190,7 +190,7 @@ void SiteEditor::showDerived() {
     derived_->setText(referencesText(*r));
     derived_->setStyleSheet(QString());
   } else {
-    derived_->setText(OptionWords::message(r.error()));
+    derived_->setText(WorkbenchWords::message(r.error()));
     derived_->setStyleSheet(QStringLiteral("color: #b00020;"));
   }
 }

@@ -31,8 +31,10 @@ Calibration eq3Calibration() {
   DiagonalModel mag;
   mag.O = Vec3(2.74272, 1.65162, 2.26297);
   mag.S = Vec3(6.2254, 6.2128, 5.9850);
-  c.accelerometer = SensorCalibration{toLinear(acc), acc, 9.81, "ellipsoid", {}};
-  c.magnetometer = SensorCalibration{toLinear(mag), mag, 1.0, "ellipsoid", {}};
+  c.accelerometer = SensorCalibration{toLinear(acc), acc, 9.81,
+      CalibrationMethod::kEllipsoid, {}, {}};
+  c.magnetometer = SensorCalibration{toLinear(mag), mag, 1.0,
+      CalibrationMethod::kEllipsoid, {}, {}};
   return c;
 }
 
@@ -145,7 +147,8 @@ TEST(CalibratedSeries, GenericReadingsAreUsedAsTheyAreOrCalibrated) {
   LinearModel m;
   m.K << 2, 0.1, 0, 0, 3, 0, 0, 0, 4;
   m.b = Vec3(0.1, 0.2, 0.3);
-  cal.accelerometer = SensorCalibration{m, std::nullopt, 9.81, "full", {}};
+  cal.accelerometer = SensorCalibration{m, std::nullopt, 9.81,
+      CalibrationMethod::kFull, {}, {}};
   auto calibrated = applyCalibration(s, cal, SensorProfile::generic());
   ASSERT_TRUE(calibrated.ok());
   EXPECT_LT((calibrated->acc_sensor_mps2[0] - m.K * (Vec3::Constant(0.5) - m.b)).norm(), 1e-15);

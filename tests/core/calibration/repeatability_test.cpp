@@ -16,7 +16,7 @@ SensorCalibration eq3Sensor(const Vec3& S, const Vec3& O, const char* method) {
   SensorCalibration c;
   c.model = toLinear(d);
   c.eq3 = d;
-  c.method = method;
+  c.method = parseCalibrationMethod(method);
   return c;
 }
 

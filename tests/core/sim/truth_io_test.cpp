@@ -143,7 +143,7 @@ TEST_F(TruthFiles, TrueCalibrationReadsBackExactly) {
     EXPECT_EQ(cal->magnetometer->model.K, s.truth.device.magnetometer.model.K);
     EXPECT_EQ(cal->magnetometer->model.b, s.truth.device.magnetometer.model.b);
     EXPECT_EQ(cal->accelerometer->reference_norm, 9.81);
-    EXPECT_EQ(cal->accelerometer->method, "truth");
+    EXPECT_EQ(cal->accelerometer->method, CalibrationMethod::kTruth);
     EXPECT_EQ(cal->accelerometer->eq3.has_value(), !full);
   }
 }
