@@ -142,7 +142,7 @@ TEST(ProcessDynamicChecks, NoStillStartIsAnErrorThatSaysWhatToDo) {
   ASSERT_FALSE(r.ok());
   EXPECT_EQ(r.error().kind, ErrorKind::kInput);
   EXPECT_EQ(r.error().file, "synthetic.csv");
-  EXPECT_NE(r.error().message.find("{static_until_s="), std::string::npos) << r.error().message;
+  EXPECT_NE(r.error().message.find("{static_until_s SECONDS}"), std::string::npos) << r.error().message;
 }
 
 TEST(ProcessDynamicChecks, AGivenStaticIntervalIsUsedAndChecked) {
