@@ -26,7 +26,7 @@ constexpr std::size_t kSamples = 1'000'000;
 constexpr double kRate = 200.0;
 
 // Holds of 4 s and 1 s pushes of 0.5 m/s² along x (a sine, so the velocity returns to 0),
-// flat sensor, the seed's noise.
+// flat sensor, the report's noise.
 struct Fixture {
   std::vector<Vec3> acc, field, acc_earth;
   TimeBase time = TimeBase::uniform(kRate, 0.0, kSamples);
@@ -56,8 +56,10 @@ struct Fixture {
     a.S = Vec3(140.283, 139.404, 134.795);
     m.O = Vec3(2.74272, 1.65162, 2.26297);
     m.S = Vec3(6.2254, 6.2128, 5.9850);
-    calibration.accelerometer = SensorCalibration{toLinear(a), a, 9.81, "ellipsoid", {}};
-    calibration.magnetometer = SensorCalibration{toLinear(m), m, 1.0, "ellipsoid", {}};
+    calibration.accelerometer = SensorCalibration{toLinear(a), a, 9.81,
+        CalibrationMethod::kEllipsoid, {}, {}};
+    calibration.magnetometer = SensorCalibration{toLinear(m), m, 1.0,
+        CalibrationMethod::kEllipsoid, {}, {}};
     session.time = time;
     const char* names[] = {"ax", "ay", "az", "hx", "hy", "hz", "vcc"};
     for (const char* name : names) session.channels.push_back({name, "V", name, {}});
@@ -104,7 +106,7 @@ void BM_StaticPeriods(benchmark::State& state) {
 
 void BM_Disturbance(benchmark::State& state) {
   const Fixture& f = fixture();
-  const auto refs = attitude::AttitudeReferences::seed();
+  const auto refs = attitude::AttitudeReferences::reportDefaults();
   for (auto _ : state) {
     auto d = flagDisturbances(f.acc, f.field, f.time, refs);
     benchmark::DoNotOptimize(d);

@@ -30,7 +30,7 @@
 <context>
     <name>SessionSummary</name>
     <message>
-        <location filename="../../ui/models/session_summary.cpp" line="+60"/>
+        <location filename="../../ui/models/session_summary.cpp" line="+62"/>
         <source>1 channel</source>
         <translation type="unfinished"></translation>
     </message>
@@ -507,7 +507,7 @@
 <context>
     <name>geste::app::CalibrationLibrary</name>
     <message>
-        <location filename="../../ui/models/calibration_library.cpp" line="+45"/>
+        <location filename="../../ui/models/calibration_library.cpp" line="+39"/>
         <source>Good</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1348,7 +1348,7 @@ Correct the file, or load, compute or choose another calibration.</source>
 <context>
     <name>geste::app::ImportController</name>
     <message>
-        <location filename="../../ui/controllers/import_controller.cpp" line="+31"/>
+        <location filename="../../ui/controllers/import_controller.cpp" line="+30"/>
         <source>Import a session</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1386,7 +1386,7 @@ Correct the file, or load, compute or choose another calibration.</source>
 <context>
     <name>geste::app::ImportDialog</name>
     <message>
-        <location filename="../../ui/dialogs/import_dialog.cpp" line="+26"/>
+        <location filename="../../ui/dialogs/import_dialog.cpp" line="+27"/>
         <source>NI text</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1861,7 +1861,7 @@ Correct the file, or load, compute or choose another calibration.</source>
 <context>
     <name>geste::app::MainWindow</name>
     <message>
-        <location filename="../../ui/views/main_window.cpp" line="+119"/>
+        <location filename="../../ui/views/main_window.cpp" line="+120"/>
         <source>Geste workbench</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1871,7 +1871,7 @@ Correct the file, or load, compute or choose another calibration.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location line="+42"/>
+        <location line="+43"/>
         <source>Session, calibration and processing</source>
         <translation type="unfinished"></translation>
     </message>
@@ -2308,7 +2308,7 @@ Correct the file, or load, compute or choose another calibration.</source>
 <context>
     <name>geste::app::ProcessingController</name>
     <message>
-        <location filename="../../ui/controllers/processing_controller.cpp" line="+78"/>
+        <location filename="../../ui/controllers/processing_controller.cpp" line="+70"/>
         <source>Open a session to process it.</source>
         <translation type="unfinished"></translation>
     </message>
@@ -2628,7 +2628,7 @@ Correct the file, or load, compute or choose another calibration.</source>
 <context>
     <name>geste::app::SiteEditor</name>
     <message>
-        <location filename="../../ui/views/processing_panel_site.cpp" line="+47"/>
+        <location filename="../../ui/views/processing_panel_site.cpp" line="+48"/>
         <source>g %1 m/s² · inclination %2°</source>
         <translation type="unfinished"></translation>
     </message>
@@ -2852,6 +2852,99 @@ Correct the file, or load, compute or choose another calibration.</source>
     <message>
         <location line="+7"/>
         <source>None</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>geste::app::WorkbenchWords</name>
+    <message>
+        <location filename="../../ui/models/option_words.cpp" line="+7"/>
+        <source>the sample rate (File &gt; Import…)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>the column roles (File &gt; Import…)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>the site fields of the Processing panel</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>the gravity field of the Processing panel</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>the inclination field of the Processing panel</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>the calibration of the Processing panel</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>the results&apos; low-pass cut-off of the Processing panel</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>the readings&apos; low-pass cut-off of the Processing panel</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>the end of the still interval (“From the start until”, Processing panel)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>the sensors to calibrate (Calibration, Compute…)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>the gyroscope&apos;s unit (File &gt; Import…)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>the earth-frame acceleration columns (File &gt; Export)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>the gyroscope bias columns (File &gt; Export)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>the sample rate of %1 (File &gt; Import…)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>the still interval ending at %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>both sensors</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>%1 sensors</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1 (%2)</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

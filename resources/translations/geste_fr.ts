@@ -30,7 +30,7 @@
 <context>
     <name>SessionSummary</name>
     <message>
-        <location filename="../../ui/models/session_summary.cpp" line="+60"/>
+        <location filename="../../ui/models/session_summary.cpp" line="+62"/>
         <source>1 channel</source>
         <translation>1 voie</translation>
     </message>
@@ -507,7 +507,7 @@
 <context>
     <name>geste::app::CalibrationLibrary</name>
     <message>
-        <location filename="../../ui/models/calibration_library.cpp" line="+45"/>
+        <location filename="../../ui/models/calibration_library.cpp" line="+39"/>
         <source>Good</source>
         <translation>Bonne</translation>
     </message>
@@ -1349,7 +1349,7 @@ Corrigez le fichier, ou chargez, calculez ou choisissez un autre étalonnage.</t
 <context>
     <name>geste::app::ImportController</name>
     <message>
-        <location filename="../../ui/controllers/import_controller.cpp" line="+31"/>
+        <location filename="../../ui/controllers/import_controller.cpp" line="+30"/>
         <source>Import a session</source>
         <translation>Importer une session</translation>
     </message>
@@ -1387,7 +1387,7 @@ Corrigez le fichier, ou chargez, calculez ou choisissez un autre étalonnage.</t
 <context>
     <name>geste::app::ImportDialog</name>
     <message>
-        <location filename="../../ui/dialogs/import_dialog.cpp" line="+26"/>
+        <location filename="../../ui/dialogs/import_dialog.cpp" line="+27"/>
         <source>NI text</source>
         <translation>Texte NI</translation>
     </message>
@@ -1862,7 +1862,7 @@ Corrigez le fichier, ou chargez, calculez ou choisissez un autre étalonnage.</t
 <context>
     <name>geste::app::MainWindow</name>
     <message>
-        <location filename="../../ui/views/main_window.cpp" line="+119"/>
+        <location filename="../../ui/views/main_window.cpp" line="+120"/>
         <source>Geste workbench</source>
         <translation>Atelier Geste</translation>
     </message>
@@ -1872,7 +1872,7 @@ Corrigez le fichier, ou chargez, calculez ou choisissez un autre étalonnage.</t
         <translation>Langue : %1</translation>
     </message>
     <message>
-        <location line="+42"/>
+        <location line="+43"/>
         <source>Session, calibration and processing</source>
         <translation>Session, étalonnage et calcul</translation>
     </message>
@@ -2309,7 +2309,7 @@ Corrigez le fichier, ou chargez, calculez ou choisissez un autre étalonnage.</t
 <context>
     <name>geste::app::ProcessingController</name>
     <message>
-        <location filename="../../ui/controllers/processing_controller.cpp" line="+78"/>
+        <location filename="../../ui/controllers/processing_controller.cpp" line="+70"/>
         <source>Open a session to process it.</source>
         <translation>Ouvrez une session pour la calculer.</translation>
     </message>
@@ -2629,7 +2629,7 @@ Corrigez le fichier, ou chargez, calculez ou choisissez un autre étalonnage.</t
 <context>
     <name>geste::app::SiteEditor</name>
     <message>
-        <location filename="../../ui/views/processing_panel_site.cpp" line="+47"/>
+        <location filename="../../ui/views/processing_panel_site.cpp" line="+48"/>
         <source>g %1 m/s² · inclination %2°</source>
         <translation>g %1 m/s² · inclinaison %2°</translation>
     </message>
@@ -2855,6 +2855,99 @@ Corrigez le fichier, ou chargez, calculez ou choisissez un autre étalonnage.</t
         <location line="+7"/>
         <source>None</source>
         <translation>Aucun</translation>
+    </message>
+</context>
+<context>
+    <name>geste::app::WorkbenchWords</name>
+    <message>
+        <location filename="../../ui/models/option_words.cpp" line="+7"/>
+        <source>the sample rate (File &gt; Import…)</source>
+        <translation>la fréquence d’échantillonnage (Fichier &gt; Importer…)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>the column roles (File &gt; Import…)</source>
+        <translation>les rôles des colonnes (Fichier &gt; Importer…)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>the site fields of the Processing panel</source>
+        <translation>les champs du lieu, dans le panneau Calcul</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>the gravity field of the Processing panel</source>
+        <translation>le champ de la pesanteur, dans le panneau Calcul</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>the inclination field of the Processing panel</source>
+        <translation>le champ de l’inclinaison, dans le panneau Calcul</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>the calibration of the Processing panel</source>
+        <translation>l’étalonnage du panneau Calcul</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>the results&apos; low-pass cut-off of the Processing panel</source>
+        <translation>la coupure du passe-bas des résultats, dans le panneau Calcul</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>the readings&apos; low-pass cut-off of the Processing panel</source>
+        <translation>la coupure du passe-bas des mesures, dans le panneau Calcul</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>the end of the still interval (“From the start until”, Processing panel)</source>
+        <translation>la fin de l’intervalle immobile (« Du début jusqu’à », panneau Calcul)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>the sensors to calibrate (Calibration, Compute…)</source>
+        <translation>les capteurs à étalonner (Étalonnage, Calculer…)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>the gyroscope&apos;s unit (File &gt; Import…)</source>
+        <translation>l’unité du gyroscope (Fichier &gt; Importer…)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>the earth-frame acceleration columns (File &gt; Export)</source>
+        <translation>les colonnes d’accélération dans le repère terrestre (Fichier &gt; Exporter)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>the gyroscope bias columns (File &gt; Export)</source>
+        <translation>les colonnes de biais du gyroscope (Fichier &gt; Exporter)</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>the sample rate of %1 (File &gt; Import…)</source>
+        <translation>la fréquence d’échantillonnage de %1 (Fichier &gt; Importer…)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>the still interval ending at %1</source>
+        <translation>l’intervalle immobile finissant à %1</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>both sensors</source>
+        <translation>les deux capteurs</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>%1 sensors</source>
+        <translation>les capteurs %1</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1 (%2)</source>
+        <translation>%1 (%2)</translation>
     </message>
 </context>
 </TS>

@@ -27,6 +27,7 @@
 #include "core/attitude/references.h"
 #include "core/earth/site.h"
 #include "core/model/calibration_json.h"
+#include "core/common/number_text.h"
 
 namespace geste::cli {
 namespace {
@@ -69,17 +70,13 @@ CLI::Validator positive(const std::string& unit, bool zero_allowed = false) {
 
 Json vec(const Vec3& v) { return Json::array({v.x(), v.y(), v.z()}); }
 
-std::string fmt(double v, int precision = 4) {
-  char buf[48];
-  std::snprintf(buf, sizeof buf, "%.*g", precision, v);
-  return buf;
-}
+std::string fmt(double v, int precision = 4) { return formatSignificant(v, precision); }
 
 std::string fmt3(const Vec3& v, int precision = 4) {
   return "(" + fmt(v.x(), precision) + ", " + fmt(v.y(), precision) + ", " + fmt(v.z(), precision) + ")";
 }
 
-// The Earth references of interfaces.md: --inclination and --gravity win over --site.
+// The Earth references of docs/cli.md: --inclination and --gravity win over --site.
 Result<earth::EarthReferences> earthReferences(const AnalyzeCommandOptions& o) {
   earth::EarthReferenceOptions options;
   if (!o.site.empty()) {
@@ -90,21 +87,6 @@ Result<earth::EarthReferences> earthReferences(const AnalyzeCommandOptions& o) {
   options.gravity_mps2 = o.gravity_mps2;
   options.inclination_deg = o.inclination_deg;
   return earth::resolveEarthReferences(options);
-}
-
-// ΔO, ΔS for one sensor: the calibration's "sigma" extra, else the report's repeatability for
-// its method. `source` says which.
-Result<analysis::Eq3Sigma> parameterSigma(const SensorCalibration& sensor, const char* name,
-                                          analysis::SensorKind kind, std::string* source) {
-  auto stored = analysis::sigmaFromCalibration(sensor, name);
-  if (!stored) return stored.error();
-  if (stored->has_value()) {
-    *source = "calibration";
-    return **stored;
-  }
-  const std::string method = sensor.method == "extremum" ? "extremum" : "regression";
-  *source = "report-" + method;
-  return analysis::reportRepeatabilitySigma(kind, method);
 }
 
 struct Analysis {
@@ -178,28 +160,26 @@ void analyzeUncertainty(const Session& session, const Calibration& calibration,
   analysis::UncertaintyOptions options;
   options.voltage_uncertainty_V = o.delta_v_mV * 1e-3;
   options.vcc_uncertainty_V = o.delta_vcc_mV * 1e-3;
-  std::string acc_source, field_source;
-  auto acc_sigma = parameterSigma(*calibration.accelerometer, "accelerometer",
-                                  analysis::SensorKind::kAccelerometer, &acc_source);
-  auto field_sigma = parameterSigma(*calibration.magnetometer, "magnetometer",
-                                    analysis::SensorKind::kMagnetometer, &field_source);
+  auto acc_sigma =
+      analysis::parameterSigma(*calibration.accelerometer, SensorKind::kAccelerometer);
+  auto field_sigma = analysis::parameterSigma(*calibration.magnetometer, SensorKind::kMagnetometer);
   if (!acc_sigma) return skip(acc_sigma.error().message);
   if (!field_sigma) return skip(field_sigma.error().message);
-  options.accelerometer = *acc_sigma;
-  options.magnetometer = *field_sigma;
+  options.accelerometer = acc_sigma->sigma;
+  options.magnetometer = field_sigma->sigma;
   auto u = analysis::computeUncertainty(session, calibration, profile, options);
   if (!u) return skip(u.error().message);
   out.json["uncertainty"] = {{"delta_v_V", options.voltage_uncertainty_V},
                              {"delta_vcc_V", options.vcc_uncertainty_V},
-                             {"accelerometer_sigma_source", acc_source},
-                             {"magnetometer_sigma_source", field_source},
+                             {"accelerometer_sigma_source", std::string(toString(acc_sigma->source))},
+                             {"magnetometer_sigma_source", std::string(toString(field_sigma->source))},
                              {"acc_mean_mps2", vec(u->mean_acc_mps2)},
                              {"acc_max_mps2", vec(u->max_acc_mps2)},
                              {"field_mean", vec(u->mean_field_unit)},
                              {"field_max", vec(u->max_field_unit)}};
   out.text.push_back("Uncertainty   ΔA mean " + fmt3(u->mean_acc_mps2, 3) + " m/s², max " +
                      fmt3(u->max_acc_mps2, 3) + "; ΔH mean " + fmt3(u->mean_field_unit, 3) +
-                     " (Eq. 8-9; ΔO, ΔS from " + acc_source + ")");
+                     " (Eq. 8-9; ΔO, ΔS from " + std::string(toString(acc_sigma->source)) + ")");
 }
 
 Status analyzeStaticPeriods(const analysis::CalibratedSeries& series,
@@ -341,6 +321,7 @@ int runAnalyze(const AnalyzeCommandOptions& o) {
   if (o.trigger_s) {
     if (Status s = analyzeOnset(*series, *o.trigger_s, out); !s) return reportError(s.error());
   }
+  out.warnings = cliTexts(out.warnings);
   out.json["warnings"] = out.warnings;
   if (o.json) {
     std::cout << out.json.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << '\n';

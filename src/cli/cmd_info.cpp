@@ -1,5 +1,5 @@
 // geste info FILE [--rate HZ] [--columns SPEC] [--json]
-// What the readers make of a session file (interfaces.md, "geste info --json"): its format,
+// What the readers make of a session file (docs/cli.md, "geste info --json"): its format,
 // rows, sample rate, duration, channels and the warnings a user should see before trusting it.
 
 #include <charconv>
@@ -10,6 +10,7 @@
 
 #include "cli/cli_common.h"
 #include "cli/commands.h"
+#include "core/common/number_text.h"
 
 namespace geste::cli {
 namespace {
@@ -19,11 +20,7 @@ struct InfoCommandOptions {
   bool json = false;  // --json
 };
 
-std::string number(double v) {
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, r.ptr);
-}
+std::string number(double v) { return formatShortest(v); }
 
 std::string rateLine(const Session& session, const InfoCommandOptions& options) {
   if (const auto rate = session.time.rateHz()) {
@@ -63,11 +60,11 @@ void printSummary(const Session& session, const InfoCommandOptions& options) {
             << (session.warnings.empty() ? std::string("none")
                                          : std::to_string(session.warnings.size()))
             << '\n';
-  for (const std::string& w : session.warnings) std::cout << "  - " << w << '\n';
+  for (const std::string& w : session.warnings) std::cout << "  - " << cliText(w) << '\n';
 }
 
 nlohmann::ordered_json infoJson(const Session& session) {
-  // ordered_json: interfaces.md's keys in its order, then the additions.
+  // ordered_json: docs/cli.md's keys in its order, then the additions.
   nlohmann::ordered_json out;
   out["format"] = session.format;
   out["rows"] = session.rows();
@@ -79,7 +76,7 @@ nlohmann::ordered_json infoJson(const Session& session) {
   out["duration_s"] = session.time.durationS();
   out["channels"] = session.channelNames();
   out["time_column"] = session.time_column;
-  out["warnings"] = session.warnings;
+  out["warnings"] = cliTexts(session.warnings);
   nlohmann::ordered_json units = nlohmann::ordered_json::array();
   nlohmann::ordered_json columns = nlohmann::ordered_json::array();
   for (const Channel& c : session.channels) {
@@ -118,7 +115,7 @@ void registerInfoCommand(CLI::App& app, int& exit_status) {
       "What a session file holds: format, rows, sample rate, duration, channels with "
       "their units, and warnings");
   addSessionInputOptions(command, options->input);
-  command->add_flag("--json", options->json, "print one JSON object (interfaces.md)");
+  command->add_flag("--json", options->json, "print one JSON object (docs/cli.md)");
   command->callback([options, &exit_status] { exit_status = runInfo(*options); });
 }
 

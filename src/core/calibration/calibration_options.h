@@ -11,20 +11,22 @@
 
 #include "core/common/math_types.h"
 #include "core/common/progress.h"
+#include "core/model/calibration.h"
 #include "core/model/sensor_profile.h"
 
 namespace geste::calib {
 
-enum class Method {
-  kExtremum,   // Eq. 4–5: extreme voltages per channel (report §4.a)
-  kEllipsoid,  // Eq. 6–7: axis-aligned ellipsoid, linear start + robust Ceres refinement
-  kFull,       // 3×3 K + bias (scale, cross-axis, soft iron), robust Ceres fit
-};
-std::string_view toString(Method method);  // "extremum" | "ellipsoid" | "full"
+// The fit of a run, one of the methods a calibration file records (core/model/calibration.h):
+//   kExtremum   Eq. 4–5: extreme voltages per channel (report §4.a)
+//   kEllipsoid  Eq. 6–7: axis-aligned ellipsoid, linear start + robust Ceres refinement
+//   kFull       3×3 K + bias (scale, cross-axis, soft iron), robust Ceres fit
+// (kTruth is the simulator's, not a fit: isValid refuses it.)
+using Method = CalibrationMethod;
+// The model's toString(Method), toString(SensorKind), ... named from here too
+// (calib::toString(method)), beside this module's own overloads.
+using geste::toString;
+// A fit's name: "extremum" | "ellipsoid" | "full"; nullopt otherwise (also for "truth").
 std::optional<Method> parseMethod(std::string_view text);
-
-enum class SensorKind { kAccelerometer, kMagnetometer };
-std::string_view toString(SensorKind kind);  // "accelerometer" | "magnetometer"
 
 // Which sensors to calibrate (--sensor accel|mag|both).
 struct SensorSelection {
@@ -140,7 +142,7 @@ struct CalibrationOptions {
   SensorProfile profile = SensorProfile::medallion();
   // Nominal sensitivity of the field channels [field unit per (V/Vcc)]: only the still-sensor
   // metal check uses it, and only when the field fit is degenerate (docs/calibration.md). The
-  // default is the report's mean (seed-methods §4); nullopt for a sensor without a known scale.
+  // default is the report's mean (docs/method.md §4); nullopt for a sensor without a known scale.
   std::optional<Vec3> nominal_field_S = Vec3(6.2254, 6.2128, 5.9850);
   SelectionOptions selection;
   RobustOptions robust;

@@ -7,6 +7,8 @@
 #include "core/common/math_types.h"
 #include "core/dsp/complex_numpy.h"
 #include "core/dsp/zpk.h"
+#include "core/common/number_text.h"
+#include "core/common/validity.h"
 
 namespace geste::dsp {
 namespace {
@@ -15,16 +17,7 @@ using detail::Complex;
 using detail::numpyDivide;
 using detail::numpyMultiply;
 
-std::string hz(double v) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%g Hz", v);
-  return buffer;
-}
-
-bool fail(std::string* why, std::string message) {
-  if (why != nullptr) *why = std::move(message);
-  return false;
-}
+std::string hz(double v) { return formatSignificant(v, 6) + " Hz"; }
 
 bool isLowOrHigh(FilterType type) {
   return type == FilterType::kLowPass || type == FilterType::kHighPass;
@@ -157,7 +150,7 @@ bool ButterworthSpec::isValid(std::string* why) const {
   }
   if (!std::isfinite(sample_rate_hz) || sample_rate_hz <= 0.0) {
     return fail(why, "the sample rate must be a positive number of Hz, found " +
-                         hz(sample_rate_hz) + " (does the file have a time column or --rate?)");
+                         hz(sample_rate_hz) + " (does the file have a time column or {rate_hz}?)");
   }
   const double nyquist_hz = sample_rate_hz / 2.0;
   const std::string nyquist_text = "the Nyquist frequency, " + hz(nyquist_hz) + " (half the " +

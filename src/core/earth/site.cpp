@@ -53,7 +53,7 @@ std::string heightProblem(double v) {
 Result<EarthReferences> resolve(const EarthReferenceOptions& options, const MagneticModel* model) {
   std::string why;
   if (!options.isValid(&why)) return Error::usage(why);
-  EarthReferences references;  // the seed's constants
+  EarthReferences references;  // the report's constants
   if (options.site) {
     auto site = Site::at(*options.site, *model);
     if (!site) return site.error();
@@ -91,13 +91,13 @@ Result<SiteSpec> parseSiteSpec(std::string_view text) {
     start = comma + 1;
   }
   if (items.size() < 2 || items.size() > 4) {
-    return Error::usage("--site: expected " + std::string(kSiteForm) + ", found " +
+    return Error::usage("{site}: expected " + std::string(kSiteForm) + ", found " +
                         std::to_string(items.size()) + (items.size() == 1 ? " item" : " items") +
                         " in " + quoteFound(text));
   }
   static constexpr const char* kNames[] = {"latitude", "longitude", "height", "date"};
   auto itemError = [&](std::size_t i, const std::string& expected) {
-    return Error::usage("--site: item " + std::to_string(i + 1) + " (" + kNames[i] +
+    return Error::usage("{site}: item " + std::to_string(i + 1) + " (" + kNames[i] +
                         "): " + expected + ", found " + quoteFound(items[i]));
   };
   SiteSpec spec;

@@ -188,7 +188,7 @@ Result<ImuSeries> imuSeriesFromSession(const Session& original, const ImuUnitOpt
     Error e = Error::input(
         "an orientation needs the channels ax ay az (accelerometer) and gx gy gz (gyroscope); "
         "found " + (names.empty() ? std::string("none") : names) +
-        " (name the columns with --columns, e.g. time,ax,ay,az,gx,gy,gz,hx,hy,hz)");
+        " (name the columns with {columns LIST}, e.g. time,ax,ay,az,gx,gy,gz,hx,hy,hz)");
     e.file = session.source_path;
     return e;
   }
@@ -237,7 +237,7 @@ Result<ImuSeries> imuSeriesFromSession(const Session& original, const ImuUnitOpt
   if (max_rate > 40.0) {  // 2300 °/s: beyond any body motion, typical of deg/s read as rad/s
     std::ostringstream os;
     os << "the angular rate reaches " << max_rate
-       << " rad/s: if the file is in deg/s, say so (--gyr-unit deg/s)";
+       << " rad/s: if the file is in deg/s, say so with {gyr_unit=deg/s}";
     imu.warnings.push_back(os.str());
   }
   return imu;

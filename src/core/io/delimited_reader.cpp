@@ -7,25 +7,15 @@
 #include <cstdio>
 
 #include "core/io/column_plan.h"
+#include "core/io/lvm_reader.h"
 #include "core/io/row_streamer.h"
 #include "core/io/text_sniffer.h"
+#include "core/common/number_text.h"
 
 namespace geste::io {
 namespace {
 
-std::string hz(double rate_hz) {
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, rate_hz);
-  return std::string(buf, r.ptr) + " Hz";
-}
-
-bool endsWithCsv(const std::string& path) {
-  if (path.size() < 4) return false;
-  std::string ext = path.substr(path.size() - 4);
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return ext == ".csv";
-}
+std::string hz(double rate_hz) { return formatShortest(rate_hz) + " Hz"; }
 
 bool sameRate(double a_hz, double b_hz) { return std::abs(a_hz - b_hz) <= 1e-9 * b_hz; }
 
@@ -37,7 +27,7 @@ std::string timeHeaderName(const TextLayout& layout, std::size_t column) {
 }
 
 // The time base from the time column, with the --rate and header-rate checks of
-// interfaces.md: the file's times win, a disagreeing rate is a warning.
+// docs/cli.md: the file's times win, a disagreeing rate is a warning.
 Result<TimeBase> timeFromColumn(RowStreamer& streamer, const TextLayout& layout,
                                 const ColumnPlan& plan, const ReadOptions& options,
                                 const std::string& path, std::vector<std::string>& warnings) {
@@ -58,13 +48,13 @@ Result<TimeBase> timeFromColumn(RowStreamer& streamer, const TextLayout& layout,
   if (!base) {
     return Error::at(path, layout.first_data_line, 1,
                      "times that increase in the time column " + timeHeaderName(layout, column),
-                     "the same time on every row (use --columns and --rate if it is not time)");
+                     "the same time on every row (use {columns} and {rate_hz} if it is not time)");
   }
   const std::string file_rate =
       base->rateHz() ? hz(*base->rateHz())
                      : (mean_step > 0.0 ? "irregular, about " + hz(1.0 / mean_step) : "irregular");
   if (options.rate_hz && !rate_fits) {
-    warnings.push_back("--rate " + hz(*options.rate_hz) + " disagrees with the time column " +
+    warnings.push_back("{rate_hz=" + hz(*options.rate_hz) + "} disagrees with the time column " +
                        timeHeaderName(layout, column) + " (" + file_rate +
                        "); the file's times are used");
   }
@@ -98,22 +88,30 @@ Result<TimeBase> timeWithoutColumn(std::size_t rows, const TextLayout& layout,
                                    std::vector<std::string>& warnings) {
   if (options.rate_hz) {
     if (layout.header_rate_hz && !sameRate(*layout.header_rate_hz, *options.rate_hz)) {
-      warnings.push_back("--rate " + hz(*options.rate_hz) + " overrides the header's \"" +
+      warnings.push_back("{rate_hz=" + hz(*options.rate_hz) + "} overrides the header's \"" +
                          layout.header_rate_key + "\" (" + hz(*layout.header_rate_hz) + ")");
     }
     return TimeBase::uniform(*options.rate_hz, 0.0, rows);
   }
   if (layout.header_rate_hz) return TimeBase::uniform(*layout.header_rate_hz, 0.0, rows);
   Error e = Error::usage(
-      "no time column and no sample rate in the header: give the sample rate with --rate HZ");
+      "no time column and no sample rate in the header: give the sample rate with {rate_hz HZ}");
   e.file = path;
+  e.fixed_by = Option::kRateHz;
   return e;
 }
 
 }  // namespace
 
+SessionFormat delimitedFormat(const std::string& path, const TextLayout& layout) {
+  const bool plain_csv = layout.delimiter == ',' && layout.comment_metadata_only;
+  return lowerExtension(path) == ".csv" || plain_csv ? SessionFormat::kCsv
+                                                     : SessionFormat::kNiText;
+}
+
 Result<Session> readDelimitedText(const std::string& path, const ReadOptions& options,
-                                  const std::string& format, const DelimitedReadTuning& tuning) {
+                                  std::optional<SessionFormat> format,
+                                  const DelimitedReadTuning& tuning) {
   auto layout = sniffTextLayout(path, tuning.sniff, tuning.lines);
   if (!layout) return layout.error();
   auto plan = planColumns(*layout, options, path);
@@ -128,12 +126,7 @@ Result<Session> readDelimitedText(const std::string& path, const ReadOptions& op
 
   Session session;
   session.source_path = path;
-  if (!format.empty()) {
-    session.format = format;
-  } else {
-    const bool plain_csv = layout->delimiter == ',' && layout->comment_metadata_only;
-    session.format = endsWithCsv(path) || plain_csv ? "csv" : "ni-text";
-  }
+  session.format = toString(format ? *format : delimitedFormat(path, *layout));
   session.metadata = layout->metadata;
   session.warnings = plan->warnings;
   auto time = plan->time_column

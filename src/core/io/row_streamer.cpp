@@ -10,6 +10,7 @@
 #include "core/io/header_metadata.h"
 #include "core/io/line_reader.h"
 #include "core/model/channel_names.h"
+#include "core/common/number_text.h"
 
 namespace geste::io {
 namespace {
@@ -43,11 +44,7 @@ std::string delimiterName(char d) {
 }
 
 
-std::string shortNumber(double v) {
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, r.ptr);
-}
+std::string shortNumber(double v) { return formatShortest(v); }
 
 }  // namespace
 
@@ -327,7 +324,7 @@ Status RowStreamer::commit(std::string_view line) {
         if (!plan_.time_named) {
           expected += "; column " + std::to_string(c + 1) +
                       " was read as time because it rose steadily in the first rows "
-                      "(--columns can say otherwise)";
+                      "({columns} can say otherwise)";
         }
         return cellError(line, time_offset_, expected,
                          quoteFound(cellText(line.data() + time_offset_, line.data() + line.size(),

@@ -1,4 +1,4 @@
-// Reading the geste-calibration JSON (interfaces.md, "Calibration file"). The writer is in
+// Reading the geste-calibration JSON (docs/cli.md, "Calibration file"). The writer is in
 // calibration_json_write.cpp.
 //
 // nlohmann::ordered_json, not nlohmann::json: unknown keys are kept in the file's order, so a
@@ -237,7 +237,9 @@ Result<SensorCalibration> readSensor(const Json& entry, std::string_view source,
       if (!value.is_string()) {
         return keyError(source, path, "expected a text, found " + describe(value));
       }
-      sensor.method = value.get<std::string>();
+      const std::string word = value.get<std::string>();
+      sensor.method = parseCalibrationMethod(word);
+      if (!sensor.method) sensor.other_method = word;
     } else {
       sensor.extra.emplace_back(key, value.dump());
     }
@@ -351,6 +353,15 @@ Result<Calibration> readCalibrationFile(const std::string& path) {
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   if (in.bad()) return Error::io(path, std::string("cannot read: ") + std::strerror(errno));
   return parseCalibrationJson(text, path);
+}
+
+std::string extraString(const ExtraJson& extra, std::string_view key) {
+  for (const auto& [k, raw] : extra) {
+    if (k != key) continue;
+    const Json j = Json::parse(raw, nullptr, /*allow_exceptions=*/false);
+    if (j.is_string()) return j.get<std::string>();
+  }
+  return {};
 }
 
 }  // namespace geste

@@ -1,5 +1,5 @@
 #pragma once
-// The calibration file: interfaces.md's "geste-calibration" JSON, version 1.
+// The calibration file: docs/cli.md's "geste-calibration" JSON, version 1.
 //
 //   {"format": "geste-calibration", "version": 1, "vcc": 5.0,
 //    "accelerometer": {"O": [..3], "S": [..3], "reference_norm": 9.81, "method": "ellipsoid"},
@@ -28,11 +28,15 @@ Result<Calibration> parseCalibrationJson(std::string_view text, std::string_view
 // Reads and parses a calibration file (errors name `path`).
 Result<Calibration> readCalibrationFile(const std::string& path);
 
+// The text of an extra key that holds a JSON string ("verdict": "good" gives "good"); "" when
+// the key is absent or holds something else. The doors show the report's words this way.
+std::string extraString(const ExtraJson& extra, std::string_view key);
+
 // What a writer would refuse: a non-finite or non-positive vcc, a sensor model that is not
 // finite and invertible, an Eq. 3 form with a zero or non-finite O/S. The message names the key.
 Status validateCalibration(const Calibration& calibration);
 
-// The file's text: 2-space indent, keys in interfaces.md's order (format, version, vcc,
+// The file's text: 2-space indent, keys in docs/cli.md's order (format, version, vcc,
 // accelerometer, magnetometer, then the extra keys in their order), numbers as the shortest
 // text that reads back as the same double. A sensor is written as O and S when its model is
 // the Eq. 3 form of those exact numbers, as K and b when it has cross-axis terms, and as all

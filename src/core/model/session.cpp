@@ -2,7 +2,22 @@
 
 #include <cassert>
 
+#include "core/common/enum_words.h"
+
 namespace geste {
+
+namespace {
+constexpr EnumWord<SessionFormat> kFormatWords[] = {{SessionFormat::kNiText, "ni-text"},
+                                                    {SessionFormat::kLvm, "lvm"},
+                                                    {SessionFormat::kCsv, "csv"},
+                                                    {SessionFormat::kSimulated, "simulated"}};
+}  // namespace
+
+std::string_view toString(SessionFormat format) { return wordOf(kFormatWords, format); }
+
+std::optional<SessionFormat> parseSessionFormat(std::string_view word) {
+  return valueOf(kFormatWords, word);
+}
 
 TimeBase TimeBase::uniform(double rate_hz, double start_s, std::size_t count) {
   assert(rate_hz > 0.0);

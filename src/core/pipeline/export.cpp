@@ -90,7 +90,7 @@ Result<ExportTable> exportTable(const ProcessingResult& r, const ExportOptions& 
   ExportTable t;
   if (r.mode == Mode::kFusion) return exportFusion(r, o, std::move(t));
   if (o.acceleration || o.gyro_bias) {
-    return Error::usage("--with-acceleration and --with-bias belong to the fusion mode");
+    return Error::usage("{acceleration} and {gyro_bias} belong to the fusion mode");
   }
   auto& c = t.columns_;
   const bool dynamic = r.mode == Mode::kDynamic;

@@ -50,8 +50,8 @@ Status runFusion(const Session& session, const analysis::CalibratedSeries* serie
     for (const auto& c : session.channels) names += (names.empty() ? "" : " ") + c.name;
     return sessionError(session, ErrorKind::kInput,
                         "the fusion needs the gyroscope channels gx gy gz; found " + names +
-                            " (name the columns with --columns, e.g. time,ax,ay,az,gx,gy,gz,hx,"
-                            "hy,hz)");
+                            " (name the columns with {columns LIST}, e.g. time,ax,ay,az,gx,gy,"
+                            "gz,hx,hy,hz)");
   }
   for (const Channel* c : g) {
     if (c->values.size() != n) {

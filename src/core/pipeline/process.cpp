@@ -9,6 +9,7 @@
 #include "core/pipeline/calibrated_blocks.h"
 #include "core/pipeline/series_ops.h"
 #include "core/pipeline/steps.h"
+#include "core/common/number_text.h"
 
 namespace geste::pipeline {
 namespace detail {
@@ -28,11 +29,7 @@ void allocateCurve(std::vector<double>& curve, std::size_t n) {
   curve.resize(n);
 }
 
-std::string number(double value, int digits) {
-  char buf[48];
-  std::snprintf(buf, sizeof buf, "%.*g", digits, value);
-  return buf;
-}
+std::string number(double value, int digits) { return formatSignificant(value, digits); }
 
 }  // namespace detail
 
@@ -58,7 +55,7 @@ Status prefilter(analysis::CalibratedSeries& series, double rate_hz, const Filte
   }
   std::vector<std::span<double>> spans(components.begin(), components.end());
   if (Status s = lowpassChannels(spans, rate_hz, filter.prefilter_hz, filter.order,
-                                 filter.zero_phase, "--prefilter", progress);
+                                 filter.zero_phase, "{prefilter_hz}", progress);
       !s) {
     return s;
   }

@@ -3,14 +3,10 @@
 #include <cmath>
 
 #include "core/dsp/butterworth.h"
+#include "core/common/validity.h"
 
 namespace geste::pipeline {
 namespace {
-
-bool fail(std::string* why, std::string text) {
-  if (why) *why = std::move(text);
-  return false;
-}
 
 bool prefixed(std::string* why, const char* prefix, bool ok, const std::string& reason) {
   if (ok) return true;
@@ -87,7 +83,7 @@ bool ProcessingOptions::isValid(std::string* why) const {
   if (profile.ratiometric && !calibration) {
     return fail(why, "the " + profile.name +
                          " profile's channels are voltages: a calibration is needed "
-                         "(--calibration CALIBRATION.json, made by geste calibrate)");
+                         "({calibration CALIBRATION.json}, made by geste calibrate)");
   }
   if (!prefixed(why, "", apply.isValid(&reason), reason)) return false;
   if (!prefixed(why, "", noise.isValid(&reason), reason)) return false;
@@ -95,7 +91,7 @@ bool ProcessingOptions::isValid(std::string* why) const {
   if (!prefixed(why, "", fusion.isValid(&reason), reason)) return false;
   if (!prefixed(why, "", earth.isValid(&reason), reason)) return false;
   if (north == earth::NorthReference::kTrue && !earth.site) {
-    return fail(why, "yaw from true north needs the site (--site LAT,LON[,ALT_M[,DATE]]) "
+    return fail(why, "yaw from true north needs the site ({site LAT,LON[,ALT_M[,DATE]]}) "
                      "for the declination");
   }
   if (!prefixed(why, "", filter.isValid(&reason), reason)) return false;

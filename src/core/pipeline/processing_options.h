@@ -4,7 +4,7 @@
 // the kinematics and the thresholds of every flag. The CLI (`geste attitude`, `geste dynamic`)
 // and the workbench fill the same struct, so both compute the same numbers.
 //
-// Every field has its unit and its default; the defaults are interfaces.md's: TRIAD, the seed's
+// Every field has its unit and its default; the defaults are docs/cli.md's: TRIAD, the report's
 // 9.81 m/s² and 64° unless a site is given, zero-phase Butterworth order 5, no filter unless a
 // cut-off is set.
 
@@ -30,7 +30,7 @@
 namespace geste::pipeline {
 
 enum class Mode : std::uint8_t {
-  kStatic,   // inclinometer: only gravity acts, the attitude of every sample (seed-methods §5)
+  kStatic,   // inclinometer: only gravity acts, the attitude of every sample (docs/method.md §5)
   kDynamic,  // one free rotation axis, the earth-frame motion acceleration (§6)
   kFusion,   // free 3-D motion: gyroscope + accelerometer (+ field) fusion (docs/fusion.md)
 };
@@ -59,7 +59,7 @@ struct DynamicOptions {
   // The static interval [first sample, static_until_s] that gives M and H0 [s, session time];
   // nullopt = the first still period lasting at least min_static_s, found automatically.
   std::optional<double> static_until_s;
-  double min_static_s = 0.5;  // shortest automatic static interval [s] (issue #5)
+  double min_static_s = 0.5;  // shortest automatic static interval [s]
   // Plane projection of H below this fraction of |H0|: θ is undefined (attitude::DynamicSetup).
   double min_field_projection = 0.05;
   // The constraint check: the field component along the free axis must stay at its static

@@ -9,7 +9,7 @@
 #include <cmath>
 #include <vector>
 
-#include "analysis_test_helpers.h"
+#include "analysis_test_support.h"
 
 namespace geste::analysis {
 namespace {
@@ -31,8 +31,10 @@ Calibration eq3Calibration() {
   DiagonalModel mag;
   mag.O = Vec3(2.74272, 1.65162, 2.26297);
   mag.S = Vec3(6.2254, 6.2128, 5.9850);
-  c.accelerometer = SensorCalibration{toLinear(acc), acc, 9.81, "ellipsoid", {}};
-  c.magnetometer = SensorCalibration{toLinear(mag), mag, 1.0, "ellipsoid", {}};
+  c.accelerometer = SensorCalibration{toLinear(acc), acc, 9.81,
+      CalibrationMethod::kEllipsoid, {}, {}};
+  c.magnetometer = SensorCalibration{toLinear(mag), mag, 1.0,
+      CalibrationMethod::kEllipsoid, {}, {}};
   return c;
 }
 
@@ -49,7 +51,7 @@ TEST(CalibratedSeries, SimulatorVoltagesGiveBackTheTruth) {
       acc_sq += (s->series.acc_sensor_mps2[i] - truth[i].specific_force_sensor_mps2).squaredNorm() / 3;
       field_sq += (s->series.field_sensor_unit[i] - truth[i].field_sensor).squaredNorm() / 3;
     }
-    // The seed's noise: 0.7 mV · S / Vcc ≈ 0.0196 m/s² and 1 mV · 6.1 / 5 ≈ 0.0012 per axis
+    // The report's noise: 0.7 mV · S / Vcc ≈ 0.0196 m/s² and 1 mV · 6.1 / 5 ≈ 0.0012 per axis
     // (plus the 200 Hz bandwidth's lag on the moving parts).
     EXPECT_NEAR(std::sqrt(acc_sq / truth.size()), 0.0196, 0.004) << sim::scenarioName(scenario);
     EXPECT_NEAR(std::sqrt(field_sq / truth.size()), 0.0012, 0.0003) << sim::scenarioName(scenario);
@@ -145,7 +147,8 @@ TEST(CalibratedSeries, GenericReadingsAreUsedAsTheyAreOrCalibrated) {
   LinearModel m;
   m.K << 2, 0.1, 0, 0, 3, 0, 0, 0, 4;
   m.b = Vec3(0.1, 0.2, 0.3);
-  cal.accelerometer = SensorCalibration{m, std::nullopt, 9.81, "full", {}};
+  cal.accelerometer = SensorCalibration{m, std::nullopt, 9.81,
+      CalibrationMethod::kFull, {}, {}};
   auto calibrated = applyCalibration(s, cal, SensorProfile::generic());
   ASSERT_TRUE(calibrated.ok());
   EXPECT_LT((calibrated->acc_sensor_mps2[0] - m.K * (Vec3::Constant(0.5) - m.b)).norm(), 1e-15);

@@ -6,7 +6,7 @@
 #include <limits>
 #include <random>
 
-#include "attitude_test_helpers.h"
+#include "attitude_test_support.h"
 
 namespace geste::attitude {
 namespace {
@@ -17,7 +17,7 @@ using testing::randomRotation;
 using testing::sensedAtRest;
 using testing::sensedWithNoise;
 
-const AttitudeReferences kMedallion = AttitudeReferences::seed();
+const AttitudeReferences kMedallion = AttitudeReferences::reportDefaults();
 const AttitudeReferences kPlusB = AttitudeReferences::fromSite(9.81, 64.0, FieldPolarity::kPlusB);
 
 TEST(Confidence, ARestingSampleInAnUndisturbedFieldHasNoError) {

@@ -1,4 +1,4 @@
-// What a calibration must survive or refuse (issue #4): parasitic accelerations and a passing
+// What a calibration must survive or refuse: parasitic accelerations and a passing
 // magnetic disturbance do not pull the fit; half a sphere is flagged with the right words; a
 // session near metal is refused with that reason; plus the session-level contract (no Vcc
 // channel, missing channels, cancel).
@@ -8,7 +8,7 @@
 #include <Eigen/LU>
 #include <cmath>
 
-#include "sim_helpers.h"
+#include "calibration_test_support.h"
 
 namespace geste::calib {
 namespace {
@@ -191,7 +191,7 @@ TEST(Robustness, WrongInclinationIsReported) {
   ASSERT_TRUE(r.ok());
   EXPECT_NEAR(r->cross.expected_dip_angle_deg, 50.0, 1e-9);
   EXPECT_EQ(r->magnetometer->verdict, Verdict::kUsable);
-  EXPECT_TRUE(anyReasonContains(*r->magnetometer, "--inclination"));
+  EXPECT_TRUE(anyReasonContains(*r->magnetometer, "wrong site or inclination"));
 }
 
 // Without a Vcc channel the nominal 5 V is used: the supply's 0.2 mV noise no longer

@@ -14,6 +14,7 @@
 
 #include "core/io/number_parse.h"
 #include "core/io/session_reader.h"
+#include "test_support/test_support.h"
 
 namespace geste::io {
 namespace {
@@ -167,12 +168,7 @@ class NiTextFiles : public ::testing::Test {
   fs::path dir_;
 };
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using test_support::slurp;
 
 TEST_F(NiTextFiles, WritesAtomicallyAndLeavesNothingBehindOnFailure) {
   const fs::path target = dir_ / "session.txt";
@@ -196,10 +192,6 @@ TEST_F(NiTextFiles, WritesAtomicallyAndLeavesNothingBehindOnFailure) {
 
 // Written by the NI text reader's engineer at the same time as this writer: until
 // session_reader.cpp has a reader, this test says so and skips.
-bool readerMissing(const Result<Session>& r) {
-  return !r.ok() && r.error().message == "no reader yet";
-}
-
 TEST_F(NiTextFiles, RoundTripsThroughReadSession) {
   for (NiTextVariant v : {NiTextVariant::kEnglish, NiTextVariant::kFrench}) {
     const Session original = smallSession(50);
@@ -208,9 +200,8 @@ TEST_F(NiTextFiles, RoundTripsThroughReadSession) {
     const fs::path file = dir_ / (v == NiTextVariant::kFrench ? "fr.txt" : "en.txt");
     ASSERT_TRUE(writeNiText(original, file.string(), o).ok());
     auto back = readSession(file.string());
-    if (readerMissing(back)) GTEST_SKIP() << "io::readSession has no reader yet";
     ASSERT_TRUE(back.ok()) << back.error().toString();
-    EXPECT_EQ(back->format, "ni-text");
+    EXPECT_EQ(back->format, toString(SessionFormat::kNiText));
     EXPECT_TRUE(back->time_column);
     ASSERT_TRUE(back->time.rateHz().has_value());
     EXPECT_NEAR(*back->time.rateHz(), 200.0, 1e-9);

@@ -7,15 +7,15 @@
 #include <string>
 
 #include "core/io/session_reader.h"
-#include "text_test_files.h"
+#include "io_test_support.h"
 
 namespace geste::io {
 namespace {
 
-using text_test::anyWarningContains;
-using text_test::contains;
-using text_test::niText;
-using text_test::values;
+using testing::anyWarningContains;
+using testing::contains;
+using testing::niText;
+using testing::values;
 
 ReadOptions withColumns(const std::string& spec) {
   ReadOptions options;
@@ -48,11 +48,11 @@ TEST(TextReaderColumns, DashDropsAColumnAndNoTimeRoleMeansNoTimeColumn) {
   EXPECT_EQ(s->find("vcc"), nullptr);
   EXPECT_EQ(*s->time.rateHz(), 50.0);
   // The header says 200 Hz: overriding it is said.
-  EXPECT_TRUE(anyWarningContains(*s, "--rate 50 Hz overrides the header's")) << s->warnings[0];
+  EXPECT_TRUE(anyWarningContains(*s, "{rate_hz=50 Hz} overrides the header's")) << s->warnings[0];
 }
 
 TEST(TextReaderColumns, TimeMayBeAnyColumn) {
-  text_test::TempDir dir;
+  testing::TempDir dir;
   const std::string path = dir.write("t.csv", "a,b,c\n1.5,0.00,7\n1.6,0.01,8\n1.7,0.02,9\n");
   auto s = readSession(path, withColumns("ax,time,ay"));
   ASSERT_TRUE(s.ok()) << s.error().toString();
@@ -68,7 +68,7 @@ TEST(TextReaderColumns, FewerRolesDropTheLastColumnsWithAWarning) {
   EXPECT_EQ(s->channels.size(), 5u);
   ASSERT_EQ(s->warnings.size(), 1u);
   EXPECT_EQ(s->warnings[0],
-            "--columns gives 6 column roles for the file's 8 columns; the last 2 "
+            "{columns} gives 6 column roles for the file's 8 columns; the last 2 "
             "columns are not read");
 }
 
@@ -115,7 +115,7 @@ TEST(TextReaderRate, DisagreeingRateWithATimeColumnIsAWarningAndTheFileWins) {
   EXPECT_EQ(*s->time.rateHz(), 200.0);
   ASSERT_EQ(s->warnings.size(), 1u);
   EXPECT_EQ(s->warnings[0],
-            "--rate 100 Hz disagrees with the time column \"Time (s)\" (200 Hz); "
+            "{rate_hz=100 Hz} disagrees with the time column \"Time (s)\" (200 Hz); "
             "the file's times are used");
   options.rate_hz = 200.0;  // agreeing: silent
   auto same = readSession(niText("english_200hz.txt"), options);
@@ -124,7 +124,7 @@ TEST(TextReaderRate, DisagreeingRateWithATimeColumnIsAWarningAndTheFileWins) {
 }
 
 TEST(TextReaderRate, HeaderRateIsCheckedAgainstTheTimeColumn) {
-  text_test::TempDir dir;
+  testing::TempDir dir;
   const std::string path = dir.write(
       "h.txt", "Sample Rate (Hz)\t250\n\nTime (s)\tAx\n0.000\t1\n0.005\t2\n0.010\t3\n0.015\t4\n");
   auto s = readSession(path);
@@ -136,7 +136,7 @@ TEST(TextReaderRate, HeaderRateIsCheckedAgainstTheTimeColumn) {
 }
 
 TEST(TextReaderRate, HeaderIntervalAndRateSpellings) {
-  text_test::TempDir dir;
+  testing::TempDir dir;
   const std::pair<std::string, double> cases[] = {
       {"dt\t0.004\n", 250.0},
       {"Delta_X\t1.000000E-3\t1.000000E-3\n", 1000.0},
@@ -164,14 +164,14 @@ TEST(TextReaderRate, InvalidRateOrFormatOptionIsAUsageError) {
   ASSERT_FALSE(s.ok());
   EXPECT_EQ(s.error().kind, ErrorKind::kUsage);
   ReadOptions bad_format;
-  bad_format.format = "xlsx";
+  bad_format.format = SessionFormat::kSimulated;  // no reader makes it
   auto f = readSession(niText("english_200hz.txt"), bad_format);
   ASSERT_FALSE(f.ok());
   EXPECT_EQ(f.error().kind, ErrorKind::kUsage);
 }
 
 // A file large enough for many progress reports (~200 KB).
-std::string bigFile(const text_test::TempDir& dir) {
+std::string bigFile(const testing::TempDir& dir) {
   std::string body = "Time (s)\tAx\tAy\n";
   char row[96];
   for (int i = 0; i < 8000; ++i) {
@@ -183,7 +183,7 @@ std::string bigFile(const text_test::TempDir& dir) {
 }
 
 TEST(TextReaderProgress, FractionsAreNonDecreasingAndEndAtOne) {
-  text_test::TempDir dir;
+  testing::TempDir dir;
   const std::string path = bigFile(dir);
   std::vector<double> seen;
   ReadOptions options;
@@ -201,7 +201,7 @@ TEST(TextReaderProgress, FractionsAreNonDecreasingAndEndAtOne) {
 }
 
 TEST(TextReaderProgress, CancelReturnsCancelledAndNoSession) {
-  text_test::TempDir dir;
+  testing::TempDir dir;
   const std::string path = bigFile(dir);
   int calls = 0;
   ReadOptions options;
@@ -228,7 +228,7 @@ TEST(TextReaderLocale, ParsingDoesNotDependOnTheCLocale) {
     EXPECT_STREQ(buf, "1,5");  // the locale is really active
   }
   auto en = readSession(niText("english_200hz.txt"));
-  auto csv = readSession(text_test::csvData("plain.csv"));
+  auto csv = readSession(testing::csvData("plain.csv"));
   auto fr = readSession(niText("french_200hz.txt"));
   std::setlocale(LC_ALL, saved.c_str());
   ASSERT_TRUE(en.ok()) << en.error().toString();

@@ -1,5 +1,5 @@
-// The issue's dynamic accuracy target on the simulator's dynamic-x, -y and -z sessions (the
-// whole chain, the seed's noise), with a calibration of the same device: the earth-frame
+// The dynamic accuracy target (docs/accuracy.md) on the simulator's dynamic-x, -y and -z sessions (the
+// whole chain, the report's noise), with a calibration of the same device: the earth-frame
 // acceleration's RMS error over the motion part (first push to last push) is ≤ 0.03 m/s² per
 // axis. Two comparisons, both honest about different things (docs/accuracy.md):
 // - unfiltered estimate against the unfiltered truth: what a user gets sample by sample; the
@@ -7,14 +7,14 @@
 //   which no algorithm removes;
 // - the report's 2 Hz order-5 zero-phase low-pass on both the estimate and the truth: the noise
 //   is mostly gone, what remains is the method's and the calibration's error.
-// And the report's example (seed-methods §6): flat, free about z, pushed south then stopped.
+// And the report's example (docs/method.md §6): flat, free about z, pushed south then stopped.
 
 #include <gtest/gtest.h>
 
 #include <cstdio>
 
 #include "core/pipeline/series_ops.h"
-#include "pipeline_test_helpers.h"
+#include "pipeline_test_support.h"
 
 namespace geste::pipeline {
 namespace {
@@ -73,7 +73,7 @@ struct AxisCase {
 
 class DynamicAccuracy : public ::testing::TestWithParam<AxisCase> {};
 
-TEST_P(DynamicAccuracy, EarthAccelerationRmsErrorMeetsTheIssueTarget) {
+TEST_P(DynamicAccuracy, EarthAccelerationRmsErrorMeetsTheAccuracyTarget) {
   Vec3 worst_raw = Vec3::Zero(), worst_filtered = Vec3::Zero();
   for (std::uint64_t device_seed : {kDeviceSeed, std::uint64_t{4242}})
   for (std::uint64_t seed : {201u, 202u, 203u}) {
@@ -120,7 +120,7 @@ INSTANTIATE_TEST_SUITE_P(
                       AxisCase{sim::Scenario::kDynamicZ, attitude::FreeAxis::kZ, "z"}),
     [](const auto& param_info) { return std::string(param_info.param.name); });
 
-// seed-methods §6: "sensor flat on a table, free about z, pushed south then stopped: at shows
+// docs/method.md §6: "sensor flat on a table, free about z, pushed south then stopped: at shows
 // an acceleration then a deceleration along x and almost nothing on z". South is −x in NWU.
 TEST(DynamicAccuracy, ReportExampleFlatPushedSouthThenStopped) {
   const sim::SimulatedSession s = simulateScenario(sim::Scenario::kDynamicZ, 13, kDeviceSeed);

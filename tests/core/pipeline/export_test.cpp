@@ -1,4 +1,4 @@
-// The result on disk: interfaces.md's columns in their order for each mode and option, the
+// The result on disk: docs/cli.md's columns in their order for each mode and option, the
 // flag columns, refusals for curves the run did not compute, the `# key: value` description,
 // and a CSV that reads back (readSession) to the same doubles bit for bit.
 
@@ -10,7 +10,7 @@
 #include <fstream>
 
 #include "core/io/session_reader.h"
-#include "pipeline_test_helpers.h"
+#include "pipeline_test_support.h"
 
 namespace geste::pipeline {
 namespace {

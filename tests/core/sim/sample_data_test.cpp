@@ -1,4 +1,4 @@
-// The sample sessions in data/ are what the simulator makes today with the commands listed
+// The sample sessions in data/ are what the simulator makes with the commands listed
 // in data/README.md (scripts/make-sample-data.sh): if this fails after a change to the
 // simulator, regenerate them with that script.
 
@@ -12,16 +12,12 @@
 #include "core/model/calibration_json.h"
 #include "core/sim/device.h"
 #include "core/sim/simulator.h"
+#include "test_support/test_support.h"
 
 namespace geste::sim {
 namespace {
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using test_support::slurp;
 
 const std::string kData = GESTE_SOURCE_DATA_DIR;
 
