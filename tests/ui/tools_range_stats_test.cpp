@@ -1,6 +1,9 @@
 // Range statistics and sample lookup: RangeStatsIndex against a brute-force long-double scan on
 // seeded random data (random ranges crossing block edges, tiny and whole), the precision on a
-// 5 V level with 0.2 mV noise, and nearestSample / samplesIn against linear scans.
+// 5 V level with 0.2 mV noise, and nearestSample / samplesIn against linear scans. Angle curves:
+// the circular variant against analysis::circularStats of each range (itself checked against a
+// long-double computation in tests/core/analysis) on series that sit at the ±180° seam, wander
+// across it, and turn round and round, and the still sensor upside down.
 #include <QtTest>
 #include <cmath>
 #include <limits>
@@ -55,6 +58,10 @@ class ToolsRangeStatsTest : public QObject {
   void nearestSampleMatchesALinearScan();
   void samplesInIncludesBothEnds();
   void unitComesFromTheAxisTitle();
+  void angleIndexMatchesTheCircularScanOnRandomRanges();
+  void upsideDownStillSensorIsAt180NotAt0();
+  void angleRangesWithoutAMeanSayUndefined();
+  void aNonFiniteAngleSpoilsOnlyTheRangesHoldingIt();
 };
 
 void ToolsRangeStatsTest::indexMatchesABruteForceScanOnRandomRanges() {
@@ -174,6 +181,142 @@ void ToolsRangeStatsTest::unitComesFromTheAxisTitle() {
   QCOMPARE(unitOfAxisTitle(QStringLiteral("Acceleration (m/s²)")), QStringLiteral("m/s²"));
   QCOMPARE(unitOfAxisTitle(QStringLiteral("Value")), QString());
   QCOMPARE(unitOfAxisTitle(QStringLiteral("Angle (deg) ")), QStringLiteral("deg"));
+}
+
+namespace {
+
+double wrap(double a) {
+  a = std::fmod(a, 360.0);
+  if (a > 180.0) a -= 360.0;
+  if (a <= -180.0) a += 360.0;
+  return a;
+}
+
+double angleBetween(double a, double b) { return wrap(a - b); }
+
+// The index's answer for [a, b) against the one-pass circular statistics of the same samples.
+void checkAngleRange(const RangeStatsIndex& index, const std::vector<double>& v, std::size_t a,
+                     std::size_t b) {
+  const RangeStats s = index.stats(a, b);
+  const analysis::CircularStats want =
+      analysis::circularStats(std::span<const double>(v).subspan(a, b - a));
+  const QString where = QStringLiteral("[%1, %2)").arg(a).arg(b);
+  QVERIFY2(s.circular.has_value(), qPrintable(where));
+  const analysis::CircularStats& got = *s.circular;
+  QCOMPARE(got.count, b - a);
+  QCOMPARE(s.count, b - a);
+  QVERIFY2(got.mean_defined == want.mean_defined, qPrintable(where));
+  QVERIFY2(std::abs(got.resultant_length - want.resultant_length) < 1e-12, qPrintable(where));
+  if (!want.mean_defined) {
+    QVERIFY(std::isnan(s.mean) && std::isnan(s.std) && std::isnan(s.min) && std::isnan(s.max));
+    return;
+  }
+  const double tol = 1e-9;
+  QVERIFY2(std::abs(angleBetween(got.mean_deg, want.mean_deg)) < tol, qPrintable(where));
+  QVERIFY2(std::abs(got.std_deg - want.std_deg) < tol,
+           qPrintable(where + QStringLiteral(" σ %1 vs %2").arg(got.std_deg).arg(want.std_deg)));
+  QVERIFY2(std::abs(got.offset_mean_deg - want.offset_mean_deg) < tol, qPrintable(where));
+  QVERIFY2(std::abs(got.min_offset_deg - want.min_offset_deg) < tol, qPrintable(where));
+  QVERIFY2(std::abs(got.max_offset_deg - want.max_offset_deg) < tol, qPrintable(where));
+  QVERIFY(std::abs(angleBetween(got.min_deg, want.min_deg)) < tol);
+  QVERIFY(std::abs(angleBetween(got.max_deg, want.max_deg)) < tol);
+  // The fields the Inspector shows hold the circular numbers.
+  QCOMPARE(s.mean, got.mean_deg);
+  QCOMPARE(s.std, got.std_deg);
+  QCOMPARE(s.min, got.mean_deg + got.min_offset_deg);
+  QCOMPARE(s.max, got.mean_deg + got.max_offset_deg);
+  QVERIFY(s.min <= s.mean && s.mean <= s.max);
+}
+
+}  // namespace
+
+void ToolsRangeStatsTest::angleIndexMatchesTheCircularScanOnRandomRanges() {
+  std::mt19937 prng(42);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  const std::size_t n = 24 * RangeStatsIndex::kBlockSamples + 517;
+  // Four series, each wrapped to (−180, 180]: noise at the seam; a random walk that wanders
+  // across it and back; a spin of a few turns; a still 170° with bursts to its antipode.
+  std::vector<std::vector<double>> series(4, std::vector<double>(n));
+  double walk = 175.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    series[0][i] = wrap(180.0 + 0.02 * normal(prng));
+    walk += 0.4 * normal(prng);
+    series[1][i] = wrap(walk);
+    series[2][i] = wrap(-90.0 + 2000.0 * static_cast<double>(i) / n + 0.5 * normal(prng));
+    const bool burst = (i / 700) % 9 == 4;
+    series[3][i] = wrap((burst ? -10.0 : 170.0) + 0.3 * normal(prng));
+  }
+  std::uniform_int_distribution<std::size_t> pick(0, n);
+  for (const std::vector<double>& v : series) {
+    const RangeStatsIndex index = RangeStatsIndex::build(v, CurveScale::kWrappedAngleDeg);
+    QCOMPARE(index.scale(), CurveScale::kWrappedAngleDeg);
+    for (int trial = 0; trial < 150; ++trial) {
+      std::size_t a = pick(prng), b = pick(prng);
+      if (a > b) std::swap(a, b);
+      if (a == b) continue;
+      checkAngleRange(index, v, a, b);
+      if (QTest::currentTestFailed()) return;
+    }
+    checkAngleRange(index, v, 0, n);
+    checkAngleRange(index, v, RangeStatsIndex::kBlockSamples, 3 * RangeStatsIndex::kBlockSamples);
+    checkAngleRange(index, v, 5, 6);
+    // The linear numbers of an angle index are those of a linear index, but for the four the
+    // circular ones replace.
+    const RangeStats linear = RangeStatsIndex::build(v).stats(100, n - 100);
+    const RangeStats angle = index.stats(100, n - 100);
+    QCOMPARE(angle.rms, linear.rms);
+    QVERIFY(!linear.circular.has_value());
+  }
+}
+
+void ToolsRangeStatsTest::upsideDownStillSensorIsAt180NotAt0() {
+  // The roll of a still sensor upside down through a 2 Hz low-pass: 180° ± 0.016°, every
+  // other sample on the far side of the seam. Linear statistics report it at ≈ 0° ± 180°.
+  std::mt19937 prng(42);
+  std::normal_distribution<double> noise(0.0, 0.016);
+  std::vector<double> roll(10 * RangeStatsIndex::kBlockSamples + 11);
+  for (double& r : roll) r = wrap(180.0 + noise(prng));
+  const RangeStats linear = RangeStatsIndex::build(roll).stats(3, roll.size() - 3);
+  QVERIFY(linear.std > 170.0);
+  const RangeStats s =
+      RangeStatsIndex::build(roll, CurveScale::kWrappedAngleDeg).stats(3, roll.size() - 3);
+  QVERIFY(s.circular && s.circular->mean_defined);
+  QVERIFY(std::abs(angleBetween(s.mean, 180.0)) < 0.002);
+  QVERIFY(std::abs(s.std - 0.016) < 0.001);
+  QVERIFY(s.max - s.min < 0.2);
+  QVERIFY(s.circular->min_deg > 179.9 && s.circular->max_deg < -179.9);  // the arc's ends
+  QCOMPARE(computeRangeStats(roll, CurveScale::kWrappedAngleDeg).count, roll.size());
+}
+
+void ToolsRangeStatsTest::angleRangesWithoutAMeanSayUndefined() {
+  // Four quarter turns repeated: every range of a multiple of four samples cancels out.
+  std::vector<double> v(3 * RangeStatsIndex::kBlockSamples);
+  for (std::size_t i = 0; i < v.size(); ++i) v[i] = wrap(-90.0 + 90.0 * static_cast<double>(i % 4));
+  const RangeStatsIndex index = RangeStatsIndex::build(v, CurveScale::kWrappedAngleDeg);
+  for (const auto& [a, b] : {std::pair<std::size_t, std::size_t>{0, v.size()}, {4, 2052}, {1, 9}}) {
+    const RangeStats s = index.stats(a, b);
+    QCOMPARE(s.count, b - a);
+    QVERIFY(s.circular && !s.circular->mean_defined);
+    QVERIFY(std::isnan(s.mean) && std::isnan(s.std) && std::isnan(s.min) && std::isnan(s.max));
+  }
+  const RangeStats some = index.stats(0, 2051);  // three left over: a mean exists
+  QVERIFY(some.circular && some.circular->mean_defined);
+  QCOMPARE(index.stats(7, 7).count, std::size_t{0});
+}
+
+void ToolsRangeStatsTest::aNonFiniteAngleSpoilsOnlyTheRangesHoldingIt() {
+  std::vector<double> v(6 * RangeStatsIndex::kBlockSamples, 10.0);
+  const std::size_t bad = 3 * RangeStatsIndex::kBlockSamples + 5;
+  v[bad] = std::nan("");
+  const RangeStatsIndex index = RangeStatsIndex::build(v, CurveScale::kWrappedAngleDeg);
+  QVERIFY(!index.stats(0, v.size()).circular->mean_defined);
+  QVERIFY(!index.stats(bad, bad + 1).circular->mean_defined);
+  const RangeStats before = index.stats(0, bad);
+  QVERIFY(before.circular->mean_defined);
+  QVERIFY(std::abs(before.mean - 10.0) < 1e-12);
+  const RangeStats after = index.stats(bad + 1, v.size());
+  QVERIFY(after.circular->mean_defined);
+  QVERIFY(std::abs(after.mean - 10.0) < 1e-12);
 }
 
 QTEST_MAIN(ToolsRangeStatsTest)
