@@ -106,9 +106,9 @@ Status filtfiltChannels(const Sos& sos, std::span<const std::span<const double>>
   if (n <= pad) {
     return Error::input(
         "a signal of " + std::to_string(n) + " samples is too short for this zero-phase " +
-        "filter: it must be longer than the pad length, " + std::to_string(pad) +
-        " samples (scipy: x.shape[-1] must be greater than padlen); use a longer recording, a " +
-        "lower filter order, or a shorter pad length");
+        "filter: it must be longer than the " + std::to_string(pad) +
+        " samples the filter adds at each end before running forwards and backwards; use a " +
+        "longer recording, a lower filter order, or a shorter pad length");
   }
 
   const SosState zi = sosfiltZi(sos);

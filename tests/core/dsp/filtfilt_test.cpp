@@ -104,7 +104,9 @@ TEST(Filtfilt, TooShortASignalIsRefusedWithAnActionableMessage) {
   EXPECT_EQ(y.error().kind, ErrorKind::kInput);
   const std::string& m = y.error().message;
   EXPECT_NE(m.find("18 samples is too short"), std::string::npos) << m;
-  EXPECT_NE(m.find("longer than the pad length, 18 samples"), std::string::npos) << m;
+  EXPECT_NE(m.find("longer than the 18 samples the filter adds at each end"), std::string::npos)
+      << m;
+  EXPECT_EQ(m.find("padlen"), std::string::npos) << m;  // plain words, not scipy's
   EXPECT_NE(m.find("lower filter order"), std::string::npos) << m;
   const std::vector<double> x19(19, 1.0);
   EXPECT_TRUE(filtfilt(sos, x19).ok());  // one more sample is enough, as in scipy
