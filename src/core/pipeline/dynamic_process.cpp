@@ -283,6 +283,11 @@ Status runDynamic(const Session& session, const analysis::CalibratedSeries& seri
       if (s.error().kind != ErrorKind::kCancelled) s.error().file = session.source_path;
       return s;
     }
+    if (auto warning = lowpassTransientWarning(n, r.sample_rate_hz, o.filter.lowpass_hz,
+                                               o.filter.order, o.filter.zero_phase,
+                                               "--lowpass")) {
+      r.warnings.push_back(std::move(*warning));
+    }
   }
 
   constraintCheck(o, r);

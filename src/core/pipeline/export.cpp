@@ -11,6 +11,9 @@ namespace {
 
 using detail::number;
 
+// The most columns a table converts and owns: three flags and the reliability's two.
+constexpr std::size_t kOwnedColumns = 5;
+
 Error missing(std::string_view what) {
   return Error::usage("the result has no " + std::string(what) +
                       " (the run did not compute it: see ResultContents)");
@@ -22,6 +25,27 @@ bool view(std::vector<io::CsvColumn>& columns, const char* name,
   if (values.empty()) return false;
   columns.push_back({name, values});
   return true;
+}
+
+// What the static mode's low-pass filtered: " (angles)" when every sample was filtered (one
+// pass over a session without unreliable samples), else how it went around them or across.
+std::string lowpassScope(const ProcessingOptions& o, const ProcessingResult& r) {
+  const ProcessingSummary& s = r.summary;
+  if (o.filter.across_unreliable) {
+    return s.unreliable > 0 ? " (angles, across " + std::to_string(s.unreliable) +
+                                  " unreliable samples)"
+                            : " (angles)";
+  }
+  if (s.unfiltered == 0) return " (angles)";
+  std::string text = " (angles: " + std::to_string(s.lowpass_stretches) +
+                     " reliable stretches filtered apart; " + std::to_string(s.unfiltered) +
+                     " samples unfiltered: " + std::to_string(s.unreliable) +
+                     " moving or without an attitude";
+  if (s.short_stretches > 0) {
+    text += ", " + std::to_string(s.unfiltered - s.unreliable) + " in " +
+            std::to_string(s.short_stretches) + " stretches too short for the filter";
+  }
+  return text + ")";
 }
 
 }  // namespace
@@ -88,10 +112,15 @@ Result<ExportTable> exportFusion(const ProcessingResult& r, const ExportOptions&
 
 Result<ExportTable> exportTable(const ProcessingResult& r, const ExportOptions& o) {
   ExportTable t;
+  if (o.reliability && r.mode != Mode::kStatic) {
+    return Error::usage("the reliable and filtered columns are the static mode's angles' (the "
+                        "other modes' flags say what their samples are worth)");
+  }
   if (r.mode == Mode::kFusion) return exportFusion(r, o, std::move(t));
   if (o.acceleration || o.gyro_bias) {
     return Error::usage("--with-acceleration and --with-bias belong to the fusion mode");
   }
+  t.owned_.reserve(kOwnedColumns);
   auto& c = t.columns_;
   const bool dynamic = r.mode == Mode::kDynamic;
   if (!dynamic) {
@@ -138,8 +167,8 @@ Result<ExportTable> exportTable(const ProcessingResult& r, const ExportOptions& 
                       {"moving", kFlagMoving},
                       {"disturbed", kFlagDisturbed},
                       {"no_attitude", kFlagNoAttitude}};
-    // Reserved up front: the spans taken below must not move with a reallocation.
-    t.owned_.reserve(bits.size());
+    // Reserved up front (kOwnedColumns): the spans taken below must not move with a
+    // reallocation.
     for (const auto& [name, bit] : bits) {
       std::vector<double>& values = t.owned_.emplace_back(r.flags.size());
       for (std::size_t i = 0; i < r.flags.size(); ++i) values[i] = (r.flags[i] & bit) ? 1 : 0;
@@ -162,6 +191,18 @@ Result<ExportTable> exportTable(const ProcessingResult& r, const ExportOptions& 
     view(c, "field_y", r.field_y);
     view(c, "field_z", r.field_z);
     view(c, "field_norm", r.field_norm);
+  }
+  if (o.reliability) {
+    std::vector<double>& reliable = t.owned_.emplace_back(r.flags.size());
+    std::vector<double>& filtered = t.owned_.emplace_back(r.flags.size());
+    // Whether the run low-passed anything: the flags say where it did not.
+    const bool lowpassed = r.summary.lowpass_stretches > 0;
+    for (std::size_t i = 0; i < r.flags.size(); ++i) {
+      reliable[i] = (r.flags[i] & kUnreliableFlags) ? 0 : 1;
+      filtered[i] = lowpassed && !(r.flags[i] & kFlagUnfiltered) ? 1 : 0;
+    }
+    c.push_back({"reliable", reliable});
+    c.push_back({"filtered", filtered});
   }
   return t;
 }
@@ -215,7 +256,7 @@ std::vector<std::pair<std::string, std::string>> describeRun(const Session& sess
   m.emplace_back("filter", o.filter.lowpass_hz > 0.0
                                ? describeLowpass(o.filter.lowpass_hz, o.filter.order,
                                                  o.filter.zero_phase) +
-                                     (r.mode == Mode::kStatic ? " (angles)"
+                                     (r.mode == Mode::kStatic ? lowpassScope(o, r)
                                                               : " (earth-frame acceleration)")
                                : "none");
   m.emplace_back("prefilter", o.filter.prefilter_hz > 0.0

@@ -5,7 +5,7 @@
 //
 //   static:  time_s,roll_deg,pitch_deg,yaw_deg
 //            [,q_w,q_x,q_y,q_z] [,moving,disturbed,no_attitude,gravity_norm_error_mps2,
-//            field_norm_error,dip_error_deg] [,acc_x_mps2,...,field_norm]
+//            field_norm_error,dip_error_deg] [,acc_x_mps2,...,field_norm] [,reliable,filtered]
 //   dynamic: time_s,ax_mps2,ay_mps2,az_mps2[,vx_mps,vy_mps,vz_mps,px_m,py_m,pz_m]
 //            [,fx_N,fy_N,fz_N,power_W],axial_field_deviation [,theta_deg]
 //            [,q_w,q_x,q_y,q_z] [,disturbed,no_attitude,unconstrained] [,acc_x_mps2,...]
@@ -30,6 +30,10 @@ struct ExportOptions {
   bool angle = false;       // --with-angle (dynamic): θ about the free axis [deg]
   bool acceleration = false;  // --with-acceleration (fusion): earth-frame a (and v, p if computed)
   bool gyro_bias = false;     // --with-bias (fusion): the filter's gyro bias estimate [rad/s]
+  // --with-reliability (static): `reliable` (0/1: the angles mean something, the sample is
+  // neither moving nor without an attitude) and `filtered` (0/1: the angles are the low-pass
+  // output; 0 everywhere without --lowpass), last.
+  bool reliability = false;
 };
 
 // The columns after time_s. Flag columns are converted to 0/1 doubles and owned here; every
@@ -54,7 +58,7 @@ class ExportTable {
 };
 
 // Errors (kUsage): a group asked for that the run did not compute (e.g. quaternions with
-// ResultContents::quaternions off, or the angle in static mode).
+// ResultContents::quaternions off, the angle in static mode, the reliability in dynamic mode).
 Result<ExportTable> exportTable(const ProcessingResult& result, const ExportOptions& options);
 
 // The ProcessingOptions and ResultContents a run needs for these export options: the CLI

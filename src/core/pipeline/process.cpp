@@ -94,12 +94,14 @@ void keepCalibrated(const analysis::CalibratedSeries& series, ProcessingResult& 
 void countFlags(ProcessingResult& r) {
   ProcessingSummary& s = r.summary;
   s.samples = r.flags.size();
-  s.moving = s.disturbed = s.no_attitude = s.unconstrained = 0;
+  s.moving = s.disturbed = s.no_attitude = s.unconstrained = s.unreliable = s.unfiltered = 0;
   for (std::uint8_t f : r.flags) {
     s.moving += (f & kFlagMoving) ? 1 : 0;
     s.disturbed += (f & kFlagDisturbed) ? 1 : 0;
     s.no_attitude += (f & kFlagNoAttitude) ? 1 : 0;
     s.unconstrained += (f & kFlagUnconstrained) ? 1 : 0;
+    s.unfiltered += (f & kFlagUnfiltered) ? 1 : 0;
+    if (r.mode == Mode::kStatic) s.unreliable += (f & kUnreliableFlags) ? 1 : 0;
   }
 }
 
@@ -198,6 +200,11 @@ Result<ProcessingResult> processUniform(const Session& session, const Processing
           !s) {
         if (s.error().kind != ErrorKind::kCancelled) s.error().file = session.source_path;
         return s.error();
+      }
+      if (auto warning = lowpassTransientWarning(n, r.sample_rate_hz, options.filter.prefilter_hz,
+                                                 options.filter.order, options.filter.zero_phase,
+                                                 "--prefilter")) {
+        r.warnings.push_back(std::move(*warning));
       }
     }
     if (options.contents.calibrated) keepCalibrated(*series, r);

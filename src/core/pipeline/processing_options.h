@@ -50,6 +50,14 @@ struct FilterOptions {
   // Forward-backward (zero phase, squared magnitude: the report's way) or causal (forward
   // only, primed on the first sample, what a live display would show).
   bool zero_phase = true;
+  // Static mode's --lowpass and the samples whose angles mean nothing (moving: not
+  // quasi-static, so TRIAD's gravity is wrong; no attitude: interpolated). false: each
+  // reliable stretch between them is filtered on its own and they keep their unfiltered angles
+  // (docs/pipeline.md, "The low-pass and unreliable samples"), so a release shock's angles
+  // are neither smeared over the half-second around it nor smoothed into something that looks
+  // measured. true: one pass over every sample, through them (--lowpass-across-unreliable).
+  // The dynamic mode's low-pass ignores it: its earth-frame acceleration is meant to move.
+  bool across_unreliable = false;
 
   bool isValid(std::string* why) const;
 };

@@ -44,7 +44,15 @@ enum SampleFlag : std::uint8_t {
                                 // interpolated (static) or θ held (dynamic)
   kFlagUnconstrained = 1 << 3,  // dynamic: the field along the free axis moved (constraint)
   kFlagRest = 1 << 4,           // fusion: the filter detected rest (VQF's rest detection)
+  kFlagUnfiltered = 1 << 5,     // static mode with --lowpass: this sample's angles were not
+                                // low-passed (it is unreliable, or its reliable stretch is too
+                                // short for the filter); never set with across_unreliable
 };
+
+// The static mode's unreliable samples: their angles mean nothing (|G| off g, so gravity is
+// not what TRIAD takes it for; or no attitude, so the angles are interpolated). The low-pass
+// filters around them (FilterOptions::across_unreliable) and the charts draw them as such.
+inline constexpr std::uint8_t kUnreliableFlags = kFlagMoving | kFlagNoAttitude;
 
 struct ProcessingSummary {
   std::size_t samples = 0;
@@ -52,6 +60,12 @@ struct ProcessingSummary {
   std::size_t disturbed = 0;       // kFlagDisturbed
   std::size_t no_attitude = 0;     // kFlagNoAttitude
   std::size_t unconstrained = 0;   // kFlagUnconstrained
+  std::size_t unreliable = 0;      // static mode: kUnreliableFlags (moving or no attitude)
+  std::size_t unfiltered = 0;      // kFlagUnfiltered
+  // Static mode's low-pass: the reliable stretches filtered each on its own, and those left
+  // unfiltered because they are too short for the filter (not longer than its pad).
+  std::size_t lowpass_stretches = 0;
+  std::size_t short_stretches = 0;
   // Dynamic mode's constraint check, over every sample [field unit].
   double static_axial_field = 0.0;       // H0·axis
   double rms_axial_deviation = 0.0;
@@ -66,7 +80,9 @@ struct ProcessingResult {
   double sample_rate_hz = 0;  // the filters' and integrals' rate (1 / mean step if irregular)
 
   // Attitude, sensor → earth, Z-Y-X (static and fusion modes) [deg]: roll and yaw in
-  // (−180, 180], pitch in [−90, 90]. Filtered when FilterOptions::lowpass_hz is set (static).
+  // (−180, 180], pitch in [−90, 90]. Filtered when FilterOptions::lowpass_hz is set (static),
+  // each reliable stretch on its own: the samples flagged kFlagUnfiltered hold their
+  // unfiltered angles.
   std::vector<double> roll_deg, pitch_deg, yaw_deg;
   // The same attitude as a unit quaternion (Hamilton, w ≥ 0): static mode, of the output
   // angles (so filtered with them); dynamic mode, C(t) = M·R(t)ᵀ; fusion mode, the filter's.

@@ -7,6 +7,7 @@
 #include "core/attitude/rotation.h"
 #include "core/dsp/butterworth.h"
 #include "core/dsp/filtfilt.h"
+#include "core/dsp/lowpass_fit.h"
 #include "core/dsp/session_filter.h"
 #include "core/dsp/sos_filter.h"
 
@@ -99,6 +100,11 @@ Status lowpassChannels(std::span<const std::span<double>> channels, double rate_
   };
   auto sos = dsp::designButterworth(spec);
   if (!sos) return prefixed(sos.error());
+  if (zero_phase && !channels.empty()) {
+    // Said before filtfilt refuses it, with the order that would fit.
+    auto fit = dsp::fitLowpass(channels[0].size(), rate_hz, cutoff_hz, order);
+    if (fit && !fit->padFits()) return prefixed(Error::input(dsp::describeLowpassFit(*fit)));
+  }
   if (zero_phase) {
     std::vector<std::span<const double>> inputs(channels.begin(), channels.end());
     Status s = dsp::filtfiltChannels(*sos, inputs, channels, {}, progress);
@@ -116,6 +122,15 @@ Status lowpassChannels(std::span<const std::span<double>> channels, double rate_
   }
   if (!reportProgress(progress, 1.0)) return Error::cancelled();
   return {};
+}
+
+std::optional<std::string> lowpassTransientWarning(std::size_t samples, double rate_hz,
+                                                   double cutoff_hz, int order, bool zero_phase,
+                                                   std::string_view what) {
+  if (!zero_phase) return std::nullopt;
+  auto fit = dsp::fitLowpass(samples, rate_hz, cutoff_hz, order);
+  if (!fit || !fit->runs() || fit->settles()) return std::nullopt;
+  return std::string(what) + ": " + dsp::describeLowpassFit(*fit);
 }
 
 std::string describeLowpass(double cutoff_hz, int order, bool zero_phase) {

@@ -3,6 +3,7 @@
 // and wrapping, gap filling, and the Butterworth low-pass of several curves at once. Public so
 // the workbench can apply the same to a curve it holds (and the tests can reach them).
 
+#include <optional>
 #include <span>
 #include <string>
 
@@ -29,10 +30,19 @@ std::size_t fillGaps(std::span<double> values, bool circular);
 // Butterworth low-pass of `channels` (each the same length, in place) at `rate_hz`:
 // zero-phase forward-backward (dsp::filtfiltChannels: scipy's sosfiltfilt) or causal, primed
 // on each channel's first sample so a constant signal passes unchanged. Errors name `what`
-// ("--lowpass: ..."): a cut-off at or above Nyquist, a series too short for the filter's pad.
+// ("--lowpass: ..."): a cut-off at or above Nyquist, a series too short for the filter's pad
+// (in dsp::describeLowpassFit's words: how many samples it needs, which order would fit).
 Status lowpassChannels(std::span<const std::span<double>> channels, double rate_hz,
                        double cutoff_hz, int order, bool zero_phase, std::string_view what,
                        const ProgressCallback& progress = {});
+
+// A warning when a zero-phase low-pass runs on a session too short to be clear of its start-up
+// transients anywhere (dsp::LowpassFit::settles() false, its words, prefixed with `what`);
+// nullopt when it is, for a causal filter, and when the filter cannot run at all (that is an
+// error of lowpassChannels).
+std::optional<std::string> lowpassTransientWarning(std::size_t samples, double rate_hz,
+                                                   double cutoff_hz, int order, bool zero_phase,
+                                                   std::string_view what);
 
 // "butterworth lowpass order 5, 2 Hz, zero-phase" (the same words as dsp::describeFilter).
 std::string describeLowpass(double cutoff_hz, int order, bool zero_phase);

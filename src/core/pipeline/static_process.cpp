@@ -1,5 +1,6 @@
-// Static mode (seed-methods §5): the attitude of every sample, its confidence, the gaps
-// interpolated, the low-pass of the angle series, the quaternions of the output angles.
+// Static mode (docs/method.md §5): the attitude of every sample, its confidence, the gaps
+// interpolated, the low-pass of the angle series (each reliable stretch on its own), the
+// quaternions of the output angles.
 
 #include <algorithm>
 #include <cmath>
@@ -9,6 +10,8 @@
 
 #include "core/attitude/static_batch.h"
 #include "core/common/parallel.h"
+#include "core/dsp/butterworth.h"
+#include "core/dsp/sos.h"
 #include "core/pipeline/series_ops.h"
 #include "core/pipeline/steps.h"
 
@@ -141,6 +144,117 @@ Status attitudeBlocks(const CalibratedBlocks& blocks, const analysis::Calibrated
   return {};
 }
 
+// The low-pass of one stretch [begin, end) of the angles, in place. Roll and yaw are unwrapped
+// first: filtering across the ±180° seam would average 179° and −179° to 0° (yaw as the
+// output contract asks; roll has the same seam, met by every pose upside down). Pitch has none:
+// it stays in [−90°, 90°], clamped after the filter, whose overshoot could step past the pole.
+Status lowpassStretch(const ProcessingOptions& o, ProcessingResult& r, std::size_t begin,
+                      std::size_t end, const ProgressCallback& progress) {
+  const std::span<double> roll = std::span(r.roll_deg).subspan(begin, end - begin);
+  const std::span<double> pitch = std::span(r.pitch_deg).subspan(begin, end - begin);
+  const std::span<double> yaw = std::span(r.yaw_deg).subspan(begin, end - begin);
+  unwrapDeg(roll);
+  unwrapDeg(yaw);
+  const std::span<double> angles[] = {roll, pitch, yaw};
+  if (Status s = lowpassChannels(angles, r.sample_rate_hz, o.filter.lowpass_hz, o.filter.order,
+                                 o.filter.zero_phase, "--lowpass", progress);
+      !s) {
+    return s;
+  }
+  wrapDeg(roll);
+  wrapDeg(yaw);
+  for (double& p : pitch) p = std::clamp(p, -90.0, 90.0);
+  return {};
+}
+
+// --lowpass of the angles (docs/pipeline.md, "The low-pass and unreliable samples"). The
+// unreliable samples (kUnreliableFlags) cut the series into reliable stretches, each filtered
+// on its own with the whole session's rule (zero-phase with scipy's odd pad, or causal primed on
+// its first sample), so no unreliable angle reaches a reliable sample through the filter's
+// response (±0.5 s at 2 Hz) and none is itself smoothed into a value that looks measured: they
+// keep their unfiltered angles, flagged kFlagUnfiltered. A reliable stretch not longer than
+// the pad cannot be filtered: it keeps its angles too, flagged, and one warning counts them.
+// Rejected: bridging the gaps (interpolating across them, filtering, putting the raw values
+// back), which lets the guess across a gap shape the filtered samples on both sides of it; and
+// NaN in the gaps, which the output CSV's readers refuse.
+Status lowpassAngles(const Session& session, const ProcessingOptions& o, ProcessingResult& r,
+                     const ProgressCallback& progress) {
+  const std::size_t n = r.size();
+  const auto at_file = [&session](Status s) {
+    if (!s && s.error().kind != ErrorKind::kCancelled) s.error().file = session.source_path;
+    return s;
+  };
+  if (auto warning = lowpassTransientWarning(n, r.sample_rate_hz, o.filter.lowpass_hz,
+                                             o.filter.order, o.filter.zero_phase, "--lowpass")) {
+    r.warnings.push_back(std::move(*warning));
+  }
+  std::vector<analysis::SampleRange> stretches;
+  for (std::size_t i = 0; i < n;) {
+    if (r.flags[i] & kUnreliableFlags) {
+      ++i;
+      continue;
+    }
+    std::size_t end = i + 1;
+    while (end < n && !(r.flags[end] & kUnreliableFlags)) ++end;
+    stretches.push_back({i, end});
+    i = end;
+  }
+  // One pass over every sample: the same calls, so the same bits, as a session without
+  // unreliable samples; a session too short for the filter fails here, whatever its flags.
+  const bool whole = o.filter.across_unreliable ||
+                     (stretches.size() == 1 && stretches[0].begin == 0 && stretches[0].end == n);
+  if (whole) {
+    if (Status s = at_file(lowpassStretch(o, r, 0, n, progress)); !s) return s;
+    r.summary.lowpass_stretches = 1;
+    return {};
+  }
+  dsp::ButterworthSpec spec;
+  spec.order = o.filter.order;
+  spec.cutoff_hz = o.filter.lowpass_hz;
+  spec.sample_rate_hz = r.sample_rate_hz;
+  auto sos = dsp::designButterworth(spec);
+  if (!sos) return at_file(Error::input("--lowpass: " + sos.error().message));
+  const std::size_t pad = o.filter.zero_phase ? dsp::defaultPadLength(*sos) : 0;
+  if (o.filter.zero_phase && n <= pad) return at_file(lowpassStretch(o, r, 0, n, progress));
+
+  for (std::size_t i = 0; i < n; ++i) {
+    if (r.flags[i] & kUnreliableFlags) r.flags[i] |= kFlagUnfiltered;
+  }
+  std::size_t reliable = 0;
+  for (const analysis::SampleRange& s : stretches) reliable += s.size();
+  std::size_t done = 0;
+  std::size_t short_samples = 0;
+  std::optional<std::size_t> first_short;
+  for (const analysis::SampleRange& s : stretches) {
+    if (s.size() <= pad) {
+      for (std::size_t i = s.begin; i < s.end; ++i) r.flags[i] |= kFlagUnfiltered;
+      ++r.summary.short_stretches;
+      short_samples += s.size();
+      if (!first_short) first_short = s.begin;
+    } else {
+      const double from = static_cast<double>(done) / static_cast<double>(reliable);
+      const double to = static_cast<double>(done + s.size()) / static_cast<double>(reliable);
+      if (Status st = at_file(lowpassStretch(o, r, s.begin, s.end, subProgress(progress, from, to)));
+          !st) {
+        return st;
+      }
+      ++r.summary.lowpass_stretches;
+    }
+    done += s.size();
+  }
+  if (!reportProgress(progress, 1.0)) return Error::cancelled();
+  if (first_short) {
+    r.warnings.push_back(
+        "--lowpass: " + std::to_string(short_samples) + " reliable samples are not filtered: " +
+        std::to_string(r.summary.short_stretches) + " of the stretches between unreliable "
+        "samples are too short for the filter (" + std::to_string(pad) +
+        " samples or fewer at order " + std::to_string(o.filter.order) +
+        "; the first at t = " + number(r.time.at(*first_short), 6) +
+        " s) and keep their unfiltered angles, flagged");
+  }
+  return {};
+}
+
 }  // namespace
 
 Status runStatic(const Session& session, const CalibratedBlocks& blocks,
@@ -186,24 +300,12 @@ Status runStatic(const Session& session, const CalibratedBlocks& blocks,
   }
 
   if (o.filter.lowpass_hz > 0.0) {
-    // Roll and yaw are unwrapped first: filtering across the ±180° seam would average 179°
-    // and −179° to 0°. (interfaces.md asks it for yaw; roll has the same seam, met by every
-    // pose upside down.) Pitch has none: it stays in [−90°, 90°] (clamped after the filter,
-    // whose overshoot could step past the pole).
-    unwrapDeg(r.roll_deg);
-    unwrapDeg(r.yaw_deg);
-    const std::span<double> angles[] = {r.roll_deg, r.pitch_deg, r.yaw_deg};
-    if (Status s = lowpassChannels(angles, r.sample_rate_hz, o.filter.lowpass_hz,
-                                   o.filter.order, o.filter.zero_phase, "--lowpass",
-                                   subProgress(progress, kAttitudeShare,
-                                               kAttitudeShare + kFilterShare));
+    if (Status s = lowpassAngles(session, o, r,
+                                 subProgress(progress, kAttitudeShare,
+                                             kAttitudeShare + kFilterShare));
         !s) {
-      if (s.error().kind != ErrorKind::kCancelled) s.error().file = session.source_path;
       return s;
     }
-    wrapDeg(r.roll_deg);
-    wrapDeg(r.yaw_deg);
-    for (double& p : r.pitch_deg) p = std::clamp(p, -90.0, 90.0);
   }
 
   if (o.contents.quaternions) {

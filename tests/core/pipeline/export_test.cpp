@@ -148,5 +148,43 @@ TEST_F(ExportTest, FlagColumnsAreZeroOrOneFromTheBits) {
   EXPECT_EQ(moved.columns()[0].values.data(), r.roll_deg.data());  // a view, not a copy
 }
 
+// --with-reliability: `reliable` from kUnreliableFlags, `filtered` from kFlagUnfiltered when
+// the run low-passed anything, after every other group; the flag group's owned columns and
+// these two share one store that must not move.
+TEST_F(ExportTest, ReliabilityColumnsComeLastFromTheFlags) {
+  ProcessingResult r = run(static_, Mode::kStatic);
+  r.flags[3] = kFlagMoving | kFlagUnfiltered;
+  r.flags[4] = kFlagNoAttitude | kFlagUnfiltered;
+  r.flags[5] = kFlagDisturbed;
+  r.flags[6] = kFlagUnfiltered;  // a reliable sample in a stretch too short for the filter
+  ExportOptions o;
+  o.flags = o.calibrated = o.quaternion = o.reliability = true;
+  auto t = exportTable(r, o);
+  ASSERT_TRUE(t.ok()) << t.error().toString();
+  const Names n = t->names();
+  ASSERT_EQ(n.size(), 24u);
+  EXPECT_EQ(n[22], "reliable");
+  EXPECT_EQ(n[23], "filtered");
+  const auto& c = t->columns();
+  EXPECT_EQ(c[7].values[3], 1.0);  // moving, still valid beside the two below
+  const std::vector<double> reliable(c[21].values.begin(), c[21].values.begin() + 8);
+  EXPECT_EQ(reliable, (std::vector<double>{1, 1, 1, 0, 0, 1, 1, 1}));
+  // The run was not low-passed: nothing is filtered.
+  for (const double f : c[22].values) ASSERT_EQ(f, 0.0);
+  r.summary.lowpass_stretches = 2;
+  auto lowpassed = exportTable(r, o);
+  ASSERT_TRUE(lowpassed.ok());
+  const std::vector<double> filtered(lowpassed->columns()[22].values.begin(),
+                                     lowpassed->columns()[22].values.begin() + 8);
+  EXPECT_EQ(filtered, (std::vector<double>{1, 1, 1, 0, 0, 1, 0, 1}));
+  // The dynamic mode's samples are not judged so.
+  ProcessingResult d = run(dynamic_, Mode::kDynamic);
+  ExportOptions reliability;
+  reliability.reliability = true;
+  auto refused = exportTable(d, reliability);
+  ASSERT_FALSE(refused.ok());
+  EXPECT_EQ(refused.error().kind, ErrorKind::kUsage);
+}
+
 }  // namespace
 }  // namespace geste::pipeline
