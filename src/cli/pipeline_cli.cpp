@@ -35,6 +35,8 @@ nlohmann::json summaryJson(const char* command, const PipelineCommandOptions& o,
   j["disturbed"] = s.disturbed;
   if (r.mode == pipeline::Mode::kStatic) {
     j["moving"] = s.moving;
+    j["unreliable"] = s.unreliable;
+    j["unfiltered"] = s.unfiltered;
   } else if (r.mode == pipeline::Mode::kFusion) {
     std::size_t rest = 0;
     for (std::uint8_t f : r.flags) rest += (f & pipeline::kFlagRest) ? 1 : 0;
@@ -153,6 +155,7 @@ Status fillProcessingOptions(const PipelineCommandOptions& o, pipeline::Processi
   p.filter.prefilter_hz = o.prefilter_hz;
   p.filter.order = o.order;
   p.filter.zero_phase = !o.causal;
+  p.filter.across_unreliable = o.lowpass_across_unreliable;
   if (p.profile.ratiometric && o.calibration.empty()) {
     return Error::usage("--calibration CALIBRATION.json is required: the " + p.profile.name +
                         " profile's channels are voltages (make one with geste calibrate; "

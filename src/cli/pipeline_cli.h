@@ -26,6 +26,7 @@ struct PipelineCommandOptions {
   double prefilter_hz = 0.0;             // --prefilter [Hz], 0 = off
   int order = 5;                         // --order
   bool causal = false;                   // --causal
+  bool lowpass_across_unreliable = false;  // --lowpass-across-unreliable (attitude)
   pipeline::ExportOptions export_options;  // --with-quaternion, --with-flags, ...
   bool with_metadata = false;            // --with-metadata
   bool json = false;                     // --json

@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "cli_test_support.h"
+#include "core/calibration/source_checksum.h"
 
 namespace geste::cli::testing {
 namespace {
@@ -195,6 +196,109 @@ TEST_F(AttitudeCli, TheThreadCountChangesNoByteOfTheOutput) {
   const Outcome refused = geste({"attitude", path("long.txt"), "--calibration",
                                  path("long.json"), "--threads", "-1", "-o", path("x.csv")});
   EXPECT_EQ(refused.status, 2);
+}
+
+// The columns of a CSV row by header name.
+std::vector<double> column(const std::string& text, const std::string& name) {
+  const std::vector<std::string> l = lines(text);
+  std::size_t header = 0;
+  while (header < l.size() && l[header].rfind("# ", 0) == 0) ++header;
+  std::istringstream names(l.at(header));
+  std::size_t index = 0;
+  for (std::string cell; std::getline(names, cell, ',') && cell != name;) ++index;
+  std::vector<double> out;
+  for (std::size_t i = header + 1; i < l.size(); ++i) out.push_back(row(l[i]).at(index));
+  return out;
+}
+
+// --lowpass on the archery sample: the release shock's samples (moving) are left unfiltered
+// and each reliable stretch is filtered on its own; --with-reliability says which rows are
+// which, the metadata and --json count them, the short stretches are warned about.
+TEST_F(AttitudeCli, LowpassFiltersTheReliableStretchesApart) {
+  const Outcome r = geste({"attitude", sampleData("archery-draw.txt"), "--calibration",
+                           sampleCalibration(), "--lowpass", "2", "--with-flags",
+                           "--with-reliability", "--with-metadata", "--json", "-o",
+                           path("a.csv")});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string text = read(path("a.csv"));
+  EXPECT_EQ(csvHeader(text),
+            "time_s,roll_deg,pitch_deg,yaw_deg,moving,disturbed,no_attitude,"
+            "gravity_norm_error_mps2,field_norm_error,dip_error_deg,reliable,filtered");
+  const nlohmann::json j = parseJsonOut(r);
+  EXPECT_EQ(j["moving"], 406);
+  EXPECT_EQ(j["unreliable"], 406);
+  EXPECT_EQ(j["unfiltered"], 446);
+  EXPECT_NE(text.find("# filter: butterworth lowpass order 5, 2 Hz, zero-phase (angles: 5 "
+                      "reliable stretches filtered apart; 446 samples unfiltered: 406 moving or "
+                      "without an attitude, 40 in 13 stretches too short for the filter)\n"),
+            std::string::npos);
+  EXPECT_NE(r.err.find("geste: warning: --lowpass: 40 reliable samples are not filtered"),
+            std::string::npos)
+      << r.err;
+  const std::vector<double> moving = column(text, "moving");
+  const std::vector<double> reliable = column(text, "reliable");
+  const std::vector<double> filtered = column(text, "filtered");
+  ASSERT_EQ(reliable.size(), 2960u);
+  std::size_t unfiltered = 0;
+  for (std::size_t i = 0; i < reliable.size(); ++i) {
+    ASSERT_EQ(reliable[i], 1.0 - moving[i]) << i;
+    if (moving[i] == 1.0) {
+      ASSERT_EQ(filtered[i], 0.0) << i;
+    }
+    unfiltered += filtered[i] == 0.0 ? 1 : 0;
+  }
+  EXPECT_EQ(unfiltered, 446u);
+  EXPECT_EQ(reliable[2401], 0.0);  // t = 12.005 s: the release jolt
+  EXPECT_EQ(filtered[2390], 1.0);  // t = 11.95 s: the anchor, filtered
+
+  // Without --lowpass nothing is filtered.
+  const Outcome plain = geste({"attitude", sampleData("archery-draw.txt"), "--calibration",
+                               sampleCalibration(), "--with-reliability", "-o", path("b.csv")});
+  ASSERT_EQ(plain.status, 0) << plain.err;
+  for (const double f : column(read(path("b.csv")), "filtered")) ASSERT_EQ(f, 0.0);
+  // The dynamic mode has no such columns.
+  EXPECT_EQ(geste({"dynamic", sampleData("dynamic-z.txt"), "--calibration", sampleCalibration(),
+                   "--axis", "z", "--with-reliability", "-o", path("c.csv")})
+                .status,
+            2);
+}
+
+// --lowpass-across-unreliable is one pass over every sample: the bytes geste wrote before the
+// low-pass filtered around unreliable samples. The digest is of the file made by the build of
+// commit 1350c3c (the last without the rule) with
+//   geste attitude data/archery-draw.txt --calibration data/calibration-tumble.truth-calibration.json
+//         --lowpass 2 --with-flags -o OUT.csv
+// (the filters give the same bits on every machine: docs/dsp.md, "The kernel").
+TEST_F(AttitudeCli, LowpassAcrossUnreliableWritesTheOnePassBytes) {
+  const Outcome r = geste({"attitude", sampleData("archery-draw.txt"), "--calibration",
+                           sampleCalibration(), "--lowpass", "2", "--lowpass-across-unreliable",
+                           "--with-flags", "-o", path("a.csv")});
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(r.err.empty()) << r.err;
+  EXPECT_EQ(calib::sha256Hex(read(path("a.csv"))),
+            "fb1d3e3ac89202194222c6e2297b4948ab62d09b19c0a2f65f1bf701d5346456");
+  const Outcome stretched = geste({"attitude", sampleData("archery-draw.txt"), "--calibration",
+                                   sampleCalibration(), "--lowpass", "2", "--with-flags", "-o",
+                                   path("b.csv")});
+  ASSERT_EQ(stretched.status, 0) << stretched.err;
+  EXPECT_NE(read(path("a.csv")), read(path("b.csv")));
+}
+
+// A session without unreliable samples gives the same bytes either way (one stretch).
+TEST_F(AttitudeCli, WithoutUnreliableSamplesTheRuleChangesNoByte) {
+  for (const char* order : {"5", "2"}) {
+    const Outcome a = geste({"attitude", sampleData("static-poses.txt"), "--calibration",
+                             sampleCalibration(), "--lowpass", "2", "--order", order,
+                             "--with-flags", "--with-metadata", "-o", path("a.csv")});
+    const Outcome b = geste({"attitude", sampleData("static-poses.txt"), "--calibration",
+                             sampleCalibration(), "--lowpass", "2", "--order", order,
+                             "--with-flags", "--with-metadata", "--lowpass-across-unreliable",
+                             "-o", path("b.csv")});
+    ASSERT_EQ(a.status, 0) << a.err;
+    ASSERT_EQ(b.status, 0) << b.err;
+    EXPECT_TRUE(read(path("a.csv")) == read(path("b.csv"))) << order;
+    EXPECT_NE(read(path("a.csv")).find("zero-phase (angles)\n"), std::string::npos);
+  }
 }
 
 }  // namespace
