@@ -125,10 +125,11 @@ void ExportCsvTest::staticEveryColumnFilteredWithMetadataIsTheCliFile() {
                   QStringLiteral("--lowpass"), QStringLiteral("4"), QStringLiteral("--prefilter"),
                   QStringLiteral("20"), QStringLiteral("--order"), QStringLiteral("3"),
                   QStringLiteral("--with-quaternion"), QStringLiteral("--with-flags"),
-                  QStringLiteral("--with-calibrated"), QStringLiteral("--with-metadata"),
-                  QStringLiteral("-o"), cli}));
+                  QStringLiteral("--with-calibrated"), QStringLiteral("--with-reliability"),
+                  QStringLiteral("--with-metadata"), QStringLiteral("-o"), cli}));
   const QByteArray expected = slurp(cli);
   QVERIFY(expected.startsWith("# software: geste "));
+  QVERIFY(expected.contains(",field_norm,reliable,filtered\n"));
   QVERIFY(expected.contains("# filter: "));
   QVERIFY(expected.contains(",q_w,q_x,q_y,q_z,moving,disturbed,no_attitude,"));
   QVERIFY(slurp(gui) == expected);

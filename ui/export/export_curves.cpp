@@ -15,6 +15,7 @@ pipeline::ExportOptions everythingIn(const pipeline::ProcessingResult& r) {
   o.flags = r.mode == pipeline::Mode::kDynamic || !r.gravity_norm_error_mps2.empty();
   o.calibrated = !r.acc_x_mps2.empty();
   o.angle = r.mode == pipeline::Mode::kDynamic && !r.theta_deg.empty();
+  o.reliability = r.mode == pipeline::Mode::kStatic;
   return o;
 }
 
@@ -90,7 +91,8 @@ std::string columnUnit(const std::string& column) {
   static const std::map<std::string, std::string> kExact = {
       {"q_w", "1"},           {"q_x", "1"},         {"q_y", "1"},
       {"q_z", "1"},           {"moving", "1"},      {"disturbed", "1"},
-      {"no_attitude", "1"},   {"unconstrained", "1"}, {"field_x", "|Ht|"},
+      {"no_attitude", "1"},   {"unconstrained", "1"}, {"reliable", "1"},
+      {"filtered", "1"},      {"field_x", "|Ht|"},
       {"field_y", "|Ht|"},    {"field_z", "|Ht|"},  {"field_norm", "|Ht|"},
       {"field_norm_error", "|Ht|"}, {"axial_field_deviation", "|Ht|"}};
   if (auto it = kExact.find(column); it != kExact.end()) return it->second;
@@ -140,6 +142,8 @@ QString curveDescription(const ExportCurve& curve) {
       {"disturbed", QT_TRANSLATE_NOOP("geste::app::ExportCurves", "Magnetic disturbance (flag)")},
       {"no_attitude", QT_TRANSLATE_NOOP("geste::app::ExportCurves", "No attitude (flag)")},
       {"unconstrained", QT_TRANSLATE_NOOP("geste::app::ExportCurves", "Unconstrained (flag)")},
+      {"reliable", QT_TRANSLATE_NOOP("geste::app::ExportCurves", "Reliable (flag)")},
+      {"filtered", QT_TRANSLATE_NOOP("geste::app::ExportCurves", "Low-passed (flag)")},
       {"gravity_norm_error_mps2",
        QT_TRANSLATE_NOOP("geste::app::ExportCurves", "Gravity norm error")},
       {"field_norm_error", QT_TRANSLATE_NOOP("geste::app::ExportCurves", "Field norm error")},
