@@ -1,5 +1,6 @@
 #include "core/pipeline/series_ops.h"
 
+#include <cassert>
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -131,6 +132,37 @@ std::optional<std::string> lowpassTransientWarning(std::size_t samples, double r
   auto fit = dsp::fitLowpass(samples, rate_hz, cutoff_hz, order);
   if (!fit || !fit->runs() || fit->settles()) return std::nullopt;
   return std::string(what) + ": " + dsp::describeLowpassFit(*fit);
+}
+
+std::vector<double> oddExtensionAboutFit(std::span<const double> x, std::size_t length,
+                                         std::size_t fit_window, bool at_start) {
+  const std::size_t n = x.size();
+  assert(length < n && fit_window >= 1 && fit_window <= n);
+  // The line through the window, about its centre (well conditioned for any window), read at
+  // the end sample: a + b·(end − centre).
+  const std::size_t first = at_start ? 0 : n - fit_window;
+  const double centre = 0.5 * static_cast<double>(fit_window - 1);
+  double mean = 0.0;
+  for (std::size_t i = 0; i < fit_window; ++i) mean += x[first + i];
+  mean /= static_cast<double>(fit_window);
+  double sxy = 0.0;
+  double sxx = 0.0;
+  for (std::size_t i = 0; i < fit_window; ++i) {
+    const double u = static_cast<double>(i) - centre;
+    sxy += u * (x[first + i] - mean);
+    sxx += u * u;
+  }
+  const double slope = sxx > 0.0 ? sxy / sxx : 0.0;
+  const double end_value = mean + slope * (at_start ? -centre : centre);
+  std::vector<double> out(length);
+  for (std::size_t k = 1; k <= length; ++k) {
+    if (at_start) {
+      out[length - k] = 2.0 * end_value - x[k];
+    } else {
+      out[k - 1] = 2.0 * end_value - x[n - 1 - k];
+    }
+  }
+  return out;
 }
 
 std::string describeLowpass(double cutoff_hz, int order, bool zero_phase) {

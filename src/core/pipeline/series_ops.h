@@ -6,6 +6,7 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <vector>
 
 #include "core/common/progress.h"
 #include "core/common/result.h"
@@ -43,6 +44,17 @@ Status lowpassChannels(std::span<const std::span<double>> channels, double rate_
 std::optional<std::string> lowpassTransientWarning(std::size_t samples, double rate_hz,
                                                    double cutoff_hz, int order, bool zero_phase,
                                                    std::string_view what);
+
+// The end of a series next to a gap (static_process.cpp's reliable stretches): `length`
+// samples continuing `x` past its start (at_start) or its end, the odd reflection of x about
+// the end point of a least-squares line through its first or last `fit_window` samples:
+// e_k = 2·x̂ − x[k] (start) or 2·x̂ − x[n − 1 − k] (end), k = 1..length, written in time order
+// (the start's e_length first). Value and slope run on across the end as with scipy's odd pad,
+// but about a fitted point rather than the last sample, so that one sample's noise does not
+// become the level of the whole extension. `length` < x.size(); fit_window in 1..x.size()
+// (1: x̂ is the end sample itself, scipy's odd extension).
+std::vector<double> oddExtensionAboutFit(std::span<const double> x, std::size_t length,
+                                         std::size_t fit_window, bool at_start);
 
 // "butterworth lowpass order 5, 2 Hz, zero-phase" (the same words as dsp::describeFilter).
 std::string describeLowpass(double cutoff_hz, int order, bool zero_phase);

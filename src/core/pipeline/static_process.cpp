@@ -11,6 +11,7 @@
 #include "core/attitude/static_batch.h"
 #include "core/common/parallel.h"
 #include "core/dsp/butterworth.h"
+#include "core/dsp/lowpass_fit.h"
 #include "core/dsp/sos.h"
 #include "core/pipeline/series_ops.h"
 #include "core/pipeline/steps.h"
@@ -144,22 +145,78 @@ Status attitudeBlocks(const CalibratedBlocks& blocks, const analysis::Calibrated
   return {};
 }
 
+// How a reliable stretch's ends next to a gap are extended (zero-phase only): by the odd
+// reflection of the stretch about a line fitted to its last kFitCutoffPeriods / cut-off
+// seconds (0.2 s at 2 Hz), over one pass's settling time (dsp::lowpassSettleSeconds: 1.1 s at
+// 2 Hz order 5) or the stretch's length − 1 if shorter. The session's own ends keep scipy's
+// pad, so a stretch that is the whole session is filtered exactly as one pass.
+//
+// Why not scipy's 18-sample pad at a gap too: a session's ends are usually at rest, a gap's
+// are in the middle of a motion (the flags say so), and the start-up transient of a short pad
+// then biases the filtered angles far more than the noise it removes (the archery raise, whose
+// flags flicker: reliable roll and pitch 6.7° and 8.6° off the truth with it, 0.7° and 1.1°
+// with the reflection, the raw angles' 0.7° and 1.1°). A reflection about the last sample
+// itself (scipy's odd pad, made long) would carry that one sample's noise into the level of
+// the whole extension (the anchor's yaw before the shot: 0.29° off instead of 0.08°).
+constexpr double kFitCutoffPeriods = 0.4;
+
+struct GapEnds {
+  bool before = false;  // an unreliable sample just before the stretch
+  bool after = false;   // just after
+  std::size_t reflection = 0;  // samples of each gap end's extension (before the size cap)
+  std::size_t fit_window = 1;  // samples of the line fitted at each gap end
+};
+
 // The low-pass of one stretch [begin, end) of the angles, in place. Roll and yaw are unwrapped
 // first: filtering across the ±180° seam would average 179° and −179° to 0° (yaw as the
 // output contract asks; roll has the same seam, met by every pose upside down). Pitch has none:
 // it stays in [−90°, 90°], clamped after the filter, whose overshoot could step past the pole.
 Status lowpassStretch(const ProcessingOptions& o, ProcessingResult& r, std::size_t begin,
-                      std::size_t end, const ProgressCallback& progress) {
-  const std::span<double> roll = std::span(r.roll_deg).subspan(begin, end - begin);
-  const std::span<double> pitch = std::span(r.pitch_deg).subspan(begin, end - begin);
-  const std::span<double> yaw = std::span(r.yaw_deg).subspan(begin, end - begin);
+                      std::size_t end, const GapEnds& gaps, const ProgressCallback& progress) {
+  const std::size_t n = end - begin;
+  const std::span<double> roll = std::span(r.roll_deg).subspan(begin, n);
+  const std::span<double> pitch = std::span(r.pitch_deg).subspan(begin, n);
+  const std::span<double> yaw = std::span(r.yaw_deg).subspan(begin, n);
   unwrapDeg(roll);
   unwrapDeg(yaw);
   const std::span<double> angles[] = {roll, pitch, yaw};
-  if (Status s = lowpassChannels(angles, r.sample_rate_hz, o.filter.lowpass_hz, o.filter.order,
-                                 o.filter.zero_phase, "--lowpass", progress);
-      !s) {
-    return s;
+  const bool extend = o.filter.zero_phase && (gaps.before || gaps.after);
+  if (!extend) {
+    if (Status s = lowpassChannels(angles, r.sample_rate_hz, o.filter.lowpass_hz,
+                                   o.filter.order, o.filter.zero_phase, "--lowpass", progress);
+        !s) {
+      return s;
+    }
+  } else {
+    const std::size_t length = std::min(gaps.reflection, n - 1);
+    const std::size_t window = std::min(gaps.fit_window, n);
+    const std::size_t left = gaps.before ? length : 0;
+    const std::size_t right = gaps.after ? length : 0;
+    std::vector<std::vector<double>> extended(3);
+    for (int c = 0; c < 3; ++c) {
+      std::vector<double>& e = extended[static_cast<std::size_t>(c)];
+      e.reserve(left + n + right);
+      if (left > 0) {
+        const std::vector<double> head = oddExtensionAboutFit(angles[c], left, window, true);
+        e.insert(e.end(), head.begin(), head.end());
+      }
+      e.insert(e.end(), angles[c].begin(), angles[c].end());
+      if (right > 0) {
+        const std::vector<double> tail = oddExtensionAboutFit(angles[c], right, window, false);
+        e.insert(e.end(), tail.begin(), tail.end());
+      }
+    }
+    const std::span<double> spans[] = {extended[0], extended[1], extended[2]};
+    if (Status s = lowpassChannels(spans, r.sample_rate_hz, o.filter.lowpass_hz,
+                                   o.filter.order, true, "--lowpass", progress);
+        !s) {
+      return s;
+    }
+    for (int c = 0; c < 3; ++c) {
+      const std::vector<double>& e = extended[static_cast<std::size_t>(c)];
+      std::copy(e.begin() + static_cast<std::ptrdiff_t>(left),
+                e.begin() + static_cast<std::ptrdiff_t>(left + n), angles[c].begin());
+    }
   }
   wrapDeg(roll);
   wrapDeg(yaw);
@@ -169,11 +226,11 @@ Status lowpassStretch(const ProcessingOptions& o, ProcessingResult& r, std::size
 
 // --lowpass of the angles (docs/pipeline.md, "The low-pass and unreliable samples"). The
 // unreliable samples (kUnreliableFlags) cut the series into reliable stretches, each filtered
-// on its own with the whole session's rule (zero-phase with scipy's odd pad, or causal primed on
-// its first sample), so no unreliable angle reaches a reliable sample through the filter's
-// response (±0.5 s at 2 Hz) and none is itself smoothed into a value that looks measured: they
-// keep their unfiltered angles, flagged kFlagUnfiltered. A reliable stretch not longer than
-// the pad cannot be filtered: it keeps its angles too, flagged, and one warning counts them.
+// on its own (zero-phase, its gap ends extended as GapEnds says; or causal, primed on its first
+// sample), so no unreliable angle reaches a reliable sample through the filter's response
+// (±0.5 s at 2 Hz) and none is itself smoothed into a value that looks measured: they keep
+// their unfiltered angles, flagged kFlagUnfiltered. A reliable stretch not longer than scipy's
+// pad is not filtered: it keeps its angles too, flagged, and one warning counts them.
 // Rejected: bridging the gaps (interpolating across them, filtering, putting the raw values
 // back), which lets the guess across a gap shape the filtered samples on both sides of it; and
 // NaN in the gaps, which the output CSV's readers refuse.
@@ -204,7 +261,7 @@ Status lowpassAngles(const Session& session, const ProcessingOptions& o, Process
   const bool whole = o.filter.across_unreliable ||
                      (stretches.size() == 1 && stretches[0].begin == 0 && stretches[0].end == n);
   if (whole) {
-    if (Status s = at_file(lowpassStretch(o, r, 0, n, progress)); !s) return s;
+    if (Status s = at_file(lowpassStretch(o, r, 0, n, {}, progress)); !s) return s;
     r.summary.lowpass_stretches = 1;
     return {};
   }
@@ -215,7 +272,16 @@ Status lowpassAngles(const Session& session, const ProcessingOptions& o, Process
   auto sos = dsp::designButterworth(spec);
   if (!sos) return at_file(Error::input("--lowpass: " + sos.error().message));
   const std::size_t pad = o.filter.zero_phase ? dsp::defaultPadLength(*sos) : 0;
-  if (o.filter.zero_phase && n <= pad) return at_file(lowpassStretch(o, r, 0, n, progress));
+  if (o.filter.zero_phase && n <= pad) return at_file(lowpassStretch(o, r, 0, n, {}, progress));
+  GapEnds gap_ends;
+  if (o.filter.zero_phase) {
+    gap_ends.reflection = static_cast<std::size_t>(std::ceil(
+        dsp::lowpassSettleSeconds(r.sample_rate_hz, o.filter.lowpass_hz, o.filter.order) *
+        r.sample_rate_hz));
+    gap_ends.fit_window = std::max<std::size_t>(
+        1, static_cast<std::size_t>(
+               std::lround(kFitCutoffPeriods * r.sample_rate_hz / o.filter.lowpass_hz)));
+  }
 
   for (std::size_t i = 0; i < n; ++i) {
     if (r.flags[i] & kUnreliableFlags) r.flags[i] |= kFlagUnfiltered;
@@ -232,9 +298,13 @@ Status lowpassAngles(const Session& session, const ProcessingOptions& o, Process
       short_samples += s.size();
       if (!first_short) first_short = s.begin;
     } else {
+      GapEnds ends = gap_ends;
+      ends.before = s.begin > 0;
+      ends.after = s.end < n;
       const double from = static_cast<double>(done) / static_cast<double>(reliable);
       const double to = static_cast<double>(done + s.size()) / static_cast<double>(reliable);
-      if (Status st = at_file(lowpassStretch(o, r, s.begin, s.end, subProgress(progress, from, to)));
+      if (Status st = at_file(
+              lowpassStretch(o, r, s.begin, s.end, ends, subProgress(progress, from, to)));
           !st) {
         return st;
       }

@@ -167,6 +167,34 @@ TEST(SeriesOps, CircularGapsTakeTheShortWayRound) {
   EXPECT_DOUBLE_EQ(linear[1], 0.0);  // the same gap, not circular: through 0
 }
 
+// The odd extension about a fitted end point: a straight line runs on exactly; a noisy one
+// runs on about the fitted line (not about its last, noisy sample); a window of 1 is scipy's
+// odd extension about the end sample.
+TEST(SeriesOps, OddExtensionAboutAFitContinuesTheLine) {
+  std::vector<double> line(50);
+  for (std::size_t i = 0; i < line.size(); ++i) line[i] = 3.0 - 0.25 * static_cast<double>(i);
+  const std::vector<double> after = oddExtensionAboutFit(line, 20, 10, false);
+  const std::vector<double> before = oddExtensionAboutFit(line, 20, 10, true);
+  ASSERT_EQ(after.size(), 20u);
+  for (std::size_t k = 0; k < 20; ++k) {
+    EXPECT_NEAR(after[k], 3.0 - 0.25 * static_cast<double>(50 + k), 1e-12);
+    EXPECT_NEAR(before[k], 3.0 - 0.25 * (static_cast<double>(k) - 20.0), 1e-12);
+  }
+  std::mt19937 prng(42);
+  std::normal_distribution<double> noise(0.0, 0.1);
+  std::vector<double> noisy(line);
+  for (double& v : noisy) v += noise(prng);
+  noisy.back() += 1.0;  // one bad last sample
+  const std::vector<double> fitted = oddExtensionAboutFit(noisy, 10, 40, false);
+  const std::vector<double> scipy_odd = oddExtensionAboutFit(noisy, 10, 1, false);
+  for (std::size_t k = 0; k < 10; ++k) {
+    const double want = 3.0 - 0.25 * static_cast<double>(50 + k);
+    EXPECT_NEAR(fitted[k], want, 0.5) << k;
+    EXPECT_DOUBLE_EQ(scipy_odd[k], 2.0 * noisy.back() - noisy[48 - k]);
+  }
+  EXPECT_GT(std::abs(scipy_odd[0] - (3.0 - 0.25 * 50.0)), 1.5);  // the bad sample, doubled
+}
+
 TEST(SeriesOps, DescribesTheFilterAsTheFilterCommandDoes) {
   EXPECT_EQ(describeLowpass(2.0, 5, true), "butterworth lowpass order 5, 2 Hz, zero-phase");
   EXPECT_NE(describeLowpass(2.0, 5, false).find("causal"), std::string::npos);

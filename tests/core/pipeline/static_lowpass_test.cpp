@@ -151,6 +151,27 @@ TEST(StaticLowpass, ArcheryReleaseIsNotSmearedOverTheAnchor) {
   EXPECT_LT(worstYaw(*after, rest_start, rest_end), 1.0);
   EXPECT_LT(worstYaw(*after, set_start, anchor_end), 0.15);
   EXPECT_LT(worstYaw(*after, last_rest_start, last_rest_end), 0.3);
+  // The moving phases, whose flags flicker into short stretches: the reliable samples stay
+  // within the raw angles' own error (the stretches' gap ends are reflected about a fitted
+  // line, not started from scipy's 18-sample pad, which left roll 6.7° and pitch 8.6° off).
+  const auto [raise_start, raise_end] = phase(truth, "raise");
+  const auto [follow_start, follow_end] = phase(truth, "follow-through");
+  for (const auto& [begin, end] : {std::pair{raise_start, raise_end}, {follow_start, follow_end}}) {
+    double worst = 0.0, worst_raw = 0.0;
+    for (std::size_t i = 0; i < after->size(); ++i) {
+      const double t = after->time.at(i);
+      if (t < begin || t >= end || (after->flags[i] & kUnreliableFlags)) continue;
+      const Vec3& want = archery().series[i].euler_deg;
+      worst = std::max({worst, wrapDiff(after->roll_deg[i], want.x()),
+                        std::abs(after->pitch_deg[i] - want.y()),
+                        wrapDiff(after->yaw_deg[i], want.z())});
+      worst_raw = std::max({worst_raw, wrapDiff(raw->roll_deg[i], want.x()),
+                            std::abs(raw->pitch_deg[i] - want.y()),
+                            wrapDiff(raw->yaw_deg[i], want.z())});
+    }
+    EXPECT_LE(worst, worst_raw + 1e-9) << begin;
+    EXPECT_LT(worst, 6.5) << begin;  // the follow-through's pitch: 6.2° raw
+  }
   // The truth JSON's holds: the mean yaw of the last rest is its 12°.
   ASSERT_EQ(truth["holds"].size(), 2u);
   double sum = 0.0;
