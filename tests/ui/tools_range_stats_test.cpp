@@ -62,6 +62,7 @@ class ToolsRangeStatsTest : public QObject {
   void upsideDownStillSensorIsAt180NotAt0();
   void angleRangesWithoutAMeanSayUndefined();
   void aNonFiniteAngleSpoilsOnlyTheRangesHoldingIt();
+  void wrappedAnglesAreRollAndYaw();
 };
 
 void ToolsRangeStatsTest::indexMatchesABruteForceScanOnRandomRanges() {
@@ -317,6 +318,14 @@ void ToolsRangeStatsTest::aNonFiniteAngleSpoilsOnlyTheRangesHoldingIt() {
   const RangeStats after = index.stats(bad + 1, v.size());
   QVERIFY(after.circular->mean_defined);
   QVERIFY(std::abs(after.mean - 10.0) < 1e-12);
+}
+
+void ToolsRangeStatsTest::wrappedAnglesAreRollAndYaw() {
+  QCOMPARE(curveScaleOfColumn("roll_deg"), CurveScale::kWrappedAngleDeg);
+  QCOMPARE(curveScaleOfColumn("yaw_deg"), CurveScale::kWrappedAngleDeg);
+  for (const char* linear : {"pitch_deg", "theta_deg", "dip_error_deg", "ax (V)", "q_w", ""}) {
+    QCOMPARE(curveScaleOfColumn(linear), CurveScale::kLinear);
+  }
 }
 
 QTEST_MAIN(ToolsRangeStatsTest)

@@ -82,6 +82,11 @@ void addSinCos(double x, long double& sum_sin, long double& sum_cos) {
 
 }  // namespace
 
+CurveScale curveScaleOfColumn(std::string_view column) {
+  return column == "roll_deg" || column == "yaw_deg" ? CurveScale::kWrappedAngleDeg
+                                                     : CurveScale::kLinear;
+}
+
 RangeStats computeRangeStats(std::span<const double> values, CurveScale scale) {
   Accumulator a;
   for (const double x : values) a.add(x);

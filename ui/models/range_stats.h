@@ -34,6 +34,7 @@
 #include <cstddef>
 #include <optional>
 #include <span>
+#include <string_view>
 #include <vector>
 
 #include "core/analysis/circular_stats.h"
@@ -45,6 +46,12 @@ enum class CurveScale {
   kLinear,           // numbers on a line: arithmetic mean, σ, min, max
   kWrappedAngleDeg,  // an angle in degrees wrapped to (−180, 180] (roll, yaw): circular
 };
+
+// The scale of a processing result's curve from its column name (pipeline::exportTable's):
+// kWrappedAngleDeg for roll_deg and yaw_deg (the static mode's wrapped angles), kLinear for
+// every other one — pitch_deg stays in [−90, 90] and theta_deg is unwrapped, so their linear
+// statistics are the right ones.
+CurveScale curveScaleOfColumn(std::string_view column);
 
 struct RangeStats {
   std::size_t count = 0;  // samples in the range (0: the other fields are meaningless)
