@@ -15,6 +15,7 @@
 #include <random>
 #include <sstream>
 
+#include "core/analysis/circular_stats.h"
 #include "core/io/session_reader.h"
 #include "core/model/calibration_json.h"
 #include "core/pipeline/series_ops.h"
@@ -397,6 +398,42 @@ TEST(StaticLowpass, ASessionTooShortToSettleIsWarnedAbout) {
   auto fine = process(s, o);
   ASSERT_TRUE(fine.ok());
   EXPECT_TRUE(fine->warnings.empty());
+}
+
+// The workbench's case, through the simulator and the pipeline: a still sensor upside down
+// (roll 180°) low-passed at 2 Hz. Its roll alternates across the seam, so its linear mean is
+// near 0° and σ near 180°; circularly it is 180° with the noise of the filtered angle.
+TEST(StaticLowpass, UpsideDownStillSensorIsAt180Circularly) {
+  sim::ScenarioOptions so;
+  so.scenario = sim::Scenario::kStatic;
+  so.seed = 21;
+  so.device_seed = 2007;
+  so.static_poses.poses = {{180.0, 0.0, 30.0}};
+  so.static_poses.hold_s = 10.0;
+  auto s = sim::simulate(so);
+  ASSERT_TRUE(s.ok());
+  ProcessingOptions o;
+  o.calibration = sim::trueCalibration(s->truth.device, s->truth.gravity_mps2);
+  o.filter.lowpass_hz = 2.0;
+  auto r = process(s->session, o);
+  ASSERT_TRUE(r.ok()) << r.error().toString();
+  // The middle 8 s (clear of the filter's ends).
+  const std::span<const double> roll = std::span(r->roll_deg).subspan(200, r->size() - 400);
+  std::size_t across = 0;
+  double sum = 0.0;
+  for (std::size_t i = 0; i < roll.size(); ++i) {
+    sum += roll[i];
+    across += (i > 0 && (roll[i] > 0) != (roll[i - 1] > 0)) ? 1 : 0;
+  }
+  EXPECT_GT(across, 10u);  // it does cross the seam
+  EXPECT_LT(std::abs(sum / roll.size()), 150.0);  // the linear mean is nowhere near ±180°
+  const analysis::CircularStats c = analysis::circularStats(roll);
+  ASSERT_TRUE(c.mean_defined);
+  EXPECT_LT(wrapDiff(c.mean_deg, 180.0), 0.05);
+  EXPECT_GT(c.std_deg, 0.002);
+  EXPECT_LT(c.std_deg, 0.05);  // the 2 Hz low-passed TRIAD roll's noise, not 180°
+  std::cout << "upside down, 2 Hz: roll circular mean " << c.mean_deg << " deg, sigma "
+            << c.std_deg << " deg, linear mean " << sum / roll.size() << " deg\n";
 }
 
 }  // namespace
