@@ -859,7 +859,7 @@ Correct the file, or load, compute or choose another calibration.</source>
 <context>
     <name>geste::app::ExportCurves</name>
     <message>
-        <location filename="../../ui/export/export_curves.cpp" line="+116"/>
+        <location filename="../../ui/export/export_curves.cpp" line="+118"/>
         <source>Roll</source>
         <translation type="unfinished"></translation>
     </message>
@@ -986,6 +986,16 @@ Correct the file, or load, compute or choose another calibration.</source>
     <message>
         <location line="+1"/>
         <source>Unconstrained (flag)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Reliable (flag)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Low-passed (flag)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>

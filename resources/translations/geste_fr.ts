@@ -860,7 +860,7 @@ Corrigez le fichier, ou chargez, calculez ou choisissez un autre étalonnage.</t
 <context>
     <name>geste::app::ExportCurves</name>
     <message>
-        <location filename="../../ui/export/export_curves.cpp" line="+116"/>
+        <location filename="../../ui/export/export_curves.cpp" line="+118"/>
         <source>Roll</source>
         <translation>Roulis</translation>
     </message>
@@ -988,6 +988,16 @@ Corrigez le fichier, ou chargez, calculez ou choisissez un autre étalonnage.</t
         <location line="+1"/>
         <source>Unconstrained (flag)</source>
         <translation>Hors contrainte (indicateur)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Reliable (flag)</source>
+        <translation>Fiable (indicateur)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Low-passed (flag)</source>
+        <translation>Filtré passe-bas (indicateur)</translation>
     </message>
     <message>
         <location line="+2"/>

@@ -108,7 +108,7 @@ void OptionWordsTest::aLowpassTooLongForTheSessionNamesTheProcessingPanel() {
   const QString text = WorkbenchWords::render(r.error());
   checkWorkbenchWords(text);
   QVERIFY2(text.contains(WorkbenchWords::name(Option::kLowpass)), qPrintable(text));
-  QVERIFY2(text.contains(QStringLiteral("too short")), qPrintable(text));
+  QVERIFY2(text.contains(QStringLiteral("needs more than 18")), qPrintable(text));
 }
 
 void OptionWordsTest::aBadSiteNamesTheSiteFields() {

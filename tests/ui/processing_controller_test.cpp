@@ -223,10 +223,18 @@ void ProcessingControllerTest::cutoffChangeGivesDifferentCurves() {
   QVERIFY(filtered != unfiltered);
   QCOMPARE(filtered->result->roll_deg.size(), unfiltered->result->roll_deg.size());
   QVERIFY(!sameCurve(filtered->result->roll_deg, unfiltered->result->roll_deg));
-  // A 1 Hz low-pass flattens the 20 ms release jolt: the roll's spread shrinks.
-  const auto spread = [](const std::vector<double>& v) {
+  // A 1 Hz low-pass smooths the still and slow stretches: the largest step between two
+  // samples it filtered shrinks (the moving samples keep their raw angles, flagged).
+  const std::vector<std::uint8_t>& flags = filtered->result->flags;
+  QVERIFY(std::count_if(flags.begin(), flags.end(), [](std::uint8_t f) {
+            return (f & pipeline::kFlagUnfiltered) == 0;
+          }) > 100);
+  const auto spread = [&flags](const std::vector<double>& v) {
     double worst = 0.0;
-    for (std::size_t i = 1; i < v.size(); ++i) worst = std::max(worst, std::abs(v[i] - v[i - 1]));
+    for (std::size_t i = 1; i < v.size(); ++i) {
+      if (((flags[i] | flags[i - 1]) & pipeline::kFlagUnfiltered) != 0) continue;
+      worst = std::max(worst, std::abs(v[i] - v[i - 1]));
+    }
     return worst;
   };
   QVERIFY(spread(filtered->result->roll_deg) < spread(unfiltered->result->roll_deg));
