@@ -6,44 +6,6 @@
 namespace geste::analysis {
 namespace {
 
-// Running sums of a centred window over one scalar feature, in long double and about a
-// reference value (the first sample), so that a variance of 1e-4 is not lost in the sum of
-// squares of values near 10 over millions of samples.
-class SlidingMoments {
- public:
-  explicit SlidingMoments(double reference) : reference_(reference) {}
-  void add(double x) {
-    const long double d = static_cast<long double>(x) - reference_;
-    sum_ += d;
-    sum_sq_ += d * d;
-  }
-  void remove(double x) {
-    const long double d = static_cast<long double>(x) - reference_;
-    sum_ -= d;
-    sum_sq_ -= d * d;
-  }
-  // Population variance of the `count` samples in the window.
-  double variance(std::size_t count) const {
-    const long double m = static_cast<long double>(count);
-    const long double v = (sum_sq_ - sum_ * sum_ / m) / m;
-    return v > 0.0L ? static_cast<double>(v) : 0.0;
-  }
-
- private:
-  long double reference_;
-  long double sum_ = 0.0L;
-  long double sum_sq_ = 0.0L;
-};
-
-// Per axis: 3 moments; the norm: 1. Feature order: acc x y z, |acc|, field x y z.
-constexpr int kFeatures = 7;
-
-double featureOf(const Vec3& a, const Vec3* h, int f) {
-  if (f < 3) return a[f];
-  if (f == 3) return a.norm();
-  return (*h)[f - 4];
-}
-
 struct Stats {
   Vec3 mean_acc = Vec3::Zero(), mean_field = Vec3::Zero();
   Vec3 std_acc = Vec3::Zero(), std_field = Vec3::Zero();
@@ -94,6 +56,57 @@ bool positive(double v) { return v > 0.0 && !std::isnan(v); }
 
 }  // namespace
 
+// The running sums are kept in long double and about a reference value (the first sample's),
+// so that a variance of 1e-4 is not lost in the sum of squares of values near 10 over
+// millions of samples.
+StillnessDetector::StillnessDetector(const StaticPeriodOptions& options, std::size_t half)
+    : options_(options), half_(std::max<std::size_t>(1, half)),
+      features_(options.use_field ? kFeatures : 4), history_(2 * half_ + 2) {
+  acc_limit_sq_ = options.acc_threshold_mps2 * options.acc_threshold_mps2;
+  norm_limit_sq_ = options.acc_norm_threshold_mps2 * options.acc_norm_threshold_mps2;
+  field_limit_sq_ = options.field_threshold * options.field_threshold;
+}
+
+void StillnessDetector::add(const Vec3& a, const Vec3& h) {
+  std::array<double, kFeatures>& x = history_[added_ % history_.size()];
+  x = {a[0], a[1], a[2], a.norm(), h[0], h[1], h[2]};
+  for (int f = 0; f < features_; ++f) {
+    Moments& m = moments_[f];
+    if (added_ == 0) m.reference = static_cast<long double>(x[f]);
+    const long double d = static_cast<long double>(x[f]) - m.reference;
+    m.sum += d;
+    m.sum_sq += d * d;
+  }
+  ++added_;
+}
+
+unsigned char StillnessDetector::decide(std::size_t hi) {
+  const std::size_t i = decided_++;
+  const std::size_t want_lo = i >= half_ ? i - half_ : 0;
+  while (removed_ < want_lo) {
+    const std::array<double, kFeatures>& x = history_[removed_ % history_.size()];
+    for (int f = 0; f < features_; ++f) {
+      Moments& m = moments_[f];
+      const long double d = static_cast<long double>(x[f]) - m.reference;
+      m.sum -= d;
+      m.sum_sq -= d * d;
+    }
+    ++removed_;
+  }
+  const long double count = static_cast<long double>(hi - removed_);
+  auto variance = [count](const Moments& m) {
+    const long double v = (m.sum_sq - m.sum * m.sum / count) / count;
+    return v > 0.0L ? static_cast<double>(v) : 0.0;
+  };
+  const double acc_var = variance(moments_[0]) + variance(moments_[1]) + variance(moments_[2]);
+  bool still = acc_var <= acc_limit_sq_ && variance(moments_[3]) <= norm_limit_sq_;
+  if (still && options_.use_field) {
+    still = variance(moments_[4]) + variance(moments_[5]) + variance(moments_[6]) <=
+            field_limit_sq_;
+  }
+  return still ? 1 : 0;
+}
+
 bool StaticPeriodOptions::isValid(std::string* why) const {
   auto fail = [why](const char* text) {
     if (why) *why = text;
@@ -134,44 +147,22 @@ Result<std::vector<StaticPeriod>> detectStaticPeriods(std::span<const Vec3> acc,
     return Error::input("static periods: a window of " + std::to_string(options.window_s) +
                         " s is shorter than 3 samples at this rate");
   }
-  const Vec3* h0 = options.use_field ? &field[0] : nullptr;
   std::span<const Vec3> used_field = options.use_field ? field : std::span<const Vec3>{};
 
   // Pass 1: candidates from the centred-window deviations.
-  std::vector<SlidingMoments> moments;
-  const int features = options.use_field ? kFeatures : 4;
-  for (int f = 0; f < features; ++f) moments.emplace_back(featureOf(acc[0], h0, f));
-  auto addSample = [&](std::size_t j, bool add) {
-    const Vec3* hj = options.use_field ? &field[j] : nullptr;
-    for (int f = 0; f < features; ++f) {
-      const double x = featureOf(acc[j], hj, f);
-      if (add) moments[f].add(x); else moments[f].remove(x);
-    }
-  };
-  std::vector<unsigned char> candidate(n, 0);
-  std::size_t lo = 0, hi = 0;  // the window holds [lo, hi)
-  const double acc_limit_sq = options.acc_threshold_mps2 * options.acc_threshold_mps2;
-  const double norm_limit_sq = options.acc_norm_threshold_mps2 * options.acc_norm_threshold_mps2;
-  const double field_limit_sq = options.field_threshold * options.field_threshold;
+  StillnessDetector detector(options, half);
+  std::vector<unsigned char> candidate;
+  candidate.reserve(n);
   const std::size_t progress_every = std::max<std::size_t>(1, n / 50);
+  const Vec3 no_field = Vec3::Zero();
   for (std::size_t i = 0; i < n; ++i) {
     if (i % progress_every == 0 &&
         !reportProgress(progress, 0.8 * static_cast<double>(i) / static_cast<double>(n))) {
       return Error::cancelled();
     }
-    const std::size_t want_lo = i >= half ? i - half : 0;
-    const std::size_t want_hi = std::min(n, i + half + 1);
-    while (hi < want_hi) addSample(hi++, true);
-    while (lo < want_lo) addSample(lo++, false);
-    const std::size_t m = hi - lo;
-    const double acc_var = moments[0].variance(m) + moments[1].variance(m) + moments[2].variance(m);
-    bool still = acc_var <= acc_limit_sq && moments[3].variance(m) <= norm_limit_sq;
-    if (still && options.use_field) {
-      still = moments[4].variance(m) + moments[5].variance(m) + moments[6].variance(m) <=
-              field_limit_sq;
-    }
-    candidate[i] = still ? 1 : 0;
+    detector.push(acc[i], options.use_field ? field[i] : no_field, candidate);
   }
+  detector.finish(candidate);
 
   std::vector<SampleRange> cores;
   for (std::size_t i = 0; i < n;) {

@@ -24,6 +24,8 @@
 // A magnetic disturbance that changes while the sensor is still also ends a period (the field
 // is not static): set use_field = false to judge on the accelerometer alone.
 
+#include <array>
+#include <cmath>
 #include <cstddef>
 #include <span>
 #include <string>
@@ -82,6 +84,55 @@ Result<std::vector<StaticPeriod>> detectStaticPeriods(std::span<const Vec3> acc_
                                                       const TimeBase& time,
                                                       const StaticPeriodOptions& options = {},
                                                       const ProgressCallback& progress = {});
+
+// Pass 1 of detectStaticPeriods one sample at a time: whether each sample is a still
+// candidate (its centred window's three deviations under their thresholds). A sample's
+// verdict needs the half window after it, so it comes `delay()` samples late; finish() gives
+// the last ones with the window shrunk at the end, as the batch does. detectStaticPeriods runs
+// its pass 1 through this class, so the live pipeline's verdicts are the batch's bit for bit.
+class StillnessDetector {
+ public:
+  // `half` = samples each side of the centre: llround(window_s / (2 · step)) (>= 1).
+  StillnessDetector(const StaticPeriodOptions& options, std::size_t half);
+
+  // Adds sample acc [m/s²] / field [field unit] (field ignored when use_field is off) and
+  // appends to `decided` the verdicts (1 still, 0 not) that became known, in sample order.
+  template <typename Out>
+  void push(const Vec3& acc, const Vec3& field, Out& decided) {
+    add(acc, field);
+    if (added_ > half_) decided.push_back(decide(added_));
+  }
+  // The verdicts of the samples still pending (the last `delay()`), with the window cut at
+  // the last sample. No sample may be pushed afterwards.
+  template <typename Out>
+  void finish(Out& decided) {
+    while (decided_ < added_) decided.push_back(decide(added_));
+  }
+  std::size_t delay() const { return half_; }
+  std::size_t decidedCount() const { return decided_; }
+  static std::size_t halfWindow(double window_s, double step_s) {
+    return static_cast<std::size_t>(std::llround(window_s / (2.0 * step_s)));
+  }
+
+ private:
+  static constexpr int kFeatures = 7;  // acc x y z, |acc|, field x y z
+  struct Moments {  // running sums about a reference (long double: see the .cpp)
+    long double reference = 0.0L, sum = 0.0L, sum_sq = 0.0L;
+  };
+  void add(const Vec3& acc, const Vec3& field);
+  unsigned char decide(std::size_t hi);  // verdict of sample decided_, window ending at hi
+
+  StaticPeriodOptions options_;
+  std::size_t half_ = 1;
+  int features_ = kFeatures;
+  Moments moments_[kFeatures];
+  // The window's samples not yet removed: a ring of the last 2·half + 1 feature vectors.
+  std::vector<std::array<double, kFeatures>> history_;
+  std::size_t added_ = 0;    // samples pushed
+  std::size_t removed_ = 0;  // the window starts here
+  std::size_t decided_ = 0;  // verdicts given
+  double acc_limit_sq_ = 0.0, norm_limit_sq_ = 0.0, field_limit_sq_ = 0.0;
+};
 
 // The periods' sample ranges, in order (what the kinematics' zero-velocity updates take).
 std::vector<SampleRange> sampleRanges(std::span<const StaticPeriod> periods);

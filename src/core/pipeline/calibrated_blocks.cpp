@@ -32,7 +32,7 @@ std::string lower(std::string text) {
 
 }  // namespace
 
-Result<CalibratedBlocks> CalibratedBlocks::create(
+Result<SampleCalibrator> SampleCalibrator::create(
     const Session& session, const Calibration& calibration, const SensorProfile& profile,
     const analysis::ApplyCalibrationOptions& options) {
   const Session one = firstRow(session);
@@ -40,10 +40,43 @@ Result<CalibratedBlocks> CalibratedBlocks::create(
   auto probe = analysis::applyCalibration(one, calibration, profile, options);
   if (!probe) return probe.error();
 
+  SampleCalibrator c;
+  c.warnings_ = probe->warnings;
+  c.vcc_from_channel_ = probe->vcc_from_channel;
+  c.vcc_V_ = profile.ratiometric ? calibration.vcc_V : 1.0;
+  c.min_vcc_V_ = options.min_vcc_V;
+  if (calibration.accelerometer) c.acc_model_ = calibration.accelerometer->model;
+  if (calibration.magnetometer) c.field_model_ = calibration.magnetometer->model;
+  // applyCalibration's rule for generic readings without a calibration: a unit "g" is
+  // converted with the standard gravity (the unit's definition, not the site's g).
+  if (!profile.ratiometric && !calibration.accelerometer &&
+      lower(session.find("ax")->unit) == "g") {
+    c.acc_unit_scale_ = analysis::kStandardGravity_mps2;
+  }
+  return c;
+}
+
+Error SampleCalibrator::vccError(const std::string& file, std::size_t row, double time_s,
+                                 double vcc) const {
+  char buf[160];
+  std::snprintf(buf, sizeof buf,
+                "row %zu (t = %.6g s): vcc = %.6g V is not a usable supply (expected a "
+                "finite value >= %.3g V; is the vcc column wired?)",
+                row + 1, time_s, vcc, min_vcc_V_);
+  Error e = Error::input(buf);
+  e.file = file;
+  return e;
+}
+
+Result<CalibratedBlocks> CalibratedBlocks::create(
+    const Session& session, const Calibration& calibration, const SensorProfile& profile,
+    const analysis::ApplyCalibrationOptions& options) {
+  auto calibrator = SampleCalibrator::create(session, calibration, profile, options);
+  if (!calibrator) return calibrator.error();
+
   CalibratedBlocks b;
   b.session_ = &session;
   b.n_ = session.rows();
-  b.warnings_ = probe->warnings;
   const char* names[] = {"ax", "ay", "az", "hx", "hy", "hz"};
   for (int k = 0; k < 6; ++k) {
     const Channel* c = session.find(names[k]);
@@ -55,7 +88,7 @@ Result<CalibratedBlocks> CalibratedBlocks::create(
     }
     b.volts_[k] = c->values.data();
   }
-  if (probe->vcc_from_channel) {
+  if (calibrator->usesVccChannel()) {
     const Channel* vcc = session.find("vcc");
     if (vcc->values.size() != b.n_) {
       Error e = Error::input("channel vcc has " + std::to_string(vcc->values.size()) +
@@ -65,41 +98,26 @@ Result<CalibratedBlocks> CalibratedBlocks::create(
     }
     b.vcc_channel_ = vcc->values.data();
   }
-  b.vcc_V_ = profile.ratiometric ? calibration.vcc_V : 1.0;
-  b.min_vcc_V_ = options.min_vcc_V;
-  if (calibration.accelerometer) b.acc_model_ = calibration.accelerometer->model;
-  if (calibration.magnetometer) b.field_model_ = calibration.magnetometer->model;
-  // applyCalibration's rule for generic readings without a calibration: a unit "g" is
-  // converted with the standard gravity (the unit's definition, not the site's g).
-  if (!profile.ratiometric && !calibration.accelerometer &&
-      lower(session.find("ax")->unit) == "g") {
-    b.acc_unit_scale_ = analysis::kStandardGravity_mps2;
-  }
+  b.calibrator_ = std::move(*calibrator);
   return b;
 }
 
 Status CalibratedBlocks::convert(std::size_t begin, std::span<Vec3> acc,
                                  std::span<Vec3> field) const {
+  const SampleCalibrator& c = *calibrator_;
   const std::size_t m = acc.size();
   for (std::size_t j = 0; j < m; ++j) {
     const std::size_t i = begin + j;
-    double vcc = vcc_V_;
+    double vcc = c.vccV();
     if (vcc_channel_ != nullptr) {
       vcc = vcc_channel_[i];
-      if (!std::isfinite(vcc) || vcc < min_vcc_V_) {
-        char buf[160];
-        std::snprintf(buf, sizeof buf,
-                      "row %zu (t = %.6g s): vcc = %.6g V is not a usable supply (expected a "
-                      "finite value >= %.3g V; is the vcc column wired?)",
-                      i + 1, session_->time.at(i), vcc, min_vcc_V_);
-        Error e = Error::input(buf);
-        e.file = session_->source_path;
-        return e;
+      if (!c.usableVcc(vcc)) {
+        return c.vccError(session_->source_path, i, session_->time.at(i), vcc);
       }
     }
-    acc[j] = acc_model_.physicalFromVolts(Vec3(volts_[0][i], volts_[1][i], volts_[2][i]), vcc) *
-             acc_unit_scale_;
-    field[j] = field_model_.physicalFromVolts(Vec3(volts_[3][i], volts_[4][i], volts_[5][i]), vcc);
+    const double volts[6] = {volts_[0][i], volts_[1][i], volts_[2][i],
+                             volts_[3][i], volts_[4][i], volts_[5][i]};
+    c.convert(volts, vcc, acc[j], field[j]);
   }
   return {};
 }
@@ -113,10 +131,10 @@ Result<analysis::CalibratedSeries> CalibratedBlocks::all() const {
   if (vcc_channel_ != nullptr) {
     s.vcc_V.assign(vcc_channel_, vcc_channel_ + n_);
   } else {
-    s.vcc_V.assign(n_, vcc_V_);
+    s.vcc_V.assign(n_, calibrator_->vccV());
   }
   s.vcc_from_channel = vcc_channel_ != nullptr;
-  s.warnings = warnings_;
+  s.warnings = calibrator_->warnings();
   return s;
 }
 

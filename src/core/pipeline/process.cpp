@@ -104,6 +104,20 @@ void countFlags(ProcessingResult& r) {
 
 }  // namespace
 
+Result<RunReferences> resolveRunReferences(const ProcessingOptions& options) {
+  auto earth_references = earth::resolveEarthReferences(options.earth);
+  if (!earth_references) return earth_references.error();
+  RunReferences r;
+  r.earth = *earth_references;
+  r.attitude.gravity_earth_mps2 = earth::gravityReferenceNWU(r.earth);
+  r.attitude.field_earth_unit = earth::fieldReferenceNWU(r.earth, options.profile, options.north);
+  std::string why;
+  if (!r.attitude.isValid(&why)) {
+    return Error::input("the Earth references cannot give an attitude: " + why);
+  }
+  return r;
+}
+
 Result<ProcessingResult> process(const Session& session, const ProcessingOptions& options) {
   std::string why;
   if (!options.isValid(&why)) return Error::usage(why);
@@ -132,15 +146,10 @@ Result<ProcessingResult> process(const Session& session, const ProcessingOptions
                          "rate, " + number(r.sample_rate_hz, 6) + " Hz");
   }
 
-  auto earth_references = earth::resolveEarthReferences(options.earth);
-  if (!earth_references) return earth_references.error();
-  r.references = *earth_references;
-  r.attitude_references.gravity_earth_mps2 = earth::gravityReferenceNWU(r.references);
-  r.attitude_references.field_earth_unit =
-      earth::fieldReferenceNWU(r.references, options.profile, options.north);
-  if (!r.attitude_references.isValid(&why)) {
-    return Error::input("the Earth references cannot give an attitude: " + why);
-  }
+  auto references = resolveRunReferences(options);
+  if (!references) return references.error();
+  r.references = references->earth;
+  r.attitude_references = references->attitude;
 
   const Calibration none;  // generic readings used as they are
   auto blocks = CalibratedBlocks::create(

@@ -23,4 +23,14 @@ namespace geste::pipeline {
 // session too short for the filter (kInput / kProcessing, saying what to do), cancelled.
 Result<ProcessingResult> process(const Session& session, const ProcessingOptions& options);
 
+// The references a run uses (process()'s first step, shared with the live pipeline): --site,
+// --gravity and --inclination resolved (earth::resolveEarthReferences), and Gt, Ht in NWU
+// with the profile's field polarity and the north reference. Errors: the site's model, or
+// references that cannot give an attitude.
+struct RunReferences {
+  earth::EarthReferences earth;
+  attitude::AttitudeReferences attitude;
+};
+Result<RunReferences> resolveRunReferences(const ProcessingOptions& options);
+
 }  // namespace geste::pipeline

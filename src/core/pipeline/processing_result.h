@@ -43,6 +43,16 @@ enum SampleFlag : std::uint8_t {
   kFlagUnconstrained = 1 << 3,  // dynamic: the field along the free axis moved (constraint)
 };
 
+// The static mode's flags of one sample, from its confidence and the solver's status.
+inline std::uint8_t staticSampleFlags(const attitude::SampleQuality& quality,
+                                      attitude::PairStatus status) {
+  std::uint8_t f = 0;
+  if (quality.moving) f |= kFlagMoving;
+  if (quality.disturbed) f |= kFlagDisturbed;
+  if (status != attitude::PairStatus::kOk) f |= kFlagNoAttitude;
+  return f;
+}
+
 struct ProcessingSummary {
   std::size_t samples = 0;
   std::size_t moving = 0;          // samples with kFlagMoving

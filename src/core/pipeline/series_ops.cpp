@@ -12,32 +12,37 @@
 
 namespace geste::pipeline {
 
-void unwrapDeg(std::span<double> a) {
+double AngleUnwrapper::next(double original) {
   // numpy's algorithm, step for step, so the Python oracle of the speed bench and the tests
   // agree to the last bit: dd = mod(d + 180, 360) − 180 (numpy's mod: fmod, then + 360 for a
   // negative remainder), −180 turned into +180 when the step was positive, no correction for
   // steps under 180°, the corrections summed in order.
-  if (a.empty()) return;
-  double correction = 0.0;
-  double previous = a[0];  // the original value before a[i]
-  for (std::size_t i = 1; i < a.size(); ++i) {
-    const double original = a[i];
-    const double d = original - previous;
-    // numpy computes dd for every step and uses it only for |d| >= 180: the fmod is skipped
-    // for the other steps (most of them), which changes no bit.
-    if (!(std::abs(d) < 180.0)) {
-      double m = std::fmod(d + 180.0, 360.0);
-      if (m != 0.0 && m < 0.0) m += 360.0;
-      double dd = m - 180.0;
-      if (dd == -180.0 && d > 0.0) dd = 180.0;
-      correction += dd - d;
-    }
-    a[i] = original + correction;
-    previous = original;
+  if (!started_) {
+    started_ = true;
+    correction_deg_ = 0.0;
+    previous_deg_ = original;
+    return original;  // as is (original + 0.0 would turn −0.0 into +0.0)
   }
+  const double d = original - previous_deg_;
+  // numpy computes dd for every step and uses it only for |d| >= 180: the fmod is skipped
+  // for the other steps (most of them), which changes no bit.
+  if (!(std::abs(d) < 180.0)) {
+    double m = std::fmod(d + 180.0, 360.0);
+    if (m != 0.0 && m < 0.0) m += 360.0;
+    double dd = m - 180.0;
+    if (dd == -180.0 && d > 0.0) dd = 180.0;
+    correction_deg_ += dd - d;
+  }
+  previous_deg_ = original;
+  return original + correction_deg_;
 }
 
-void wrapDeg(std::span<double> a) {
+void unwrapDeg(std::span<double> a) {
+  AngleUnwrapper unwrapper;
+  for (double& v : a) v = unwrapper.next(v);
+}
+
+double wrapDegValue(double v) {
   // attitude::wrapDeg180's value, bit for bit, without its std::remainder (a fifth of the
   // static mode's own time on a tumbling 20-minute session, whose unwrapped angles run to
   // thousands of degrees). v − 360·k is exact while ulp(v) ≤ 8 (|v| < 2^55): 360·k is a
@@ -45,17 +50,16 @@ void wrapDeg(std::span<double> a) {
   // corrections make it the one value in (−180, 180] that wrapDeg180 returns; a zero keeps
   // v's sign, as std::remainder's does.
   constexpr double kExactBelow = 0x1p50;
-  for (double& v : a) {
-    if (v > -180.0 && v <= 180.0) continue;  // already wrapped (wrapDeg180 returns it as is)
-    if (!(std::abs(v) < kExactBelow)) {
-      v = attitude::wrapDeg180(v);  // huge or NaN
-      continue;
-    }
-    double r = v - 360.0 * std::nearbyint(v / 360.0);
-    if (r > 180.0) r -= 360.0;
-    if (r <= -180.0) r += 360.0;
-    v = r == 0.0 ? std::copysign(0.0, v) : r;
-  }
+  if (v > -180.0 && v <= 180.0) return v;  // already wrapped (wrapDeg180 returns it as is)
+  if (!(std::abs(v) < kExactBelow)) return attitude::wrapDeg180(v);  // huge or NaN
+  double r = v - 360.0 * std::nearbyint(v / 360.0);
+  if (r > 180.0) r -= 360.0;
+  if (r <= -180.0) r += 360.0;
+  return r == 0.0 ? std::copysign(0.0, v) : r;
+}
+
+void wrapDeg(std::span<double> a) {
+  for (double& v : a) v = wrapDegValue(v);
 }
 
 std::size_t fillGaps(std::span<double> v, bool circular) {

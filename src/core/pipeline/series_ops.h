@@ -19,6 +19,23 @@ void unwrapDeg(std::span<double> angles_deg);
 // Every value to (−180, 180] (attitude::wrapDeg180).
 void wrapDeg(std::span<double> angles_deg);
 
+// unwrapDeg one value at a time, for series that arrive in pieces (the live pipeline): the
+// values it returns are unwrapDeg's over the whole series, bit for bit (unwrapDeg is a loop
+// over it). Its state is the running correction and the previous original value.
+class AngleUnwrapper {
+ public:
+  double next(double angle_deg);
+  void reset() { started_ = false; }
+
+ private:
+  bool started_ = false;
+  double correction_deg_ = 0.0;
+  double previous_deg_ = 0.0;  // the original (not unwrapped) previous value
+};
+
+// wrapDeg of one value.
+double wrapDegValue(double angle_deg);
+
 // Replaces the NaNs by linear interpolation between the nearest finite neighbours; before the
 // first and after the last finite value, by that value. `circular`: the values are angles in
 // degrees and the interpolation takes the short way round (179° to −179° through 180°), the

@@ -104,17 +104,11 @@ Status attitudeBlocks(const CalibratedBlocks& blocks, const analysis::Calibrated
       r.roll_deg[i] = s.euler[j].roll_deg;
       r.pitch_deg[i] = s.euler[j].pitch_deg;
       r.yaw_deg[i] = s.euler[j].yaw_deg;
-      std::uint8_t f = 0;
-      if (s.quality[j].moving) f |= kFlagMoving;
-      if (s.quality[j].disturbed) f |= kFlagDisturbed;
-      if (s.status[j] != attitude::PairStatus::kOk) {
-        f |= kFlagNoAttitude;
-        if (outcome.first_unusable == n) {
-          outcome.first_unusable = i;
-          outcome.first_status = s.status[j];
-        }
+      if (s.status[j] != attitude::PairStatus::kOk && outcome.first_unusable == n) {
+        outcome.first_unusable = i;
+        outcome.first_status = s.status[j];
       }
-      r.flags[i] = f;
+      r.flags[i] = staticSampleFlags(s.quality[j], s.status[j]);
     }
     if (keep_quality) {
       for (std::size_t j = 0; j < m; ++j) {
