@@ -5,6 +5,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <vector>
 
 #include "core/io/atomic_file.h"
 
@@ -90,6 +91,10 @@ std::string twoDigits(int v) {
 
 }  // namespace
 
+void appendFixedNumber(std::string& out, double value, int decimals, char decimal) {
+  appendNumber(out, value, decimals, decimal);
+}
+
 std::string utf8ToWindows1252(std::string_view s) {
   std::string out;
   out.reserve(s.size());
@@ -132,19 +137,19 @@ std::string niTextColumnHeader(const Channel& channel) {
   return cleanCell(name);
 }
 
-Status writeNiTextChunks(const Session& session, const NiTextWriteOptions& options,
-                         const std::function<Status(std::string_view)>& sink) {
-  std::string why;
-  if (!options.isValid(&why)) return Error::usage(why);
-  const std::size_t rows = session.rows();
-  for (const Channel& ch : session.channels) {
-    if (ch.values.size() != rows) {
-      return Error::processing("channel " + ch.name + " has " + std::to_string(ch.values.size()) +
-                               " values for " + std::to_string(rows) + " times");
-    }
-  }
+namespace {
+
+Style styleOf(const NiTextWriteOptions& options) {
   const bool fr = options.variant == NiTextVariant::kFrench;
-  const Style style{fr ? ',' : '.', fr ? "\r\n" : "\n", fr};
+  return Style{fr ? ',' : '.', fr ? "\r\n" : "\n", fr};
+}
+
+}  // namespace
+
+std::string niTextHeader(std::span<const Channel> channels, double rate_hz,
+                         const NiTextWriteOptions& options) {
+  const bool fr = options.variant == NiTextVariant::kFrench;
+  const Style style = styleOf(options);
   auto text = [&](std::string_view utf8) {
     return style.cp1252 ? utf8ToWindows1252(utf8) : std::string(utf8);
   };
@@ -160,9 +165,7 @@ Status writeNiTextChunks(const Session& session, const NiTextWriteOptions& optio
   std::string start = twoDigits(options.hour) + ":" + twoDigits(options.minute) + ":" +
                       twoDigits(options.second) + style.decimal + ms;
   std::string rate;
-  const double step = session.time.meanStepS();
-  appendNumber(rate, session.time.rateHz().value_or(step > 0.0 ? 1.0 / step : 0.0), -1,
-               style.decimal);
+  appendNumber(rate, rate_hz, -1, style.decimal);
 
   std::string head;
   head += text(fr ? "Nom de la tâche" : "Task Name") + '\t' + text(task) + style.eol;
@@ -170,32 +173,58 @@ Status writeNiTextChunks(const Session& session, const NiTextWriteOptions& optio
   head += text(fr ? "Heure de début" : "Start Time") + '\t' + start + style.eol;
   head += text(fr ? "Fréquence d'échantillonnage (Hz)" : "Sample Rate (Hz)") + '\t' + rate +
           style.eol;
-  head += text(fr ? "Voies" : "Channels") + '\t' + std::to_string(session.channels.size()) +
-          style.eol;
+  head += text(fr ? "Voies" : "Channels") + '\t' + std::to_string(channels.size()) + style.eol;
   head += style.eol;
   head += text(fr ? "Temps (s)" : "Time (s)");
-  for (const Channel& ch : session.channels) head += '\t' + text(niTextColumnHeader(ch));
+  for (const Channel& ch : channels) head += '\t' + text(niTextColumnHeader(ch));
   head += style.eol;
-  if (Status st = sink(head); !st) return st;
+  return head;
+}
+
+void appendNiTextRow(std::string& out, double time_s, std::span<const double> values,
+                     const NiTextWriteOptions& options) {
+  const Style style = styleOf(options);
+  appendNumber(out, time_s, options.time_decimals, style.decimal);
+  for (const double v : values) {
+    out += '\t';
+    appendNumber(out, v, options.value_decimals, style.decimal);
+  }
+  out += style.eol;
+}
+
+Status writeNiTextChunks(const Session& session, const NiTextWriteOptions& options,
+                         const std::function<Status(std::string_view)>& sink) {
+  std::string why;
+  if (!options.isValid(&why)) return Error::usage(why);
+  const std::size_t rows = session.rows();
+  for (const Channel& ch : session.channels) {
+    if (ch.values.size() != rows) {
+      return Error::processing("channel " + ch.name + " has " + std::to_string(ch.values.size()) +
+                               " values for " + std::to_string(rows) + " times");
+    }
+  }
+  const double step = session.time.meanStepS();
+  const double rate = session.time.rateHz().value_or(step > 0.0 ? 1.0 / step : 0.0);
+  if (Status st = sink(niTextHeader(session.channels, rate, options)); !st) return st;
 
   std::string buf;
+  std::vector<double> row(session.channels.size());
   const std::size_t progress_every = std::max<std::size_t>(1, rows / 100);
   for (std::size_t i = 0; i < rows; ++i) {
     if (i % progress_every == 0 &&
         !reportProgress(options.progress, static_cast<double>(i) / static_cast<double>(rows))) {
       return Error::cancelled();
     }
-    appendNumber(buf, session.time.at(i), options.time_decimals, style.decimal);
-    for (const Channel& ch : session.channels) {
+    for (std::size_t c = 0; c < session.channels.size(); ++c) {
+      const Channel& ch = session.channels[c];
       const double v = ch.values[i];
       if (!std::isfinite(v)) {
         return Error::processing("channel " + ch.name + ", row " + std::to_string(i + 1) +
                                  ": the value is not a finite number");
       }
-      buf += '\t';
-      appendNumber(buf, v, options.value_decimals, style.decimal);
+      row[c] = v;
     }
-    buf += style.eol;
+    appendNiTextRow(buf, session.time.at(i), row, options);
     if (buf.size() > (1u << 16)) {
       if (Status st = sink(buf); !st) return st;
       buf.clear();

@@ -17,6 +17,7 @@
 
 #include <functional>
 #include <ostream>
+#include <span>
 #include <string>
 #include <string_view>
 
@@ -59,6 +60,20 @@ Status writeNiText(const Session& session, const std::string& path,
 // The same bytes into a stream (tests, pipes).
 Status writeNiText(const Session& session, std::ostream& out,
                    const NiTextWriteOptions& options = {});
+
+// The pieces writeNiText is made of, for a writer that appends rows as they come (the
+// recorder): the header block and names row of a file of `channels` (names and units; the
+// values are not looked at) at `rate_hz`, and one data row appended to `out`. Values must be
+// finite (the caller checks: a row is never written half).
+std::string niTextHeader(std::span<const Channel> channels, double rate_hz,
+                         const NiTextWriteOptions& options);
+void appendNiTextRow(std::string& out, double time_s, std::span<const double> values,
+                     const NiTextWriteOptions& options);
+
+// `value` in fixed notation with `decimals` digits after `decimal` (−1: the shortest text that
+// reads back as the same double), through std::to_chars (never the locale); "-0.000" is
+// written "0.000". The LVM writer shares it.
+void appendFixedNumber(std::string& out, double value, int decimals, char decimal);
 
 // The column header of a channel: "Ax (V)" for the canonical names with unit V, else the
 // channel's name with its unit in parentheses when it has one.
