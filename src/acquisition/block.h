@@ -92,12 +92,16 @@ enum class EventKind : std::uint8_t {
   kError,
   // A finite source (replay) delivered everything. Final.
   kEnd,
+  // The acquisition was stopped on request (the user, the duration). Final. Sources never
+  // emit it: the acquisition thread does, after stop().
+  kStopped,
 };
 
 std::string_view eventKindName(EventKind kind);  // "gap", "overflow", ..., "end"
 // True for the kinds after which the source delivers nothing more.
 constexpr bool isFinal(EventKind kind) {
-  return kind == EventKind::kDeviceLost || kind == EventKind::kError || kind == EventKind::kEnd;
+  return kind == EventKind::kDeviceLost || kind == EventKind::kError ||
+         kind == EventKind::kEnd || kind == EventKind::kStopped;
 }
 
 // Something that happened in the stream, at a place in it. Fixed-size text so that events

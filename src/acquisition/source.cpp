@@ -16,6 +16,7 @@ std::string_view eventKindName(EventKind kind) {
     case EventKind::kDeviceLost: return "device-lost";
     case EventKind::kError: return "error";
     case EventKind::kEnd: return "end";
+    case EventKind::kStopped: return "stopped";
   }
   return "unknown";
 }

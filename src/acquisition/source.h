@@ -101,6 +101,10 @@ class Source {
   // The device this source is, or will be once opened (model, serial number, channels).
   virtual DeviceInfo device() const = 0;
 
+  // What to acquire when the user does not say: the medallion's 7 channels on the first
+  // inputs at 200 Hz, ±10 V RSE (the report's setup); replay: the file's channels and rate.
+  virtual AcquisitionConfig defaultConfig() const { return AcquisitionConfig::medallion(); }
+
   // Connects to the device (claims the USB interface, opens the port, loads the file).
   virtual Status open() = 0;
   // Sets up the scan list, rate and ranges. Refuses (kInput) what the device cannot do, with a

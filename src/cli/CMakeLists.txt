@@ -1,6 +1,7 @@
 file(GLOB geste_cli_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
 add_executable(geste ${geste_cli_sources})
 target_include_directories(geste PRIVATE "${PROJECT_SOURCE_DIR}/src")
-target_link_libraries(geste PRIVATE geste_core CLI11::CLI11 nlohmann_json::nlohmann_json)
+# geste record needs the acquisition library (live sources, recorder; no Qt).
+target_link_libraries(geste PRIVATE geste_core geste_acq CLI11::CLI11 nlohmann_json::nlohmann_json)
 set_target_properties(geste PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${GESTE_TOOL_OUTPUT_DIR}")
 geste_set_warnings(geste)

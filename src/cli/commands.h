@@ -24,4 +24,6 @@ void registerAttitudeCommand(CLI::App& app, int& exit_status);
 
 void registerDynamicCommand(CLI::App& app, int& exit_status);
 
+void registerRecordCommand(CLI::App& app, int& exit_status);
+
 }  // namespace geste::cli

@@ -19,6 +19,7 @@ const RegisterCommand kCommands[] = {
     registerCalibrateCommand,
     registerAttitudeCommand,
     registerDynamicCommand,
+    registerRecordCommand,
     nullptr,
 };
 }  // namespace geste::cli
