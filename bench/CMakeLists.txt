@@ -8,6 +8,10 @@ foreach(source IN LISTS bench_sources)
   target_link_libraries(${name} PRIVATE geste_core benchmark::benchmark)
   geste_set_warnings(${name})
 endforeach()
+# The acquisition bench runs the live path (sources, rings, recorder, live pipeline).
+if(TARGET bench_acquisition)
+  target_link_libraries(bench_acquisition PRIVATE geste_acq)
+endif()
 
 # The workbench's benchmark needs Qt: only with GESTE_BUILD_APP (bench/workbench/).
 if(TARGET geste_app)

@@ -71,6 +71,7 @@ Result<std::unique_ptr<Acquisition>> Acquisition::open(std::unique_ptr<Source> s
   if (!applied) return applied.error();  // the destructor closes the source
   a->applied_ = std::move(*applied);
   a->device_ = a->source_->device();
+  a->wait_for_room_ = a->source_->losesNothingWhenLate();
   return a;
 }
 
@@ -126,10 +127,17 @@ std::optional<Event> Acquisition::finalEvent() const {
 
 void Acquisition::fanOutBlock(const Block& block) {
   for (auto& c : consumers_) {
-    const bool pushed = c->ring_.tryPushWith([&block](Packet& p) {
+    auto fill = [&block](Packet& p) {
       p.kind = PacketKind::kBlock;
       p.block.copyFrom(block);
-    });
+    };
+    bool pushed = c->ring_.tryPushWith(fill);
+    // A source that loses nothing by waiting (a file, the simulator flat out) waits for the
+    // consumer instead of dropping, until a stop is requested.
+    while (!pushed && wait_for_room_ && !stop_requested_.load(std::memory_order_acquire)) {
+      std::this_thread::sleep_for(std::chrono::microseconds(100));
+      pushed = c->ring_.tryPushWith(fill);
+    }
     if (!pushed) {
       c->dropped_blocks_.fetch_add(1, std::memory_order_relaxed);
       c->dropped_samples_.fetch_add(block.scans, std::memory_order_relaxed);

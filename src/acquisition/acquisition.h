@@ -9,7 +9,9 @@
 //
 // The acquisition thread never waits for a consumer: a full ring refuses the block, and the
 // loss is counted on that consumer (droppedBlocks/droppedSamples) and visible to it as a jump
-// in Block::sequence, so a slow live view cannot make the recorder lose anything. Final
+// in Block::sequence, so a slow live view cannot make the recorder lose anything. (A source
+// that loses nothing by being read late — a file, the simulator flat out — is the exception:
+// Source::losesNothingWhenLate(), and the thread waits for room until a stop.) Final
 // events (the end, the device lost, an error, the stop) are the exception: the thread waits
 // a little (AcquisitionOptions::final_event_wait_s) for room, because a consumer must learn
 // how the stream ended.
@@ -174,6 +176,7 @@ class Acquisition {
   std::atomic<bool> stop_requested_{false};
   std::atomic<bool> running_{false};
   bool started_ = false;
+  bool wait_for_room_ = false;  // Source::losesNothingWhenLate()
   std::chrono::system_clock::time_point start_utc_{};
   std::int64_t start_steady_ns_ = 0;
   // Written by the acquisition thread, read by stats() from any thread.

@@ -1,5 +1,7 @@
 #include "acquisition/live_pipeline.h"
 
+#include <time.h>
+
 #include <algorithm>
 #include <cmath>
 
@@ -37,7 +39,7 @@ double LatencyHistogram::maxSeconds() const {
 LivePipeline::LivePipeline(Consumer& consumer, pipeline::LiveStatic processor,
                            const LivePipelineOptions& options)
     : consumer_(&consumer), processor_(std::move(processor)), samples_(options.sample_ring),
-      still_(options.still_ring) {}
+      still_(options.still_ring), rate_hz_(processor_->rateHz()) {}
 
 Result<std::unique_ptr<LivePipeline>> LivePipeline::create(Acquisition& acquisition,
                                                            const LivePipelineOptions& options) {
@@ -84,7 +86,9 @@ void LivePipeline::run() {
           for (const pipeline::LiveSample& s : out.samples) samples_.tryPush(s);
           for (const pipeline::StillVerdict& v : out.still) still_.tryPush(v);
           // The block's attitudes are in the view's ring now: that is "available".
-          latency_.add(1e-9 * static_cast<double>(steadyNowNs() - b.host_receive_ns));
+          const double waited = 1e-9 * static_cast<double>(steadyNowNs() - b.host_receive_ns);
+          latency_.add(waited);
+          sample_latency_.add(waited + static_cast<double>(b.scans - 1) / rate_hz_);
           processed_.fetch_add(b.scans, std::memory_order_relaxed);
         },
         std::chrono::milliseconds(100));
@@ -93,6 +97,10 @@ void LivePipeline::run() {
   out.clear();
   processor_->finish(out);
   for (const pipeline::StillVerdict& v : out.still) still_.tryPush(v);
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  thread_cpu_s_.store(static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec),
+                      std::memory_order_relaxed);
 }
 
 }  // namespace geste::acq

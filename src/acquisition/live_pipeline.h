@@ -64,7 +64,15 @@ class LivePipeline {
   // The view's side: per-sample outputs and still verdicts, in order.
   SpscRing<pipeline::LiveSample>& samples() { return samples_; }
   SpscRing<pipeline::StillVerdict>& still() { return still_; }
+  // Per block: from its arrival on the host (its last scan) to its attitudes in the view's
+  // ring — the software's latency.
   const LatencyHistogram& latency() const { return latency_; }
+  // Per block: from its *first* scan, taken (scans − 1) / rate before the last by the
+  // device's clock, to its attitude — what the oldest sample of each block waits, the block
+  // period included.
+  const LatencyHistogram& sampleLatency() const { return sample_latency_; }
+  // CPU time of the pipeline thread [s] (once it has ended; 0 before).
+  double threadCpuS() const { return thread_cpu_s_.load(std::memory_order_relaxed); }
   // Samples processed, and those the view's ring refused.
   std::uint64_t processed() const { return processed_.load(std::memory_order_relaxed); }
   std::uint64_t viewOverruns() const { return samples_.overruns(); }
@@ -82,6 +90,9 @@ class LivePipeline {
   SpscRing<pipeline::LiveSample> samples_;
   SpscRing<pipeline::StillVerdict> still_;
   LatencyHistogram latency_;
+  LatencyHistogram sample_latency_;
+  double rate_hz_ = 0.0;
+  std::atomic<double> thread_cpu_s_{0.0};
   std::atomic<std::uint64_t> processed_{0};
   std::atomic<bool> stop_{false};
   std::thread thread_;

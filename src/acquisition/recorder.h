@@ -5,10 +5,10 @@
 //
 // - Never overwrites: the session and the sidecar are created with O_EXCL; an existing path
 //   is an error before anything is written.
-// - Nothing older than flush_interval_s (50 ms) is only in this process: rows are handed to
-//   the OS at least that often, so a killed recorder (SIGKILL, a crash) loses at most the
-//   last 50-100 ms; fdatasync at least every sync_interval_s (100 ms) puts them on the disk
-//   against a power cut.
+// - Nothing older than flush_interval_s (25 ms) is only in this process: rows are handed to
+//   the OS at least that often, so a killed recorder (SIGKILL, a crash) loses the last
+//   25-50 ms (100 ms at most with the machine's scheduling delays); fdatasync at least every
+//   sync_interval_s (100 ms) puts them on the disk against a power cut.
 // - The file always ends on a whole row, even when the process dies inside a write: a row
 //   never straddles a page boundary of the file (the row before is padded with spaces, which
 //   every reader trims), and a write is cut by a fatal signal only at a page boundary, so
@@ -75,7 +75,9 @@ struct RecorderOptions {
   SessionFormat format = SessionFormat::kNiText;
   io::NiTextVariant variant = io::NiTextVariant::kEnglish;  // NI text only
   int value_decimals = 7;  // digits of the volts; 7 carries a 16-bit ±10 V code; −1 shortest
-  double flush_interval_s = 0.05;    // rows handed to the OS at least this often [s]
+  // Rows handed to the OS at least this often [s]: a write(2) costs a few µs, and half the
+  // 100 ms budget is left for the consumer's own delays (block period, scheduling).
+  double flush_interval_s = 0.025;
   double sync_interval_s = 0.1;      // fdatasync at least this often [s]; 0 = only at the end
   double sidecar_interval_s = 0.5;   // the sidecar rewritten at least this often [s]
   // Samples with index below this are recorded, then complete() is true (--duration).

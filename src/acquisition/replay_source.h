@@ -31,6 +31,8 @@ class ReplaySource final : public Source {
   DeviceInfo device() const override;
   // The file's channels (physical = the channel's name) at its own rate.
   AcquisitionConfig defaultConfig() const override;
+  // As fast as possible (speed 0) nothing is due at any time, so nothing is lost by waiting.
+  bool losesNothingWhenLate() const override { return options_.speed == 0.0; }
   Status open() override;
   Result<AppliedConfig> configure(const AcquisitionConfig& config) override;
   Status start() override;

@@ -43,6 +43,8 @@ class SimulatorSource final : public Source {
 
   std::string kind() const override { return "simulator"; }
   DeviceInfo device() const override;
+  // As fast as possible (speed 0) nothing is due at any time, so nothing is lost by waiting.
+  bool losesNothingWhenLate() const override { return options_.speed == 0.0; }
   Status open() override;
   Result<AppliedConfig> configure(const AcquisitionConfig& config) override;
   Status start() override;

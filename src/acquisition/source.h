@@ -105,6 +105,11 @@ class Source {
   // inputs at 200 Hz, ±10 V RSE (the report's setup); replay: the file's channels and rate.
   virtual AcquisitionConfig defaultConfig() const { return AcquisitionConfig::medallion(); }
 
+  // True when the source loses nothing by being read late: a file, or the simulator running
+  // as fast as possible. The acquisition thread then waits for room in a full ring instead
+  // of dropping the block (a device cannot wait: its buffer overflows). Default false.
+  virtual bool losesNothingWhenLate() const { return false; }
+
   // Connects to the device (claims the USB interface, opens the port, loads the file).
   virtual Status open() = 0;
   // Sets up the scan list, rate and ranges. Refuses (kInput) what the device cannot do, with a

@@ -258,7 +258,7 @@ int runRecord(const RecordCommandOptions& c) {
           if (p.event.samples != 0) std::cerr << " (" << p.event.samples << " samples)";
           std::cerr << '\n';
         },
-        std::chrono::milliseconds(50));
+        std::chrono::milliseconds(20));
     if (!got && consumer.drained() && !final) final = a.finalEvent();
     if (failure) failure = recorder.tick();
     if (!failure && !stop_sent) {

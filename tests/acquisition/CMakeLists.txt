@@ -1,0 +1,5 @@
+# The acquisition library (src/acquisition): ring, sources, acquisition thread, recorder, live
+# pipeline. The recorder's crash test runs the built `geste record` (GESTE_BINARY) and kills it.
+geste_add_test_suite(geste_acquisition_tests DEPENDS geste_acq nlohmann_json::nlohmann_json)
+target_compile_definitions(geste_acquisition_tests PRIVATE GESTE_BINARY="$<TARGET_FILE:geste>")
+add_dependencies(geste_acquisition_tests geste)
