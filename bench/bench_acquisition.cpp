@@ -3,6 +3,7 @@
 //   bench_acquisition                          Google Benchmark: the SPSC ring, a block's
 //                                              fan-out copy, LiveStatic per block, the recorder
 //   bench_acquisition --run [--minutes=M] [--seconds=S] [--speed=X] [--rate=HZ] [--block-ms=B]
+//                           [--poll-us=P] [--realtime=PRIORITY]
 //                                              end to end: the simulator (7 channels) through
 //                                              the acquisition thread to three consumers — the
 //                                              recorder writing NI text to /tmp, the live
@@ -12,7 +13,7 @@
 //                                              peak memory and the latencies.
 //
 // --speed 1 is the paced (real-time) case; --speed 10 runs 10 minutes of data in about one.
-// Defaults: 10 minutes at 10 kHz, speed 10, blocks of 1 ms.
+// Defaults: 10 minutes at 10 kHz, speed 10, blocks of 2 ms (AcquisitionConfig's default).
 
 #include <benchmark/benchmark.h>
 #include <sys/resource.h>
@@ -94,7 +95,7 @@ void BM_BlockThroughRing(benchmark::State& state) {
   benchmark::DoNotOptimize(sum);
   state.SetItemsProcessed(state.iterations() * state.range(0));
 }
-BENCHMARK(BM_BlockThroughRing)->Arg(10)->Arg(50)->Arg(292);
+BENCHMARK(BM_BlockThroughRing)->Arg(10)->Arg(20)->Arg(73);
 
 void BM_LiveStaticPerBlock(benchmark::State& state) {
   const std::vector<std::string> names = {"ax", "ay", "az", "hx", "hy", "hz", "vcc"};
@@ -163,7 +164,9 @@ struct RunOptions {
   double seconds = 600.0;  // of data
   double speed = 10.0;
   double rate_hz = 10000.0;
-  double block_ms = 1.0;
+  double block_ms = 2.0;
+  double poll_us = 200.0;
+  int realtime = 0;  // SCHED_FIFO priority of the source and pipeline threads
 };
 
 int runEndToEnd(const RunOptions& ro) {
@@ -172,7 +175,8 @@ int runEndToEnd(const RunOptions& ro) {
   so.speed = ro.speed;
   AcquisitionConfig config = AcquisitionConfig::medallion(ro.rate_hz);
   config.block_period_s = ro.block_ms * 1e-3;
-  AcquisitionOptions ao;  // the defaults: 256 packets per consumer
+  AcquisitionOptions ao;  // the defaults: 1024 packets per consumer
+  ao.realtime_priority = ro.realtime;
   auto opened = Acquisition::open(std::make_unique<SimulatorSource>(so), config, ao);
   if (!opened) {
     std::fprintf(stderr, "%s\n", opened.error().toString().c_str());
@@ -183,6 +187,8 @@ int runEndToEnd(const RunOptions& ro) {
   Consumer& view_ring = a.addConsumer("view");
   LivePipelineOptions lo;
   lo.processing = liveOptions();
+  lo.poll = std::chrono::microseconds(static_cast<long>(ro.poll_us));
+  lo.realtime_priority = ro.realtime;
   auto live = LivePipeline::create(a, lo);
   if (!live) {
     std::fprintf(stderr, "%s\n", live.error().toString().c_str());
@@ -280,8 +286,9 @@ int runEndToEnd(const RunOptions& ro) {
   const auto& oldest = (*live)->sampleLatency();
   std::error_code ec;
   const auto file_bytes = std::filesystem::file_size(path, ec);
-  std::printf("simulator static, 7 channels at %.0f Hz, speed %.3g, blocks of %.3g ms\n",
-              ro.rate_hz, ro.speed, ro.block_ms);
+  std::printf("simulator static, 7 channels at %.0f Hz, speed %.3g, blocks of %.3g ms, "
+              "pipeline poll %.0f us\n",
+              ro.rate_hz, ro.speed, ro.block_ms, ro.poll_us);
   std::printf("data %.1f s (%llu samples) in %.1f s wall (%.2fx real time)\n", data_s,
               static_cast<unsigned long long>(st.samples), wall, data_s / wall);
   std::printf("recorded %llu samples (%.1f MB NI text), dropped: recorder %llu, live pipeline "
@@ -303,6 +310,11 @@ int runEndToEnd(const RunOptions& ro) {
               100 * recorder_cpu.load() / wall, (*live)->threadCpuS(),
               100 * (*live)->threadCpuS() / wall, view_cpu.load(), live_view_cpu.load());
   std::printf("peak RSS %.1f MB\n", peakRssMb());
+  if (ro.realtime > 0) {
+    const bool refused = !a.warnings().empty() || (*live)->priorityRefused().has_value();
+    std::printf("real-time priority %d (SCHED_FIFO) for the source and pipeline threads: %s\n",
+                ro.realtime, refused ? "refused" : "granted");
+  }
   std::printf("block arrival -> attitude in the view's ring [ms]: p50 %.3f, p99 %.3f, max %.3f "
               "(%llu blocks)\n",
               1e3 * lat.quantile(0.5), 1e3 * lat.quantile(0.99), 1e3 * lat.maxSeconds(),
@@ -340,6 +352,10 @@ int main(int argc, char** argv) {
       ro.rate_hz = v;
     } else if (flagValue(argv[i], "--block-ms", &v)) {
       ro.block_ms = v;
+    } else if (flagValue(argv[i], "--poll-us", &v)) {
+      ro.poll_us = v;
+    } else if (flagValue(argv[i], "--realtime", &v)) {
+      ro.realtime = static_cast<int>(v);
     }
   }
   if (run) return runEndToEnd(ro);

@@ -1,7 +1,11 @@
 #include "acquisition/acquisition.h"
 
 #include <pthread.h>
+#include <sched.h>
 #include <time.h>
+
+#include <cerrno>
+#include <cstring>
 
 #include <cassert>
 #include <cmath>
@@ -26,6 +30,19 @@ std::int64_t steadyNowNs() {
       .count();
 }
 
+Status setRealtimePriority(int priority) {
+  sched_param param{};
+  param.sched_priority = priority;
+  const int e = pthread_setschedparam(pthread_self(), SCHED_FIFO, &param);
+  if (e != 0) {
+    return Error::io("", "real-time priority " + std::to_string(priority) + " refused (" +
+                             std::strerror(e) +
+                             "): it needs CAP_SYS_NICE or an rtprio limit in "
+                             "/etc/security/limits.conf");
+  }
+  return {};
+}
+
 bool AcquisitionOptions::isValid(std::string* why) const {
   auto fail = [why](const char* text) {
     if (why) *why = text;
@@ -39,6 +56,9 @@ bool AcquisitionOptions::isValid(std::string* why) const {
   }
   if (!std::isfinite(final_event_wait_s) || final_event_wait_s < 0.0) {
     return fail("the final-event wait must be a finite number of seconds >= 0");
+  }
+  if (realtime_priority < 0 || realtime_priority > 99) {
+    return fail("the real-time priority must be 0 (off) or 1..99");
   }
   return true;
 }
@@ -174,6 +194,11 @@ bool Acquisition::pushFinal(Consumer& c, const Event& event) {
 }
 
 void Acquisition::run() {
+  if (options_.realtime_priority > 0) {
+    if (Status s = setRealtimePriority(options_.realtime_priority); !s) {
+      warnings_.push_back("acquisition thread: " + s.error().message);
+    }
+  }
   const std::size_t channels = applied_.requested.channels.size();
   std::uint64_t expected_index = 0;
   std::optional<Event> final;

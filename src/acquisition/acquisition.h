@@ -46,14 +46,19 @@ struct Packet {
 };
 
 struct AcquisitionOptions {
-  // Packets each consumer's ring holds (rounded up to a power of two): 256 blocks of 5 ms
-  // are 1.3 s of slack; at most 256 x 16.6 KB = 4.3 MB per consumer.
-  std::size_t ring_packets = 256;
+  // Packets each consumer's ring holds (rounded up to a power of two): 1024 blocks of 2 ms
+  // are 2 s of slack in real time; 1024 x 4.4 KB = 4.5 MB per consumer.
+  std::size_t ring_packets = 1024;
   // Longest wait of one read(): how soon a stop request is noticed [ms].
   std::chrono::milliseconds read_timeout{20};
   // How long the acquisition thread waits for room in a full ring to hand over the final
   // event before giving up on that consumer (which then learns the end from drained()) [s].
   double final_event_wait_s = 2.0;
+  // SCHED_FIFO priority of the acquisition thread (1..99), 0 = the normal scheduler. On a
+  // loaded machine the normal scheduler lets a woken thread wait several ms; a real-time
+  // priority needs CAP_SYS_NICE (or an rtprio limit): when refused, the thread runs normally
+  // and warnings() says so.
+  int realtime_priority = 0;
 
   bool isValid(std::string* why) const;
 };
@@ -70,7 +75,7 @@ class Consumer {
 
   // The oldest packet, if any.
   bool tryPop(Packet& out) { return ring_.tryPop(out); }
-  // use(const Packet&) on the oldest packet in place (no 16 KB copy); false when none.
+  // use(const Packet&) on the oldest packet in place (no 4 KB copy); false when none.
   template <typename Use>
   bool tryPopWith(Use&& use) {
     return ring_.tryPopWith(std::forward<Use>(use));
@@ -158,6 +163,9 @@ class Acquisition {
   AcquisitionStats stats() const;
   // The event that ended the stream (kStopped after requestStop()); empty while running.
   std::optional<Event> finalEvent() const;
+  // What the user should know about the run itself (a refused real-time priority); read
+  // after join().
+  const std::vector<std::string>& warnings() const { return warnings_; }
 
  private:
   Acquisition(std::unique_ptr<Source> source, const AcquisitionOptions& options);
@@ -185,6 +193,7 @@ class Acquisition {
   std::atomic<double> final_cpu_s_{0.0};
   std::atomic<bool> has_final_{false};
   Event final_event_;  // written before has_final_ (release), read after it (acquire)
+  std::vector<std::string> warnings_;  // written by the thread, read after join()
   std::uint64_t sequence_ = 0;  // acquisition thread only
   Block block_;                 // acquisition thread only
   Event event_;                 // acquisition thread only
@@ -192,5 +201,8 @@ class Acquisition {
 
 // Host monotonic time [ns] (std::chrono::steady_clock), the clock of Block::host_receive_ns.
 std::int64_t steadyNowNs();
+
+// Puts the calling thread under SCHED_FIFO at `priority` (1..99); the reason when refused.
+Status setRealtimePriority(int priority);
 
 }  // namespace geste::acq

@@ -23,9 +23,11 @@ namespace geste::acq {
 // Most channels one source may scan (the LabJack U6 has 14 analog inputs, an NI USB-6259
 // 32 single-ended; the medallion needs 7).
 inline constexpr std::size_t kMaxChannels = 32;
-// Values (scans x channels) one Block holds: 2048 doubles, 16 KB. At 7 channels that is 292
-// scans, 29 ms at 10 kHz; sources that care about latency emit smaller blocks.
-inline constexpr std::size_t kBlockCapacityValues = 2048;
+// Values (scans x channels) one Block holds: 512 doubles, 4 KB. At 7 channels that is 73
+// scans, 7.3 ms at 10 kHz or 365 ms at 200 Hz. Small on purpose: the rings are arrays of
+// Blocks, and a ring must hold seconds of the short (2 ms) blocks live latency wants without
+// tens of megabytes per consumer; a larger device read is simply several Blocks.
+inline constexpr std::size_t kBlockCapacityValues = 512;
 
 // A run of consecutive scans of one source, interleaved scan by scan (the order DAQmx's
 // GroupByScanNumber, the LabJack stream packets and the NI text rows use):
@@ -63,7 +65,7 @@ struct Block {
   }
   // One past the last scan's sample index.
   std::uint64_t endSampleIndex() const { return first_sample_index + scans; }
-  // Copies the header and only the used values (a whole-array copy would move 16 KB per block).
+  // Copies the header and only the used values (a whole-array copy would move 4 KB per block).
   void copyFrom(const Block& other) {
     sequence = other.sequence;
     first_sample_index = other.first_sample_index;

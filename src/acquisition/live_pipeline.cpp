@@ -39,7 +39,8 @@ double LatencyHistogram::maxSeconds() const {
 LivePipeline::LivePipeline(Consumer& consumer, pipeline::LiveStatic processor,
                            const LivePipelineOptions& options)
     : consumer_(&consumer), processor_(std::move(processor)), samples_(options.sample_ring),
-      still_(options.still_ring), rate_hz_(processor_->rateHz()) {}
+      still_(options.still_ring), rate_hz_(processor_->rateHz()), poll_(options.poll),
+      realtime_priority_(options.realtime_priority) {}
 
 Result<std::unique_ptr<LivePipeline>> LivePipeline::create(Acquisition& acquisition,
                                                            const LivePipelineOptions& options) {
@@ -69,6 +70,9 @@ void LivePipeline::join() {
 }
 
 void LivePipeline::run() {
+  if (realtime_priority_ > 0) {
+    if (Status s = setRealtimePriority(realtime_priority_); !s) priority_refused_ = s.error();
+  }
   pipeline::LiveOutputs out;
   out.samples.reserve(Block::maxScans(1));
   bool ended = false;
@@ -91,7 +95,7 @@ void LivePipeline::run() {
           sample_latency_.add(waited + static_cast<double>(b.scans - 1) / rate_hz_);
           processed_.fetch_add(b.scans, std::memory_order_relaxed);
         },
-        std::chrono::milliseconds(100));
+        std::chrono::milliseconds(100), poll_);
     if (!got && consumer_->drained()) ended = true;
   }
   out.clear();

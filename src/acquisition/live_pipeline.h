@@ -27,6 +27,11 @@ struct LivePipelineOptions {
   pipeline::ProcessingOptions processing;  // static mode; filters causal (zero_phase = false)
   std::size_t sample_ring = 1 << 16;       // LiveSample slots for the view (6.5 s at 10 kHz)
   std::size_t still_ring = 1 << 14;        // StillVerdict slots
+  // How often the waiting pipeline thread looks at its ring: a sample waits half of it on
+  // average; 200 µs costs ≈ 1 % of a core in wake-ups [µs].
+  std::chrono::microseconds poll{200};
+  // SCHED_FIFO priority of the pipeline thread, 0 = normal (AcquisitionOptions says why).
+  int realtime_priority = 0;
 };
 
 // Block latencies in 10 µs bins up to 100 ms (longer ones in the last bin), counted with
@@ -79,6 +84,8 @@ class LivePipeline {
   // Blocks the pipeline's own ring lost (the pipeline did not keep up).
   std::uint64_t droppedBlocks() const { return consumer_->droppedBlocks(); }
   const pipeline::LiveStatic& processor() const { return *processor_; }
+  // Why the real-time priority was refused, if it was (after join()).
+  const std::optional<Error>& priorityRefused() const { return priority_refused_; }
 
  private:
   LivePipeline(Consumer& consumer, pipeline::LiveStatic processor,
@@ -92,6 +99,9 @@ class LivePipeline {
   LatencyHistogram latency_;
   LatencyHistogram sample_latency_;
   double rate_hz_ = 0.0;
+  std::chrono::microseconds poll_{200};
+  int realtime_priority_ = 0;
+  std::optional<Error> priority_refused_;  // written by the thread, read after join()
   std::atomic<double> thread_cpu_s_{0.0};
   std::atomic<std::uint64_t> processed_{0};
   std::atomic<bool> stop_{false};

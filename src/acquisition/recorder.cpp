@@ -220,14 +220,54 @@ Result<std::unique_ptr<Recorder>> Recorder::create(const std::string& path, Reco
   r->file_bytes_ = header.size();
   ::fdatasync(r->fd_);
   const auto now = std::chrono::steady_clock::now();
-  r->last_flush_ = r->last_sync_ = r->last_sidecar_ = now;
-  if (Status s = r->writeSidecar(); !s) return s.error();
+  r->last_flush_ = r->last_sidecar_ = now;
+  if (Status s = r->writeSidecarText(r->sidecar().dump(2) + "\n"); !s) return s.error();
+  r->disk_ = std::thread([rec = r.get()] { rec->diskLoop(); });
   return r;
 }
 
 Recorder::~Recorder() {
   if (!finished_ && fd_ >= 0) (void)finish(EndReason::kError, "the recorder was closed without an end");
+  stopDisk();
   if (fd_ >= 0) ::close(fd_);
+}
+
+void Recorder::diskLoop() {
+  using Clock = std::chrono::steady_clock;
+  const bool sync = options_.sync_interval_s > 0.0;
+  const auto sync_every = std::chrono::duration_cast<Clock::duration>(
+      std::chrono::duration<double>(sync ? options_.sync_interval_s : 1.0));
+  auto next_sync = Clock::now() + sync_every;
+  std::unique_lock<std::mutex> lock(disk_mutex_);
+  while (!disk_stop_) {
+    disk_wake_.wait_until(lock, next_sync, [this] { return disk_stop_ || sidecar_pending_; });
+    if (disk_stop_) break;
+    std::optional<std::string> text = std::move(sidecar_pending_);
+    sidecar_pending_.reset();
+    lock.unlock();
+    std::optional<Error> error;
+    if (sync && Clock::now() >= next_sync) {
+      if (::fdatasync(fd_) != 0) {
+        error = Error::io(path_, "cannot sync the recording: " + errnoText(errno));
+      }
+      next_sync = Clock::now() + sync_every;
+    }
+    if (text) {
+      if (Status s = writeSidecarText(*text); !s) error = s.error();
+    }
+    lock.lock();
+    if (error && !disk_error_) disk_error_ = std::move(error);
+  }
+}
+
+void Recorder::stopDisk() {
+  if (!disk_.joinable()) return;
+  {
+    std::lock_guard<std::mutex> lock(disk_mutex_);
+    disk_stop_ = true;
+  }
+  disk_wake_.notify_one();
+  disk_.join();
 }
 
 void Recorder::addGap(std::uint64_t from, std::uint64_t to, bool overrun) {
@@ -337,21 +377,31 @@ Status Recorder::writePending(bool all) {
   return {};
 }
 
+void Recorder::handSidecarToDisk() {
+  std::string text = sidecar().dump(2) + "\n";
+  {
+    std::lock_guard<std::mutex> lock(disk_mutex_);
+    sidecar_pending_ = std::move(text);  // an older snapshot not yet written is replaced
+  }
+  disk_wake_.notify_one();
+  last_sidecar_ = std::chrono::steady_clock::now();
+  sidecar_dirty_ = false;
+}
+
 Status Recorder::tick() {
   if (finished_) return {};
+  {
+    std::lock_guard<std::mutex> lock(disk_mutex_);
+    if (disk_error_) return *disk_error_;
+  }
   const auto now = std::chrono::steady_clock::now();
   using Seconds = std::chrono::duration<double>;
   if (Seconds(now - last_flush_).count() >= options_.flush_interval_s) {
     if (Status s = writePending(false); !s) return s;
     last_flush_ = now;
   }
-  if (options_.sync_interval_s > 0.0 &&
-      Seconds(now - last_sync_).count() >= options_.sync_interval_s) {
-    ::fdatasync(fd_);
-    last_sync_ = now;
-  }
   if (sidecar_dirty_ || Seconds(now - last_sidecar_).count() >= options_.sidecar_interval_s) {
-    if (Status s = writeSidecar(); !s) return s;
+    handSidecarToDisk();
   }
   return {};
 }
@@ -359,10 +409,12 @@ Status Recorder::tick() {
 Status Recorder::finish(EndReason reason, std::string_view message) {
   if (finished_) return {};
   finished_ = true;
+  stopDisk();  // nothing else touches the file from here
   end_reason_ = reason;
   end_message_ = std::string(message);
   end_utc_ = std::chrono::system_clock::now();
   Status written = writePending(true);
+  if (written && disk_error_) written = *disk_error_;
   if (::fdatasync(fd_) != 0 && written) {
     written = Error::io(path_, "cannot sync the recording: " + errnoText(errno));
   }
@@ -374,7 +426,7 @@ Status Recorder::finish(EndReason reason, std::string_view message) {
     end_reason_ = EndReason::kError;
     end_message_ = written.error().toString();
   }
-  Status sidecar = writeSidecar();
+  Status sidecar = writeSidecarText(this->sidecar().dump(2) + "\n");
   return written ? sidecar : written;
 }
 
@@ -428,15 +480,11 @@ nlohmann::ordered_json Recorder::sidecar() const {
   return j;
 }
 
-Status Recorder::writeSidecar() {
+Status Recorder::writeSidecarText(const std::string& text) {
   auto file = io::AtomicFile::create(sidecar_path_);
   if (!file) return file.error();
-  const std::string text = sidecar().dump(2) + "\n";
   if (Status s = (*file)->write(text); !s) return s;
-  if (Status s = (*file)->commit(); !s) return s;
-  last_sidecar_ = std::chrono::steady_clock::now();
-  sidecar_dirty_ = false;
-  return {};
+  return (*file)->commit();
 }
 
 }  // namespace geste::acq

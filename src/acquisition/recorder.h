@@ -16,19 +16,26 @@
 // - The sidecar is rewritten atomically (temporary + rename) at least every
 //   sidecar_interval_s and at every gap, so it is always whole; end_reason stays null until
 //   finish(), which is how a reader tells an interrupted recording from a complete one.
+// - The consumer's thread never waits for the disk: fdatasync and the sidecar's atomic
+//   rewrite (whose fsync can take tens of ms) run on the recorder's own disk thread, so the
+//   ring keeps draining while the disk is busy; only write(2) into the page cache is left on
+//   the consumer's thread.
 // - Gaps in the device's sample index (lost by the device, the link, or this recorder's own
 //   ring) become entries of the sidecar's `gaps` with their time and size; the rows keep
 //   their true times, so the file's time column shows the hole too.
 //
-// One thread (the consumer's); no allocation per block once the row buffer has grown.
+// Called from one thread (the consumer's); no allocation per block once the row buffer has
+// grown.
 
 #include <chrono>
+#include <condition_variable>
 #include <cstdint>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <string_view>
+#include <thread>
 #include <vector>
 
 #include "acquisition/block.h"
@@ -131,7 +138,10 @@ class Recorder {
   Recorder() = default;
   Status appendRow(std::uint64_t index, const double* values, std::size_t channels);
   Status writePending(bool all);
-  Status writeSidecar();
+  Status writeSidecarText(const std::string& text);
+  void handSidecarToDisk();
+  void diskLoop();
+  void stopDisk();
   void addGap(std::uint64_t from, std::uint64_t to, bool overrun);
 
   std::string path_, sidecar_path_;
@@ -158,8 +168,16 @@ class Recorder {
   std::optional<EndReason> end_reason_;
   std::string end_message_;
   std::chrono::system_clock::time_point end_utc_{};
-  std::chrono::steady_clock::time_point last_flush_, last_sync_, last_sidecar_;
+  std::chrono::steady_clock::time_point last_flush_, last_sidecar_;
   bool sidecar_dirty_ = false;
+  // The disk thread: fdatasync every sync_interval_s and the sidecar snapshots handed over
+  // by tick(). The mutex guards the three fields below it (none is on the rows' path).
+  std::thread disk_;
+  std::mutex disk_mutex_;
+  std::condition_variable disk_wake_;
+  bool disk_stop_ = false;
+  std::optional<std::string> sidecar_pending_;
+  std::optional<Error> disk_error_;
 };
 
 // "SESSION.meta.json".

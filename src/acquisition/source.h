@@ -61,8 +61,9 @@ struct AcquisitionConfig {
   std::vector<ChannelConfig> channels;
   double rate_hz = 200.0;  // scans per second [Hz]; 0 = the source's own (replay: the file's)
   // Latency vs overhead: the source aims at blocks of about this length (the device's packet
-  // or read size may round it) [s].
-  double block_period_s = 0.005;
+  // or read size may round it; Block::maxScans caps it) [s]. A sample waits up to a block
+  // period before it reaches the host: 2 ms keeps "sample to attitude" under 5 ms.
+  double block_period_s = 0.002;
   // Driver-specific settings as key/value text (LabJack "resolution_index", "settling_us";
   // DAQmx "buffer_s"); a source refuses a key it does not know, naming it.
   std::vector<std::pair<std::string, std::string>> driver_options;

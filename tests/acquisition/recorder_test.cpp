@@ -47,6 +47,10 @@ Block block(std::uint64_t sequence, std::uint64_t first, std::uint32_t scans, st
   b.first_sample_index = first;
   b.scans = scans;
   b.channels = static_cast<std::uint32_t>(channels);
+  if (b.values() > kBlockCapacityValues) {  // a test mistake: it would write past the block
+    ADD_FAILURE() << scans << " scans of " << channels << " channels do not fit a Block";
+    b.scans = static_cast<std::uint32_t>(Block::maxScans(channels));
+  }
   for (std::size_t v = 0; v < b.values(); ++v) b.volts[v] = volts(prng);
   return b;
 }
@@ -170,10 +174,11 @@ TEST_F(Recorder_, GapsKeepTheirTimeSizeAndCauseAndTheRowsTheirTrueTimes) {
   auto r = Recorder::create(path("g.txt"), info(), {});
   ASSERT_TRUE(r.ok());
   std::mt19937 prng(3);
-  ASSERT_TRUE((*r)->append(block(0, 0, 100, 7, prng)).ok());
-  ASSERT_TRUE((*r)->append(block(1, 130, 70, 7, prng)).ok());   // device lost 100..129
-  ASSERT_TRUE((*r)->append(block(3, 250, 50, 7, prng)).ok());   // block 2 overran: 200..249
-  Block nan = block(4, 300, 10, 7, prng);
+  ASSERT_TRUE((*r)->append(block(0, 0, 50, 7, prng)).ok());
+  ASSERT_TRUE((*r)->append(block(1, 50, 50, 7, prng)).ok());
+  ASSERT_TRUE((*r)->append(block(2, 130, 70, 7, prng)).ok());   // device lost 100..129
+  ASSERT_TRUE((*r)->append(block(4, 250, 50, 7, prng)).ok());   // block 3 overran: 200..249
+  Block nan = block(5, 300, 10, 7, prng);
   nan.at(4, 2) = std::nan("");
   ASSERT_TRUE((*r)->append(nan).ok());  // sample 304 left out
   ASSERT_TRUE((*r)->finish(EndReason::kStopped).ok());
