@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <cctype>
 #include <cmath>
 #include <csignal>
 #include <cstdio>
@@ -35,7 +36,7 @@ struct RecordCommandOptions {
   std::optional<double> rate_hz;
   std::optional<double> duration_s;
   double speed = 1.0;
-  std::string format = "ni-text";
+  std::string format;  // "" = from the name: .lvm is LabVIEW, anything else NI text
   std::string output;
   std::uint64_t seed = 1;
   std::vector<std::string> source_options;  // KEY=VALUE
@@ -59,6 +60,13 @@ std::string number(double v, int digits = 6) {
   char buf[40];
   std::snprintf(buf, sizeof buf, "%.*g", digits, v);
   return buf;
+}
+
+bool hasLvmName(const std::string& path) {
+  if (path.size() < 4) return false;
+  std::string tail = path.substr(path.size() - 4);
+  for (char& ch : tail) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+  return tail == ".lvm";
 }
 
 int listSources() {
@@ -151,8 +159,15 @@ int runRecord(const RecordCommandOptions& c) {
   if (!(c.speed >= 0.0) || !std::isfinite(c.speed)) {
     return reportError(Error::usage("--speed: expected a number >= 0 (0 = as fast as possible)"));
   }
-  auto format = acq::parseSessionFormat(c.format);
+  // The readers pick the LVM reader for a .lvm name, so the name decides when --format is not
+  // given, and the two must agree when it is.
+  const bool lvm_name = hasLvmName(c.output);
+  auto format = acq::parseSessionFormat(c.format.empty() ? (lvm_name ? "lvm" : "ni-text") : c.format);
   if (!format) return reportError(format.error());
+  if (lvm_name && *format != acq::SessionFormat::kLvm) {
+    return reportError(Error::usage("--format ni-text with a .lvm name: the readers would read it "
+                                    "as LabVIEW Measurement (use --format lvm or another name)"));
+  }
 
   // Refused before any device is touched (the recorder's O_EXCL guards the race after).
   const std::string sidecar = acq::sidecarPathFor(c.output);
@@ -233,7 +248,7 @@ int runRecord(const RecordCommandOptions& c) {
 
   Progress progress(c.quiet);
   std::optional<acq::Event> final;
-  Status failure;
+  Status written;  // the recorder's first failure (the disk); ok while all is well
   bool stop_sent = false;
   while (!final) {
     if (g_signal.load() != 0 && !stop_sent) {
@@ -243,7 +258,7 @@ int runRecord(const RecordCommandOptions& c) {
     const bool got = consumer.waitPopWith(
         [&](const acq::Packet& p) {
           if (p.kind == acq::PacketKind::kBlock) {
-            if (failure) failure = recorder.append(p.block);
+            if (written) written = recorder.append(p.block);
             return;
           }
           if (acq::isFinal(p.event.kind)) {
@@ -260,8 +275,8 @@ int runRecord(const RecordCommandOptions& c) {
         },
         std::chrono::milliseconds(20));
     if (!got && consumer.drained() && !final) final = a.finalEvent();
-    if (failure) failure = recorder.tick();
-    if (!failure && !stop_sent) {
+    if (written) written = recorder.tick();
+    if (!written && !stop_sent) {
       a.requestStop();  // the disk failed: stop, and end the file with the reason
       stop_sent = true;
     }
@@ -276,9 +291,9 @@ int runRecord(const RecordCommandOptions& c) {
   acq::EndReason reason = acq::EndReason::kStopped;
   std::string message;
   int status = kExitOk;
-  if (!failure) {
+  if (!written) {
     reason = acq::EndReason::kError;
-    message = failure.error().toString();
+    message = written.error().toString();
     status = kExitFailed;
   } else if (recorder.complete()) {
     reason = acq::EndReason::kDuration;
@@ -332,9 +347,9 @@ void registerRecordCommand(CLI::App& app, int& exit_status) {
   cmd->add_option("--speed", c->speed,
                   "simulator and replay: times real time, 0 = as fast as possible")
       ->capture_default_str();
-  cmd->add_option("--format", c->format, "session format")
-      ->check(CLI::IsMember({"ni-text", "lvm"}))
-      ->capture_default_str();
+  cmd->add_option("--format", c->format,
+                  "session format: ni-text or lvm (default: lvm for a .lvm name, else ni-text)")
+      ->check(CLI::IsMember({"ni-text", "lvm"}));
   cmd->add_option("-o,--output", c->output, "the session file to create (never overwritten)");
   cmd->add_option("--seed", c->seed, "simulator: seed of the trajectory and the noise")
       ->capture_default_str();

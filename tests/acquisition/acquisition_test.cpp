@@ -31,7 +31,9 @@ std::unique_ptr<SimulatorSource> simulator(double speed, std::optional<double> u
 }
 
 TEST(Acquisition, EveryConsumerGetsEveryBlockInOrderThenTheStop) {
-  auto a = Acquisition::open(simulator(20.0), AcquisitionConfig::medallion(1000.0));
+  AcquisitionConfig config = AcquisitionConfig::medallion(1000.0);
+  config.block_period_s = 0.02;  // a block every 1 ms at 20x: the rings hold 1 s of slack
+  auto a = Acquisition::open(simulator(20.0), config);
   ASSERT_TRUE(a.ok()) << a.error().toString();
   Consumer& first = (*a)->addConsumer("first");
   Consumer& second = (*a)->addConsumer("second");

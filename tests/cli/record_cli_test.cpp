@@ -163,6 +163,21 @@ TEST_F(RecordCli, GapsLandInTheSidecarWithTheirTime) {
   EXPECT_EQ(parseJsonOut(info)["rows"], 190);
 }
 
+TEST_F(RecordCli, ALvmNameRecordsLvmUnlessToldOtherwise) {
+  const std::string out = path("by-name.lvm");
+  const Outcome run = geste({"record", "--duration", "0.2", "--speed", "0", "-o", out, "-q"});
+  ASSERT_EQ(run.status, 0) << run.err;
+  EXPECT_EQ(read(out).rfind("LabVIEW Measurement", 0), 0u);
+  EXPECT_EQ(sidecar(out)["session_format"], "lvm");
+  const Outcome info = geste({"info", out, "--json"});
+  ASSERT_EQ(info.status, 0) << info.err;
+  EXPECT_EQ(parseJsonOut(info)["format"], "lvm");
+  EXPECT_EQ(parseJsonOut(info)["rows"], 40);
+  const Outcome clash = geste({"record", "--format", "ni-text", "-o", path("clash.lvm")});
+  EXPECT_EQ(clash.status, 2);
+  EXPECT_FALSE(std::filesystem::exists(path("clash.lvm")));
+}
+
 TEST_F(RecordCli, WrongUsageIsExitTwo) {
   EXPECT_EQ(geste({"record", "--source", "oscilloscope", "-o", path("x.txt")}).status, 2);
   EXPECT_EQ(geste({"record", "--source", "simulator"}).status, 2);  // no -o
