@@ -11,6 +11,10 @@ endforeach()
 # The fusion bench reads the BROAD trials of tests/data/broad (HDF5).
 target_link_libraries(bench_fusion PRIVATE geste_io_hdf5)
 target_compile_definitions(bench_fusion PRIVATE GESTE_TEST_DATA_DIR="${GESTE_TEST_DATA_DIR}")
+# The acquisition bench runs the live path (sources, rings, recorder, live pipeline).
+if(TARGET bench_acquisition)
+  target_link_libraries(bench_acquisition PRIVATE geste_acq)
+endif()
 
 # The workbench's benchmark needs Qt: only with GESTE_BUILD_APP (bench/workbench/).
 if(TARGET geste_app)

@@ -28,4 +28,6 @@ void registerOrientationCommand(CLI::App& app, int& exit_status);
 
 void registerEvaluateCommand(CLI::App& app, int& exit_status);
 
+void registerRecordCommand(CLI::App& app, int& exit_status);
+
 }  // namespace geste::cli

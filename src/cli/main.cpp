@@ -21,6 +21,7 @@ const RegisterCommand kCommands[] = {
     registerDynamicCommand,
     registerOrientationCommand,
     registerEvaluateCommand,
+    registerRecordCommand,
     nullptr,
 };
 }  // namespace geste::cli

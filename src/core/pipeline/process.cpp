@@ -104,6 +104,20 @@ void countFlags(ProcessingResult& r) {
 
 }  // namespace
 
+Result<RunReferences> resolveRunReferences(const ProcessingOptions& options) {
+  auto earth_references = earth::resolveEarthReferences(options.earth);
+  if (!earth_references) return earth_references.error();
+  RunReferences r;
+  r.earth = *earth_references;
+  r.attitude.gravity_earth_mps2 = earth::gravityReferenceNWU(r.earth);
+  r.attitude.field_earth_unit = earth::fieldReferenceNWU(r.earth, options.profile, options.north);
+  std::string why;
+  if (!r.attitude.isValid(&why)) {
+    return Error::input("the Earth references cannot give an attitude: " + why);
+  }
+  return r;
+}
+
 namespace {
 
 Result<ProcessingResult> processUniform(const Session& session, const ProcessingOptions& options);
@@ -156,15 +170,10 @@ Result<ProcessingResult> processUniform(const Session& session, const Processing
                          "rate, " + number(r.sample_rate_hz, 6) + " Hz");
   }
 
-  auto earth_references = earth::resolveEarthReferences(options.earth);
-  if (!earth_references) return earth_references.error();
-  r.references = *earth_references;
-  r.attitude_references.gravity_earth_mps2 = earth::gravityReferenceNWU(r.references);
-  r.attitude_references.field_earth_unit =
-      earth::fieldReferenceNWU(r.references, options.profile, options.north);
-  if (!r.attitude_references.isValid(&why)) {
-    return Error::input("the Earth references cannot give an attitude: " + why);
-  }
+  auto references = resolveRunReferences(options);
+  if (!references) return references.error();
+  r.references = references->earth;
+  r.attitude_references = references->attitude;
 
   if (options.mode == Mode::kFusion && !session.find("hx") && !options.calibration) {
     // 6D from a gyro + accelerometer session: nothing to calibrate but the units.
