@@ -4,7 +4,10 @@
 #include <charconv>
 #include <cmath>
 
+#include "acquisition/labjack_source.h"
+#include "acquisition/nidaqmx_source.h"
 #include "acquisition/replay_source.h"
+#include "acquisition/serial_source.h"
 #include "acquisition/simulator_source.h"
 #include "core/model/channel_names.h"
 #include "core/sim/scenario_options.h"
@@ -70,26 +73,6 @@ const SourceRegistry& SourceRegistry::builtin() {
 }
 
 namespace {
-
-// A device kind whose driver this build does not contain: listed, so the word is known and
-// the message says what is missing, but never created.
-SourceFactory missingDriver(std::string kind, std::string usage, std::string description,
-                            std::string what_is_missing) {
-  SourceFactory f;
-  f.kind = kind;
-  f.usage = std::move(usage);
-  f.description = std::move(description);
-  f.needs_argument = false;
-  f.available = [kind, what_is_missing]() -> Status {
-    return Error::input("the " + kind + " source is not available in this build: " +
-                        what_is_missing);
-  };
-  f.list_devices = []() -> Result<std::vector<DeviceInfo>> { return std::vector<DeviceInfo>{}; };
-  f.create = [kind](const SourceRequest&) -> Result<std::unique_ptr<Source>> {
-    return Error::input("the " + kind + " source is not available in this build");
-  };
-  return f;
-}
 
 // "calibration, static, ..." (appended piece by piece: GCC 12 warns falsely about
 // `"" + std::string` in a loop).
@@ -173,19 +156,99 @@ SourceFactory replayFactory() {
   return f;
 }
 
+// The LabJack U6 over libusb: available when this build has libusb and it starts; a missing
+// device, or one the user may not open, is open()'s message (it names the udev rule).
+SourceFactory labjackFactory() {
+  SourceFactory f;
+  f.kind = "labjack";
+  f.usage = "labjack[:SERIAL]";
+  f.description = "LabJack U6 over USB (libusb); SERIAL picks one of several";
+  f.available = []() -> Status {
+    auto bus = makeLibusbBus();
+    if (!bus) return bus.error();
+    return {};
+  };
+  f.list_devices = []() -> Result<std::vector<DeviceInfo>> {
+    auto bus = makeLibusbBus();
+    if (!bus) return bus.error();
+    return LabJackSource::listDevices(**bus);
+  };
+  f.create = [](const SourceRequest& request) -> Result<std::unique_ptr<Source>> {
+    auto options = labjackOptionsFor(request.argument, request.options);
+    if (!options) return options.error();
+    auto bus = makeLibusbBus();
+    if (!bus) return bus.error();
+    return std::unique_ptr<Source>(std::make_unique<LabJackSource>(*bus, std::move(*options)));
+  };
+  return f;
+}
+
+// NI-DAQmx, loaded once from the system's library directories (nidaqmx_api.h).
+const Result<std::shared_ptr<const daqmx::NiDaqmxLibrary>>& systemNiDaqmx() {
+  static const Result<std::shared_ptr<const daqmx::NiDaqmxLibrary>> library =
+      daqmx::NiDaqmxLibrary::loadFromSystem();
+  return library;
+}
+
+SourceFactory nidaqmxFactory() {
+  SourceFactory f;
+  f.kind = "nidaqmx";
+  f.usage = "nidaqmx:DEVICE";
+  f.description = "National Instruments DAQ through NI-DAQmx (DEVICE as in NI MAX: Dev1)";
+  f.needs_argument = true;
+  f.available = []() -> Status {
+    if (!systemNiDaqmx()) return systemNiDaqmx().error();
+    return {};
+  };
+  f.list_devices = []() -> Result<std::vector<DeviceInfo>> {
+    if (!systemNiDaqmx()) return systemNiDaqmx().error();
+    return NiDaqmxSource::listDevices(**systemNiDaqmx());
+  };
+  f.create = [](const SourceRequest& request) -> Result<std::unique_ptr<Source>> {
+    auto options = nidaqmxOptionsFor(request.argument, request.options);
+    if (!options) return options.error();
+    if (!systemNiDaqmx()) return systemNiDaqmx().error();
+    return std::unique_ptr<Source>(
+        std::make_unique<NiDaqmxSource>(*systemNiDaqmx(), std::move(*options)));
+  };
+  return f;
+}
+
+// A board sending Geste serial frames; the ports are listed, the user names one.
+SourceFactory serialFactory() {
+  SourceFactory f;
+  f.kind = "serial";
+  f.usage = "serial:PORT";
+  f.description = "a microcontroller ADC board sending Geste serial frames (USB-CDC or UART)";
+  f.needs_argument = true;
+  f.available = [] { return Status{}; };
+  f.list_devices = []() -> Result<std::vector<DeviceInfo>> {
+    std::vector<DeviceInfo> devices;
+    for (const SerialPortInfo& p : listSerialPorts()) {
+      DeviceInfo d;
+      d.id = p.stable_path.empty() ? p.path : p.stable_path;
+      d.model = "serial port";
+      d.description = p.stable_path.empty() ? p.path : p.path + ", stable name";
+      devices.push_back(d);
+    }
+    return devices;
+  };
+  f.create = [](const SourceRequest& request) -> Result<std::unique_ptr<Source>> {
+    auto options = serialOptionsFor(request.argument, request.options);
+    if (!options) return options.error();
+    return std::unique_ptr<Source>(std::make_unique<SerialSource>(std::move(*options)));
+  };
+  return f;
+}
+
 }  // namespace
 
 void registerBuiltinSources(SourceRegistry& registry) {
   registry.add(simulatorFactory());
   registry.add(replayFactory());
-  registry.add(missingDriver("labjack", "labjack[:SERIAL]", "LabJack U6 over USB (libusb)",
-                             "Geste was built without the LabJack U6 driver (it needs "
-                             "libusb-1.0: apt-get install libusb-1.0-0-dev, then rebuild)"));
-  registry.add(missingDriver("nidaqmx", "nidaqmx:DEVICE", "National Instruments DAQ (NI-DAQmx)",
-                             "Geste was built without NI-DAQmx (install NI-DAQmx from ni.com, "
-                             "then rebuild)"));
-  registry.add(missingDriver("serial", "serial:PORT", "a serial ADC board (Geste frame protocol)",
-                             "Geste was built without the serial-board driver"));
+  registry.add(labjackFactory());
+  registry.add(nidaqmxFactory());
+  registry.add(serialFactory());
 }
 
 }  // namespace geste::acq

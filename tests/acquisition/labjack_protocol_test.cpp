@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <random>
 #include <set>
@@ -251,6 +252,32 @@ TEST(LabJackStreamDecoder, ScansAcrossPacketsInOrder) {
     }
   }
   EXPECT_EQ(d.nextScanIndex(), 50u);
+}
+
+TEST(LabJackStreamDecoder, DecodesPacketsBuiltByAnIndependentImplementation) {
+  // tests/data/labjack-stream/seven-channels.bin: 8 packets written by
+  // tests/fuzz/make_device_seeds.py (Python struct, the guide's checksums), counts
+  // (33523 + 97 k) mod 65536; after 3 bytes of fuzz-target settings.
+  std::FILE* f = std::fopen(GESTE_TEST_DATA_DIR "/labjack-stream/seven-channels.bin", "rb");
+  ASSERT_NE(f, nullptr);
+  std::vector<std::uint8_t> bytes(4096);
+  bytes.resize(std::fread(bytes.data(), 1, bytes.size(), f));
+  std::fclose(f);
+  ASSERT_EQ(bytes.size(), 3u + 8u * 64u);
+  const U6Calibration cal = U6Calibration::nominal();
+  StreamDecoder d(std::vector<int>(7, 0), 25, cal);
+  Collected out;
+  out.channels = 7;
+  d.feed(std::span(bytes).subspan(3), out, 0);
+  EXPECT_TRUE(out.events.empty());
+  EXPECT_EQ(d.stats().bad_packets, 0u);
+  ASSERT_EQ(out.scans.size(), 200u / 7u);
+  for (std::uint64_t s = 0; s < out.scans.size(); ++s) {
+    for (std::size_t c = 0; c < 7; ++c) {
+      const auto k = s * 7 + c;
+      EXPECT_EQ(out.scans[s][c], cal.volts(static_cast<std::uint16_t>((33523 + 97 * k) % 65536), 0));
+    }
+  }
 }
 
 TEST(LabJackStreamDecoder, LostPacketLosesExactlyTheScansItTouched) {

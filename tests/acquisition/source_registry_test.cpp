@@ -44,18 +44,40 @@ TEST(SourceRegistry, AnUnknownKindIsAUsageErrorNamingTheKnownOnes) {
   EXPECT_NE(s.error().message.find("replay:FILE"), std::string::npos);
 }
 
-TEST(SourceRegistry, DeviceKindsWithoutTheirDriverSayWhatIsMissing) {
-  for (const char* kind : {"labjack", "nidaqmx", "serial"}) {
+TEST(SourceRegistry, DevicesThatAreNotThereSayWhatIsMissingInOneLine) {
+  // No USB device, NI-DAQmx or serial board on this machine: each kind says, in one line, what
+  // is missing and how to get it, as an input error (exit status 1), not a usage one.
+  auto opened = [](const char* kind, const char* argument) -> Status {
     SourceRequest q;
     q.kind = kind;
-    q.argument = "x";
+    q.argument = argument;
     auto s = SourceRegistry::builtin().create(q);
-    ASSERT_FALSE(s.ok()) << kind;
-    EXPECT_EQ(s.error().kind, ErrorKind::kInput) << kind;  // exit status 1, not usage
-    EXPECT_NE(s.error().message.find("not available in this build"), std::string::npos)
-        << s.error().message;
-    EXPECT_EQ(s.error().message.find('\n'), std::string::npos);  // one line
+    if (!s) return s.error();
+    return (*s)->open();
+  };
+  const Status labjack = opened("labjack", "");
+  ASSERT_FALSE(labjack.ok());
+  EXPECT_TRUE(labjack.error().message.rfind("no LabJack U6 found (USB 0cd5:0006)", 0) == 0 ||
+              labjack.error().message.find("libusb") != std::string::npos)
+      << labjack.error().message;
+  const Status serial = opened("serial", "/dev/ttyUSB_geste_absent");
+  ASSERT_FALSE(serial.ok());
+  EXPECT_NE(serial.error().message.find("no such port"), std::string::npos);
+  const Status nidaqmx = opened("nidaqmx", "Dev1");
+  ASSERT_FALSE(nidaqmx.ok());
+  EXPECT_NE(nidaqmx.error().message.find("NI"), std::string::npos);
+  for (const Status* s : {&labjack, &serial, &nidaqmx}) {
+    EXPECT_NE(s->error().kind, ErrorKind::kUsage) << s->error().message;
+    EXPECT_EQ(s->error().message.find('\n'), std::string::npos) << s->error().message;
   }
+  // Wrong arguments are usage errors before any device is touched.
+  SourceRequest bad;
+  bad.kind = "labjack";
+  bad.argument = "12ab";
+  EXPECT_EQ(SourceRegistry::builtin().create(bad).error().kind, ErrorKind::kUsage);
+  bad.kind = "nidaqmx";
+  bad.argument = "";
+  EXPECT_EQ(SourceRegistry::builtin().create(bad).error().kind, ErrorKind::kUsage);
 }
 
 TEST(SourceRegistry, ReplayNeedsAFileAndTheSimulatorAKnownScenario) {
@@ -92,8 +114,12 @@ TEST(SourceRegistry, AddReplacesAFactoryOfTheSameKind) {
 
 TEST(SimulatorOptions, KeysAreParsedAndUnknownOnesRefused) {
   SimulatorSourceOptions o;
-  ASSERT_TRUE(applySimulatorOptions({{"seed", "7"}, {"unplug", "2.5"}, {"gap", "1:40"},
-                                     {"gap", "3.5:2"}, {"no_noise", "1"}, {"duration", "30"}},
+  ASSERT_TRUE(applySimulatorOptions({{"seed", "7"},
+                                     {"unplug", "2.5"},
+                                     {"gap", "1:40"},
+                                     {"gap", "3.5:2"},
+                                     {"no_noise", "1"},
+                                     {"duration", "30"}},
                                     o)
                   .ok());
   EXPECT_EQ(o.scenario.seed, 7u);

@@ -7,3 +7,7 @@ geste_add_test_suite(geste_cli_tests DEPENDS geste_io nlohmann_json::nlohmann_js
 target_include_directories(geste_cli_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(geste_cli_tests PRIVATE GESTE_BINARY="$<TARGET_FILE:geste>")
 add_dependencies(geste_cli_tests geste)
+# The fake NI-DAQmx (tests/acquisition/fake_nidaqmx): record_devices_cli_test puts it in the
+# working directory to show geste never loads it from there.
+add_dependencies(geste_cli_tests fake_nidaqmx)
+target_compile_definitions(geste_cli_tests PRIVATE FAKE_NIDAQMX_PATH="$<TARGET_FILE:fake_nidaqmx>")

@@ -117,21 +117,6 @@ TEST_F(RecordCli, CtrlCEndsTheFileCleanlyWithExitZero) {
   EXPECT_EQ(side["samples"], back->rows());
 }
 
-TEST_F(RecordCli, DeviceKindsThisBuildLacksSaySoInOneLine) {
-  for (const char* source : {"labjack", "labjack:360012345", "nidaqmx:Dev1", "serial:/dev/ttyUSB0"}) {
-    const std::string out = path("dev.txt");
-    const Outcome run = geste({"record", "--source", source, "-o", out});
-    EXPECT_EQ(run.status, 1) << source;
-    EXPECT_EQ(lines(run.err).size(), 1u) << run.err;
-    EXPECT_NE(run.err.find("not available in this build"), std::string::npos) << run.err;
-    EXPECT_FALSE(std::filesystem::exists(out));
-  }
-  const Outcome list = geste({"record", "--list-sources"});
-  EXPECT_EQ(list.status, 0);
-  EXPECT_NE(list.out.find("simulator[:SCENARIO]"), std::string::npos);
-  EXPECT_NE(list.out.find("not available"), std::string::npos);
-}
-
 TEST_F(RecordCli, AnUnplugEndsTheFileWithTheReason) {
   const std::string out = path("unplugged.txt");
   const Outcome run = geste({"record", "--source", "simulator", "--source-option", "unplug=0.5",

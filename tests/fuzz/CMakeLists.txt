@@ -16,7 +16,7 @@ set(GESTE_FUZZ_COMMON_FLAGS -fno-omit-frame-pointer -fno-sanitize-recover=undefi
 # the targets, because the top CMakeLists has no global flags by design. Whatever else links
 # them in this build (the geste CLI) then needs the sanitizer runtimes: INTERFACE link options
 # bring them (the runtimes also define the coverage callbacks), so the whole preset links.
-foreach(lib geste_common geste_model geste_io)
+foreach(lib geste_common geste_model geste_io geste_acq)
   if(TARGET ${lib})
     target_compile_options(${lib} PRIVATE
       -fsanitize=fuzzer-no-link,${GESTE_FUZZ_SANITIZERS} ${GESTE_FUZZ_COMMON_FLAGS})
@@ -28,7 +28,12 @@ file(GLOB fuzz_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/fuzz_*.cpp
 foreach(source IN LISTS fuzz_sources)
   get_filename_component(name "${source}" NAME_WE)
   add_executable(${name} "${source}")
-  target_link_libraries(${name} PRIVATE geste_io)
+  # The device protocols' targets (LabJack stream, serial frames) fuzz the acquisition library.
+  if(name MATCHES "^fuzz_(labjack|serial)")
+    target_link_libraries(${name} PRIVATE geste_acq)
+  else()
+    target_link_libraries(${name} PRIVATE geste_io)
+  endif()
   target_compile_options(${name} PRIVATE
     -fsanitize=fuzzer,${GESTE_FUZZ_SANITIZERS} ${GESTE_FUZZ_COMMON_FLAGS})
   target_link_options(${name} PRIVATE -fsanitize=fuzzer,${GESTE_FUZZ_SANITIZERS})
