@@ -12,6 +12,11 @@ endforeach()
 if(TARGET bench_acquisition)
   target_link_libraries(bench_acquisition PRIVATE geste_acq)
 endif()
+# The device drivers' bench drives the LabJack source over the tests' fake U6.
+if(TARGET bench_devices)
+  target_sources(bench_devices PRIVATE "${PROJECT_SOURCE_DIR}/tests/acquisition/fake_u6.cpp")
+  target_link_libraries(bench_devices PRIVATE geste_acq)
+endif()
 
 # The workbench's benchmark needs Qt: only with GESTE_BUILD_APP (bench/workbench/).
 if(TARGET geste_app)

@@ -1,11 +1,21 @@
 #include "fake_u6.h"
 
+#include <time.h>
+
 #include <algorithm>
 #include <thread>
 
 namespace geste::acq::testing {
 
 using namespace labjack;
+
+namespace {
+double threadCpuNow() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+}  // namespace
 
 labjack::U6Calibration realisticU6Calibration() {
   // A U6's constants differ from the nominal ones by a fraction of a percent (slopes) and tens
@@ -228,6 +238,7 @@ UsbTransfer FakeU6::read(std::uint8_t endpoint, std::span<std::uint8_t> data,
     }
   }
   const std::size_t count = std::min(wanted, due);
+  const double cpu_before = threadCpuNow();
   std::vector<std::uint8_t> out;
   out.reserve(count * size);
   const std::uint64_t read_number = reads_++;
@@ -251,6 +262,7 @@ UsbTransfer FakeU6::read(std::uint8_t endpoint, std::span<std::uint8_t> data,
   }
   const std::size_t n = std::min(out.size(), data.size());
   std::copy_n(out.begin(), n, data.begin());
+  model_cpu_s_ += threadCpuNow() - cpu_before;
   if (unplug) {
     unplugged_ = true;
     streaming_ = false;

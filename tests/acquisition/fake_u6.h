@@ -100,6 +100,9 @@ class FakeU6 {
   const std::deque<FakeScan>& scans() const { return scans_; }  // when record_truth
   const std::optional<labjack::StreamSettings>& settings() const { return settings_; }
   std::uint64_t streamStarts() const { return stream_starts_; }
+  // CPU time the model itself spent making stream packets (the simulator, the counts, the
+  // packets), so a bench can tell the driver's share of its thread from the fake's [s].
+  double modelCpuSeconds() const { return model_cpu_s_; }
   std::vector<std::vector<std::uint8_t>> commands;  // every command written, in order
 
  private:
@@ -116,6 +119,7 @@ class FakeU6 {
   bool streaming_ = false;
   bool unplugged_ = false;
   std::uint64_t stream_starts_ = 0;
+  double model_cpu_s_ = 0.0;
   std::chrono::steady_clock::time_point started_{};
   std::uint64_t reads_ = 0;
   std::uint64_t packets_made_ = 0;
