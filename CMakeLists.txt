@@ -45,7 +45,8 @@ if(GESTE_BUILD_TESTS)
 endif()
 
 # Core modules, in dependency order; each is src/core/<m> -> geste_<m>, tested in tests/core/<m>.
-set(GESTE_CORE_MODULES common model io dsp earth attitude sim calibration analysis pipeline)
+set(GESTE_CORE_MODULES common model io dsp earth attitude sim calibration analysis pipeline
+                       protocols feedback)
 
 add_subdirectory(src)
 
