@@ -39,6 +39,9 @@ struct SimulateCommandOptions {
   double gravity_mps2 = kSeedGravity_mps2;
   bool hemisphere = false;
   std::optional<double> mass_kg;
+  std::optional<int> reps;
+  std::optional<double> velocity_loss_pct;
+  std::optional<double> pause_s;
   std::vector<std::string> disturb;  // "T0,T1,RATIO"
   std::string start;                 // YYYY-MM-DDTHH:MM:SS[.mmm]
   int decimals = 7;
@@ -101,6 +104,9 @@ int runSimulate(const SimulateCommandOptions& c) {
   o.device.full_model = c.full_model;
   o.calibration.hemisphere = c.hemisphere;
   if (c.mass_kg) o.lifting.mass_kg = *c.mass_kg;
+  if (c.reps) o.lifting.reps = *c.reps;
+  if (c.velocity_loss_pct) o.lifting.velocity_loss_pct = *c.velocity_loss_pct;
+  if (c.pause_s) o.lifting.pause_s = *c.pause_s;
   o.shaker.axis = c.shaker_axis[0] - 'x';
   o.shaker.frequency_hz = c.shaker_frequency_hz;
   o.shaker.amplitude_mps2 = c.shaker_amplitude_mps2;
@@ -196,6 +202,14 @@ void registerSimulateCommand(CLI::App& app, int& exit_status) {
                 "calibration: tumble over half the sphere only (never upside down)");
   cmd->add_option("--mass", c->mass_kg, "lifting: bar mass [kg] (default 40)")
       ->check(CLI::PositiveNumber);
+  cmd->add_option("--reps", c->reps, "lifting: reps in the set (default 5)")
+      ->check(CLI::Range(1, 100));
+  cmd->add_option("--velocity-loss", c->velocity_loss_pct,
+                  "lifting: the last rep this much slower than the first [%] (default 0)")
+      ->check(CLI::Range(0.0, 89.0));
+  cmd->add_option("--pause", c->pause_s,
+                  "lifting: still pause between reps [s] (default 2; 0 = touch and go)")
+      ->check(CLI::NonNegativeNumber);
   cmd->add_option("--disturb", c->disturb,
                   "magnetic disturbance window START_S,END_S,RATIO (|H| up to RATIO x); "
                   "repeatable, any scenario");

@@ -20,13 +20,16 @@ Trajectory buildLifting(const ScenarioOptions& options) {
   for (int r = 0; r < l.reps; ++r) {
     const std::string n = std::to_string(r + 1);
     RepTruth rep;
+    const double slowdown =
+        l.reps > 1 ? 1.0 - 0.01 * l.velocity_loss_pct * r / (l.reps - 1.0) : 1.0;
+    const double up_s = l.up_s / slowdown;
     rep.up_start_s = cursor;
-    rep.up_end_s = cursor + l.up_s;
+    rep.up_end_s = cursor + up_s;
     rep.down_start_s = rep.up_end_s;
     rep.down_end_s = rep.down_start_s + l.down_s;
-    rep.peak_up_velocity_mps = l.lift_m * 1.875 / l.up_s;  // s'(1/2) = 30/16
-    rep.mean_concentric_power_W = l.mass_kg * options.gravity_mps2 * l.lift_m / l.up_s;
-    t.translation.addMove(rep.up_start_s, l.up_s, Vec3(0, 0, l.lift_m));
+    rep.peak_up_velocity_mps = l.lift_m * 1.875 / up_s;  // s'(1/2) = 30/16
+    rep.mean_concentric_power_W = l.mass_kg * options.gravity_mps2 * l.lift_m / up_s;
+    t.translation.addMove(rep.up_start_s, up_s, Vec3(0, 0, l.lift_m));
     t.translation.addMove(rep.down_start_s, l.down_s, Vec3(0, 0, -l.lift_m));
     addPhase(t, "up-" + n, rep.up_start_s, rep.up_end_s);
     addPhase(t, "down-" + n, rep.down_start_s, rep.down_end_s);

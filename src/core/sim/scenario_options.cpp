@@ -109,8 +109,9 @@ bool ScenarioOptions::isValid(std::string* why) const {
   }
   const LiftingScenario& l = lifting;
   if (!positive(l.mass_kg) || l.reps < 1 || !positive(l.lift_m) || !positive(l.up_s) ||
-      !positive(l.down_s) || !nonNegative(l.pause_s) || !nonNegative(l.still_s)) {
-    return fail(why, "lifting scenario: mass, reps, lift and phases must be positive");
+      !positive(l.down_s) || !nonNegative(l.pause_s) || !nonNegative(l.still_s) ||
+      !nonNegative(l.velocity_loss_pct) || !(l.velocity_loss_pct < 90.0)) {
+    return fail(why, "lifting scenario: mass, reps, lift and phases must be positive, velocity loss in [0, 90) %");
   }
   if (!posesValid(disturbed.poses, "disturbed scenario", why)) return false;
   if (!positive(disturbed.hold_s) || !positive(disturbed.move_s) ||

@@ -131,6 +131,10 @@ struct LiftingScenario {
   double pause_s = 2.0;     // still between reps (bar racked or held) [s]
   double still_s = 3.0;     // still at the start [s]
   Pose bar_attitude{0.0, 0.0, 35.0};  // fixed attitude of the sensor on the bar
+  // Fatigue across the set: the last rep's concentric velocity is this much below the
+  // first's, linearly in between (the concentric phase lasts up_s / (1 − loss·k/(reps − 1))
+  // for rep k from 0); 0 = identical reps [%].
+  double velocity_loss_pct = 0.0;
 };
 
 struct DisturbedScenario {

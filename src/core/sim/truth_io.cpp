@@ -92,6 +92,7 @@ Json parametersJson(const SimulatedSession& s) {
       const LiftingScenario& l = o.lifting;
       return {{"mass_kg", l.mass_kg}, {"reps", l.reps}, {"lift_m", l.lift_m}, {"up_s", l.up_s},
               {"down_s", l.down_s}, {"pause_s", l.pause_s}, {"still_s", l.still_s},
+              {"velocity_loss_pct", l.velocity_loss_pct},
               {"bar_attitude_rpy_deg", Json::array({l.bar_attitude.roll_deg,
                                                     l.bar_attitude.pitch_deg,
                                                     l.bar_attitude.yaw_deg})}};

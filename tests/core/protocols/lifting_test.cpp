@@ -113,3 +113,54 @@ TEST(Lifting, InvalidOptionsAreUsageErrors) {
 
 }  // namespace
 }  // namespace geste::protocols
+
+namespace geste::protocols {
+namespace {
+
+TEST(Lifting, VelocityLossOfAFatiguingSetMatchesTruth) {
+  for (double loss : {10.0, 25.0, 40.0}) {
+    SCOPED_TRACE("loss " + std::to_string(loss));
+    auto options = testing::scenario(sim::Scenario::kLifting, 7);
+    options.lifting.reps = 8;
+    options.lifting.velocity_loss_pct = loss;
+    auto s = testing::simulateSession(options);
+    ASSERT_TRUE(s);
+    LiftingOptions lifting;
+    lifting.mass_kg = 60.0;
+    auto r = analyzeLifting(s->session, lifting);
+    ASSERT_TRUE(r.ok()) << r.error().toString();
+    ASSERT_EQ(r->reps.size(), 8u);
+    const auto& truth = s->sim.truth.reps;
+    for (std::size_t k = 0; k < truth.size(); ++k) {
+      EXPECT_NEAR(r->reps[k].peak_velocity_mps, truth[k].peak_up_velocity_mps,
+                  0.05 * truth[k].peak_up_velocity_mps);
+      EXPECT_NEAR(r->reps[k].start_s, truth[k].up_start_s, 0.05);
+      EXPECT_NEAR(r->reps[k].end_s, truth[k].up_end_s, 0.05);
+    }
+    // Mean velocity = lift / T_up, so its loss is the loss the scenario was built with.
+    EXPECT_NEAR(r->set.velocity_loss_pct, loss, 1.5);
+    EXPECT_NEAR(r->set.peak_velocity_loss_pct, loss, 1.5);
+  }
+}
+
+TEST(Lifting, TouchAndGoRepsAreSplitAtTheBottomTurnaround) {
+  auto options = testing::scenario(sim::Scenario::kLifting, 5);
+  options.lifting.pause_s = 0.0;
+  options.lifting.reps = 6;
+  auto s = testing::simulateSession(options);
+  ASSERT_TRUE(s);
+  auto r = analyzeLifting(s->session, {});
+  ASSERT_TRUE(r.ok()) << r.error().toString();
+  const auto& truth = s->sim.truth.reps;
+  ASSERT_EQ(r->reps.size(), truth.size());
+  for (std::size_t k = 0; k < truth.size(); ++k) {
+    SCOPED_TRACE("rep " + std::to_string(k + 1));
+    EXPECT_NEAR(r->reps[k].peak_velocity_mps, truth[k].peak_up_velocity_mps,
+                0.05 * truth[k].peak_up_velocity_mps);
+    EXPECT_NEAR(r->reps[k].start_s, truth[k].up_start_s, 0.05);
+    EXPECT_NEAR(r->reps[k].eccentric_end_s, truth[k].down_end_s, 0.05);
+  }
+}
+
+}  // namespace
+}  // namespace geste::protocols
