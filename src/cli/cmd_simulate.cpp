@@ -42,6 +42,8 @@ struct SimulateCommandOptions {
   std::optional<int> reps;
   std::optional<double> velocity_loss_pct;
   std::optional<double> pause_s;
+  std::optional<int> draw_jerks;
+  std::optional<double> clock_lead_s;
   std::vector<std::string> disturb;  // "T0,T1,RATIO"
   std::string start;                 // YYYY-MM-DDTHH:MM:SS[.mmm]
   int decimals = 7;
@@ -107,6 +109,8 @@ int runSimulate(const SimulateCommandOptions& c) {
   if (c.reps) o.lifting.reps = *c.reps;
   if (c.velocity_loss_pct) o.lifting.velocity_loss_pct = *c.velocity_loss_pct;
   if (c.pause_s) o.lifting.pause_s = *c.pause_s;
+  if (c.draw_jerks) o.archery.draw_jerks = *c.draw_jerks;
+  if (c.clock_lead_s) o.archery.bow_clock_lead_s = *c.clock_lead_s;
   o.shaker.axis = c.shaker_axis[0] - 'x';
   o.shaker.frequency_hz = c.shaker_frequency_hz;
   o.shaker.amplitude_mps2 = c.shaker_amplitude_mps2;
@@ -210,6 +214,14 @@ void registerSimulateCommand(CLI::App& app, int& exit_status) {
   cmd->add_option("--pause", c->pause_s,
                   "lifting: still pause between reps [s] (default 2; 0 = touch and go)")
       ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--draw-jerks", c->draw_jerks,
+                  "archery, archery-bow: stick-slip jerks in the end of the draw (default 0: "
+                  "a smooth draw)")
+      ->check(CLI::Range(0, 20));
+  cmd->add_option("--clock-lead", c->clock_lead_s,
+                  "archery-bow: the bow's recording started this long before the wrist's [s] "
+                  "(default 0.37)")
+      ->check(CLI::Range(0.0, 60.0));
   cmd->add_option("--disturb", c->disturb,
                   "magnetic disturbance window START_S,END_S,RATIO (|H| up to RATIO x); "
                   "repeatable, any scenario");

@@ -15,6 +15,7 @@ Trajectory buildDisturbed(const ScenarioOptions& options, const Vec3& field_refe
                           Rng& rng);
 Trajectory buildDynamic(const ScenarioOptions& options, int free_axis, Rng& rng);
 Trajectory buildArchery(const ScenarioOptions& options, Rng& rng);
+Trajectory buildArcheryBow(const ScenarioOptions& options, Rng& rng);
 Trajectory buildLifting(const ScenarioOptions& options);
 Trajectory buildShaker(const ScenarioOptions& options);
 

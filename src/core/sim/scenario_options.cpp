@@ -7,7 +7,7 @@ namespace geste::sim {
 const std::vector<std::string_view>& scenarioNames() {
   static const std::vector<std::string_view> names = {
       "calibration", "static", "dynamic-x", "dynamic-y", "dynamic-z",
-      "archery",     "lifting", "disturbed", "shaker"};
+      "archery",     "lifting", "disturbed", "shaker",    "archery-bow"};
   return names;
 }
 
@@ -101,6 +101,15 @@ bool ScenarioOptions::isValid(std::string* why) const {
                    a.anchor_s, a.release_peak_acc_mps2, a.release_shock_s, a.follow_through_s,
                    a.end_rest_s}) {
     if (!positive(x)) return fail(why, "archery scenario: durations and lengths must be positive");
+  }
+  if (a.draw_jerks < 0 || a.draw_jerks > 20 || !positive(a.draw_jerk_s) ||
+      !nonNegative(a.draw_jerk_m) || a.draw_jerks * a.draw_jerk_s > a.creep_s) {
+    return fail(why, "archery scenario: 0-20 draw jerks that fit in the creep");
+  }
+  if (!nonNegative(a.bow_clock_lead_s) || a.bow_clock_lead_s > 60.0 ||
+      !nonNegative(a.bow_release_peak_acc_mps2) || !nonNegative(a.bow_tremor_acc_mps2) ||
+      !nonNegative(a.bow_tremor_deg)) {
+    return fail(why, "archery scenario: invalid bow parameter (clock lead 0..60 s)");
   }
   if (!nonNegative(a.draw_end_speed_mps) || !nonNegative(a.follow_through_m) ||
       !nonNegative(a.tremor_acc_mps2) || !nonNegative(a.tremor_deg) ||

@@ -27,6 +27,7 @@ enum class Scenario {
   kLifting,      // guided bar reps, vertical only, known mass
   kDisturbed,    // holds and slow moves with metal nearby (field norm up to 2×)
   kShaker,       // vibration table: a sinusoidal acceleration along one axis
+  kArcheryBow,   // the archery shot seen by a second medallion on the bow (its own clock)
 };
 
 std::string_view scenarioName(Scenario scenario);  // "calibration", "dynamic-z", ...
@@ -120,6 +121,18 @@ struct ArcheryScenario {
   double end_rest_s = 2.0;          // still after the follow-through [s]
   double tremor_acc_mps2 = 0.003;   // hand tremor per axis, 6-10 Hz [m/s²]
   double tremor_deg = 0.05;         // wrist angular tremor per axis [deg]
+  // A draw that is not smooth: this many stick-slip jerks during the creep, each a slip of
+  // draw_jerk_m towards the target and back over draw_jerk_s (0 = the smooth draw).
+  int draw_jerks = 0;
+  double draw_jerk_m = 0.004;       // [m]
+  double draw_jerk_s = 0.08;        // [s]
+  // archery-bow: the second medallion on the bow's riser. Its recording started this long
+  // before the wrist's, so an instant at wrist time t is at bow time t + bow_clock_lead_s;
+  // the release shock is what aligns the two [s].
+  double bow_clock_lead_s = 0.37;
+  double bow_release_peak_acc_mps2 = 30.0;  // the bow's forward jump at the release [m/s²]
+  double bow_tremor_acc_mps2 = 0.01;        // bow arm sway per axis, 6-10 Hz [m/s²]
+  double bow_tremor_deg = 0.1;              // [deg]
 };
 
 struct LiftingScenario {

@@ -103,6 +103,8 @@ Result<SimulatedSession> simulate(const ScenarioOptions& options) {
   truth.initial_attitude = trajectory->initial_attitude;
   truth.mass_kg = trajectory->mass_kg;
   truth.reps = trajectory->reps;
+  truth.shots = trajectory->shots;
+  truth.clock_lead_s = trajectory->clock_lead_s;
   if (options.record_truth_samples) truth.series.reserve(count);
 
   std::array<std::vector<double>, 7> volts;

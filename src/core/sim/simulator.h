@@ -57,6 +57,8 @@ struct Truth {
   std::optional<Quat> initial_attitude;
   std::optional<double> mass_kg;
   std::vector<RepTruth> reps;
+  std::vector<ShotTruth> shots;
+  std::optional<double> clock_lead_s;
   std::vector<TruthSample> series;  // empty when ScenarioOptions::record_truth_samples is off
 };
 

@@ -51,6 +51,7 @@ Result<Trajectory> buildTrajectory(const ScenarioOptions& options,
       t = buildDisturbed(options, field_reference_earth, rng);
       break;
     case Scenario::kShaker: t = buildShaker(options); break;
+    case Scenario::kArcheryBow: t = buildArcheryBow(options, rng); break;
   }
   // Extra windows are drawn after the scenario's own draws, so adding one does not move the
   // scenario's trajectory.

@@ -37,6 +37,21 @@ struct RepTruth {
   double mean_concentric_power_W = 0.0;  // m·g·h / T_up (kinetic energy is 0 at both ends)
 };
 
+// One archery shot's instants, in the session's own clock [s]. The creep at the end of the
+// draw is at constant speed (no acceleration), so what a sensor sees end is the pull's:
+// pull_end_s; anchor_s is when the creep stops (the phase "anchor" starts).
+struct ShotTruth {
+  double raise_start_s = 0.0;
+  double draw_start_s = 0.0;
+  double pull_end_s = 0.0;
+  double anchor_s = 0.0;
+  double release_s = 0.0;
+  double follow_through_end_s = 0.0;
+  bool smooth_draw = true;       // no stick-slip jerk in the draw
+  int draw_jerks = 0;
+  double last_jerk_end_s = 0.0;  // end of the last jerk (pull_end_s when none)
+};
+
 struct MotionState {
   Attitude attitude;
   TranslationState translation;   // earth frame, motion only (gravity excluded)
@@ -56,6 +71,8 @@ struct Trajectory {
   std::optional<Quat> initial_attitude;  // dynamic: C0
   std::optional<double> mass_kg;     // lifting
   std::vector<RepTruth> reps;        // lifting
+  std::vector<ShotTruth> shots;      // archery, archery-bow
+  std::optional<double> clock_lead_s;  // archery-bow: bow time − wrist time
 
   MotionState at(double t_s) const;
   int phaseAt(double t_s) const;

@@ -78,9 +78,13 @@ Json parametersJson(const SimulatedSession& s) {
               {"tilt_limit_deg", d.tilt_limit_deg}, {"elevation_max_deg", d.elevation_max_deg},
               {"end_rest_s", d.end_rest_s}};
     }
-    case Scenario::kArchery: {
+    case Scenario::kArchery:
+    case Scenario::kArcheryBow: {
       const ArcheryScenario& a = o.archery;
-      return {{"target_azimuth_deg", a.target_azimuth_deg}, {"draw_length_m", a.draw_length_m},
+      return {{"draw_jerks", a.draw_jerks}, {"draw_jerk_m", a.draw_jerk_m},
+              {"draw_jerk_s", a.draw_jerk_s}, {"bow_clock_lead_s", a.bow_clock_lead_s},
+              {"bow_release_peak_acc_mps2", a.bow_release_peak_acc_mps2},
+              {"target_azimuth_deg", a.target_azimuth_deg}, {"draw_length_m", a.draw_length_m},
               {"draw_s", a.draw_s}, {"draw_end_speed_mps", a.draw_end_speed_mps},
               {"creep_s", a.creep_s}, {"anchor_s", a.anchor_s},
               {"release_peak_acc_mps2", a.release_peak_acc_mps2},
@@ -181,6 +185,20 @@ Json truthJson(const SimulatedSession& s) {
                     {"mean_concentric_power_W", r.mean_concentric_power_W}});
   }
   j["reps"] = reps;
+  Json shots = Json::array();
+  for (const ShotTruth& shot : t.shots) {
+    shots.push_back({{"raise_start_s", shot.raise_start_s},
+                     {"draw_start_s", shot.draw_start_s},
+                     {"pull_end_s", shot.pull_end_s},
+                     {"anchor_s", shot.anchor_s},
+                     {"release_s", shot.release_s},
+                     {"follow_through_end_s", shot.follow_through_end_s},
+                     {"smooth_draw", shot.smooth_draw},
+                     {"draw_jerks", shot.draw_jerks},
+                     {"last_jerk_end_s", shot.last_jerk_end_s}});
+  }
+  j["shots"] = shots;
+  j["clock_lead_s"] = t.clock_lead_s ? Json(*t.clock_lead_s) : Json(nullptr);
   j["parameters"] = parametersJson(s);
   return j;
 }
