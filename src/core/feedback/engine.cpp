@@ -52,7 +52,10 @@ Result<FeedbackEngine> FeedbackEngine::create(RuleSet rules, const StreamSetup& 
     st.clauses.resize(rule.when.size());
     for (std::size_t c = 0; c < rule.when.size(); ++c) {
       const Clause& clause = rule.when[c];
-      if (clause.test == ClauseTest::kRising || clause.test == ClauseTest::kFalling) st.edge_rule = true;
+      if (clause.test == ClauseTest::kRising || clause.test == ClauseTest::kFalling ||
+          clause.test == ClauseTest::kIncreases) {
+        st.edge_rule = true;
+      }
       if (clause.quantity == QuantityId::kChannel) {
         st.clauses[c].channel = channelIndex(setup, clause.channel);
         if (st.clauses[c].channel < 0) {
@@ -104,6 +107,7 @@ void FeedbackEngine::reset() {
 bool FeedbackEngine::evaluateClause(const Clause& c, ClauseState& s, double x) const {
   if (std::isnan(x)) {
     s.on = false;
+    if (c.test == ClauseTest::kIncreases) s.initialised = false;
     return false;
   }
   const double h = c.hysteresis;
@@ -125,6 +129,12 @@ bool FeedbackEngine::evaluateClause(const Clause& c, ClauseState& s, double x) c
       const bool fired = s.armed && x > c.threshold;
       if (fired) s.armed = false;
       if (x <= c.threshold - h) s.armed = true;
+      return fired;
+    }
+    case ClauseTest::kIncreases: {
+      const bool fired = s.initialised && x > s.previous + h;
+      s.initialised = true;
+      s.previous = x;
       return fired;
     }
     case ClauseTest::kFalling: {

@@ -78,6 +78,7 @@ class FeedbackEngine {
     bool on = false;
     bool armed = false;
     bool initialised = false;
+    double previous = 0.0;  // kIncreases: the last sample's value
     int channel = -1;  // index into the block's channels (kChannel)
   };
   struct RuleState {

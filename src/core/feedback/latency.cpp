@@ -39,6 +39,7 @@ double LatencyHistogram::quantileNs(double p) const {
     seen += bins_[i];
     if (seen >= std::max<std::uint64_t>(rank, 1)) {
       if (i == 0) return std::min(static_cast<double>(max_), kFirstEdgeNs);
+      if (i == kBins - 1) return static_cast<double>(max_);  // beyond the grid
       const double lo = kFirstEdgeNs * std::exp2(static_cast<double>(i - 1) / kBinsPerOctave);
       const double hi = lo * std::exp2(1.0 / kBinsPerOctave);
       return std::clamp(std::sqrt(lo * hi), static_cast<double>(min_), static_cast<double>(max_));

@@ -35,7 +35,7 @@ const std::map<std::string, std::string>& presets() {
   "front_end": {"protocol": "lifting"},
   "rules": [
     {"name": "rep",
-     "when": [{"quantity": "rep_count", "test": "rising", "threshold": 0.5}],
+     "when": [{"quantity": "rep_count", "test": "increases"}],
      "actions": [{"type": "marker", "label": "rep"}]},
     {"name": "next rep",
      "when": [{"quantity": "rep_count", "test": "above", "threshold": 0.5},

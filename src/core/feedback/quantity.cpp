@@ -106,6 +106,7 @@ std::string_view phaseName(LiveProtocol p, int code) {
 
 bool FrontEndOptions::isValid(std::string* why) const {
   for (double x : {still_window_s, still_acc_threshold_mps2, still_field_threshold,
+                   still_dip_tolerance_deg, still_gravity_tolerance_mps2,
                    jerk_lowpass_hz, angle_lowpass_hz, release_threshold_mps2, still_confirm_s,
                    smoothness_window_s, release_phase_s, phase_speed_mps, rep_min_peak_mps}) {
     if (!positive(x)) {
@@ -140,6 +141,7 @@ Result<LiveFrontEnd> LiveFrontEnd::create(const FrontEndOptions& options,
   if (!solver) return solver.error();
   fe.solver_ = *solver;
   fe.gravity_mps2_ = setup.references.gravity_earth_mps2.norm();
+  fe.reference_dip_deg_ = setup.references.dipAngleDeg();
   auto design = [&](double cutoff_hz) -> Result<dsp::Sos> {
     dsp::ButterworthSpec spec;
     spec.order = options.lowpass_order;
@@ -160,6 +162,9 @@ Result<LiveFrontEnd> LiveFrontEnd::create(const FrontEndOptions& options,
       3, static_cast<std::size_t>(std::lround(options.still_window_s * setup.sample_rate_hz)));
   const double history_s =
       options.smoothness_window_s + options.still_window_s + options.still_confirm_s + 0.5;
+  fe.reference_ring_.assign(
+      std::max<std::size_t>(1, static_cast<std::size_t>(std::lround(0.15 * setup.sample_rate_hz))),
+      Reference{Mat3::Identity(), 0.0});
   fe.jerk2_ring_.assign(static_cast<std::size_t>(std::ceil(history_s * setup.sample_rate_hz)) + 2,
                         0.0);
   fe.reset();
@@ -183,6 +188,7 @@ void LiveFrontEnd::reset() {
   still_ = false;
   still_since_s_ = 0.0;
   still_since_sample_ = 0;
+  reference_pos_ = reference_fill_ = 0;
   have_attitude_ = false;
   sensor_to_earth_ = Mat3::Identity();
   reference_gravity_mps2_ = 0.0;
@@ -287,16 +293,29 @@ void LiveFrontEnd::step(double time_s, const Vec3& acc, const Vec3& field) {
     const double field_var =
         (field_sq_ / n - field_mean.cwiseProduct(field_mean)).cwiseMax(0.0).sum();
     still = std::sqrt(acc_var) < options_.still_acc_threshold_mps2 &&
-            (!options_.still_uses_field || std::sqrt(field_var) < options_.still_field_threshold);
+            std::abs(acc_mean.norm() - gravity_mps2_) < options_.still_gravity_tolerance_mps2;
+    if (still && options_.still_uses_field) {
+      const double dip_deg =
+          std::atan2(acc_mean.cross(field_mean).norm(), acc_mean.dot(field_mean)) * kDegPerRad;
+      still = std::sqrt(field_var) < options_.still_field_threshold &&
+              std::abs(dip_deg - reference_dip_deg_) < options_.still_dip_tolerance_deg;
+    }
     if (still) {
       Mat3 ref;
       if (solver_->solve(acc_mean, field_mean, &ref) == attitude::PairStatus::kOk) {
-        sensor_to_earth_ = ref;
-        reference_gravity_mps2_ = acc_mean.norm();
+        reference_ring_[reference_pos_] = {ref, acc_mean.norm()};
+        reference_pos_ = (reference_pos_ + 1) % reference_ring_.size();
+        reference_fill_ = std::min(reference_fill_ + 1, reference_ring_.size());
+        // The oldest kept: reference_ring_.size() − 1 samples ago once the ring is full.
+        const Reference& oldest =
+            reference_ring_[reference_fill_ < reference_ring_.size() ? 0 : reference_pos_];
+        sensor_to_earth_ = oldest.sensor_to_earth;
+        reference_gravity_mps2_ = oldest.gravity_mps2;
         have_attitude_ = true;
       }
     }
   }
+  const bool was_still = still_;
   if (still && !still_) {
     still_since_s_ = time_s - static_cast<double>(window_ - 1) * nominal_dt;
     still_since_sample_ = samples_ >= window_ ? samples_ - window_ : 0;  // 0-based index
@@ -310,6 +329,18 @@ void LiveFrontEnd::step(double time_s, const Vec3& acc, const Vec3& field) {
     const Vec3 a = sensor_to_earth_ * acc - Vec3(0.0, 0.0, reference_gravity_mps2_);
     if (still) {
       velocity_ = Vec3::Zero();
+    } else if (was_still) {
+      // The trailing window sees a smooth start only once the motion is under way: the
+      // velocity starts from the integral over the whole window (its first samples are
+      // still, so this adds the motion's first tenth of a second, not noise).
+      velocity_ = Vec3::Zero();
+      Vec3 previous = Vec3::Zero();
+      for (std::size_t k = 0; k < ring_fill_; ++k) {
+        const Vec3& ak = acc_ring_[(ring_pos_ + k) % window_];
+        const Vec3 ek = sensor_to_earth_ * ak - Vec3(0.0, 0.0, reference_gravity_mps2_);
+        if (k > 0) velocity_ += 0.5 * (ek + previous) * nominal_dt;
+        previous = ek;
+      }
     } else {
       velocity_ += 0.5 * (a + last_acc_earth_) * dt;
     }

@@ -68,6 +68,13 @@ struct FrontEndOptions {
   double still_acc_threshold_mps2 = 0.08;  // std of the acceleration vector [m/s²]
   double still_field_threshold = 0.006;   // std of the field vector [field unit]
   bool still_uses_field = true;           // false: the accelerometer alone (near metal)
+  // Still also needs the angle between the window's mean A and mean H within this of the
+  // references' dip: a steady acceleration (the peak of a smooth pull) has no variance but
+  // tilts A away from H; off when still_uses_field is false [deg].
+  double still_dip_tolerance_deg = 3.0;
+  // ... and |mean A| within this of g: a steady acceleration along gravity (the middle of a
+  // lift) keeps A's direction but not its length [m/s²].
+  double still_gravity_tolerance_mps2 = 0.3;
   double jerk_lowpass_hz = 20.0;          // causal Butterworth before d/dt [Hz]
   int lowpass_order = 2;                  // order of the causal low-passes, 1..4
   double angle_lowpass_hz = 5.0;          // causal low-pass of G and H for the angles [Hz]
@@ -122,6 +129,7 @@ class LiveFrontEnd {
   StreamSetup setup_;
   std::optional<attitude::StaticSolver> solver_;
   double gravity_mps2_ = 9.81;
+  double reference_dip_deg_ = 26.0;
   QuantityValues values_;
 
   // Causal low-passes, one per axis: the jerk's (acc) and the angles' (acc, field).
@@ -141,7 +149,15 @@ class LiveFrontEnd {
   double still_since_s_ = 0.0;
   std::size_t still_since_sample_ = 0;
 
-  // Earth frame.
+  // Earth frame. The reference comes from the still window of reference_lag_ samples ago:
+  // the last still windows before a motion is noticed already hold its first tenth of a
+  // second, which would bias |G0| by a few hundredths of m/s² (3 cm/s of drift per second).
+  struct Reference {
+    Mat3 sensor_to_earth;
+    double gravity_mps2;
+  };
+  std::vector<Reference> reference_ring_;
+  std::size_t reference_pos_ = 0, reference_fill_ = 0;
   bool have_attitude_ = false;
   Mat3 sensor_to_earth_ = Mat3::Identity();
   double reference_gravity_mps2_ = 0.0;

@@ -12,8 +12,8 @@ bool fail(std::string* why, std::string text) {
 }
 bool finite(double x) { return std::isfinite(x); }
 
-constexpr std::array<std::string_view, 6> kTests = {"above",  "below",  "inside",
-                                                    "outside", "rising", "falling"};
+constexpr std::array<std::string_view, 7> kTests = {"above",  "below",   "inside",   "outside",
+                                                    "rising", "falling", "increases"};
 constexpr std::array<std::string_view, 4> kActions = {"tone", "sonify", "flash", "marker"};
 
 bool isColor(const std::string& c) {

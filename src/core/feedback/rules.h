@@ -27,8 +27,10 @@ enum class ClauseTest : std::uint8_t {
   kOutside,  // x < low or x > high; off again inside [low + hysteresis, high − hysteresis]
   kRising,   // the sample where x goes above threshold (re-armed at ≤ threshold − hysteresis)
   kFalling,  // the sample where x goes below threshold (re-armed at ≥ threshold + hysteresis)
+  kIncreases,  // a sample where x exceeds the previous sample's x by more than hysteresis
+               // (a counter: each rep, each shot)
 };
-std::string_view testName(ClauseTest t);  // "above", "below", "inside", "outside", "rising", "falling"
+std::string_view testName(ClauseTest t);  // "above", "below", ..., "falling", "increases"
 std::optional<ClauseTest> testFromName(std::string_view name);
 
 struct Clause {

@@ -23,8 +23,10 @@ struct Reader {
   std::string source;
 
   Error bad(const std::string& path, const std::string& expected, const Json& found) const {
-    return Error::input(source + ": " + path + ": expected " + expected + ", found " +
-                        quoteFound(found.dump()));
+    // The JSON text of what was found (strings keep their quotes), cut to a line.
+    std::string text = found.is_null() ? std::string("nothing") : found.dump();
+    if (text.size() > 60) text = text.substr(0, 57) + "...";
+    return Error::input(source + ": " + path + ": expected " + expected + ", found " + text);
   }
   Status onlyKeys(const Json& j, const std::string& path,
                   std::initializer_list<const char*> keys) const {
@@ -137,7 +139,8 @@ Status readClause(const Reader& rd, const Json& j, const std::string& path,
     }
     const auto t = testFromName(j["test"].get<std::string>());
     if (!t) {
-      return rd.bad(path + ".test", "one of above, below, inside, outside, rising, falling",
+      return rd.bad(path + ".test",
+                    "one of above, below, inside, outside, rising, falling, increases",
                     j["test"]);
     }
     c->test = *t;
@@ -146,7 +149,7 @@ Status readClause(const Reader& rd, const Json& j, const std::string& path,
       return rd.bad(path, "\"low\" and \"high\" for test \"" + std::string(testName(c->test)) +
                               "\"", j);
     }
-    if (!band && !j.contains("threshold")) {
+    if (!band && c->test != ClauseTest::kIncreases && !j.contains("threshold")) {
       return rd.bad(path, "a \"threshold\" for test \"" + std::string(testName(c->test)) + "\"",
                     j);
     }
@@ -201,7 +204,9 @@ Status readAction(const Reader& rd, const Json& j, const std::string& path, Acti
 Status readFrontEnd(const Reader& rd, const Json& j, FrontEndOptions* f) {
   const std::string path = "front_end";
   GESTE_TRY(rd.onlyKeys(j, path, {"protocol", "still_window_s", "still_acc_threshold_mps2",
-                                  "still_field_threshold", "still_uses_field", "jerk_lowpass_hz",
+                                  "still_field_threshold", "still_uses_field",
+                                  "still_dip_tolerance_deg", "still_gravity_tolerance_mps2",
+                                  "jerk_lowpass_hz",
                                   "lowpass_order", "angle_lowpass_hz", "release_threshold_mps2",
                                   "still_confirm_s", "smoothness_window_s", "release_phase_s",
                                   "phase_speed_mps", "rep_min_peak_mps"}));
@@ -215,6 +220,9 @@ Status readFrontEnd(const Reader& rd, const Json& j, FrontEndOptions* f) {
   GESTE_TRY(rd.number(j, path, "still_acc_threshold_mps2", &f->still_acc_threshold_mps2));
   GESTE_TRY(rd.number(j, path, "still_field_threshold", &f->still_field_threshold));
   GESTE_TRY(rd.boolean(j, path, "still_uses_field", &f->still_uses_field));
+  GESTE_TRY(rd.number(j, path, "still_dip_tolerance_deg", &f->still_dip_tolerance_deg));
+  GESTE_TRY(rd.number(j, path, "still_gravity_tolerance_mps2",
+                      &f->still_gravity_tolerance_mps2));
   GESTE_TRY(rd.number(j, path, "jerk_lowpass_hz", &f->jerk_lowpass_hz));
   GESTE_TRY(rd.integer(j, path, "lowpass_order", &f->lowpass_order));
   GESTE_TRY(rd.number(j, path, "angle_lowpass_hz", &f->angle_lowpass_hz));
@@ -298,6 +306,8 @@ std::string ruleSetToJson(const RuleSet& rs) {
                     {"still_acc_threshold_mps2", f.still_acc_threshold_mps2},
                     {"still_field_threshold", f.still_field_threshold},
                     {"still_uses_field", f.still_uses_field},
+                    {"still_dip_tolerance_deg", f.still_dip_tolerance_deg},
+                    {"still_gravity_tolerance_mps2", f.still_gravity_tolerance_mps2},
                     {"jerk_lowpass_hz", f.jerk_lowpass_hz},
                     {"lowpass_order", f.lowpass_order},
                     {"angle_lowpass_hz", f.angle_lowpass_hz},
