@@ -16,6 +16,8 @@ Trajectory buildDisturbed(const ScenarioOptions& options, const Vec3& field_refe
 Trajectory buildDynamic(const ScenarioOptions& options, int free_axis, Rng& rng);
 Trajectory buildArchery(const ScenarioOptions& options, Rng& rng);
 Trajectory buildArcheryBow(const ScenarioOptions& options, Rng& rng);
+Trajectory buildHolds(const ScenarioOptions& options, Rng& rng);
+Trajectory buildCyclic(const ScenarioOptions& options);
 Trajectory buildLifting(const ScenarioOptions& options);
 Trajectory buildShaker(const ScenarioOptions& options);
 

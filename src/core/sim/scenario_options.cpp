@@ -7,7 +7,8 @@ namespace geste::sim {
 const std::vector<std::string_view>& scenarioNames() {
   static const std::vector<std::string_view> names = {
       "calibration", "static", "dynamic-x", "dynamic-y", "dynamic-z",
-      "archery",     "lifting", "disturbed", "shaker",    "archery-bow"};
+      "archery",     "lifting", "disturbed", "shaker",    "archery-bow",
+      "holds",       "cyclic"};
   return names;
 }
 
@@ -141,6 +142,22 @@ bool ScenarioOptions::isValid(std::string* why) const {
   if (shaker.axis < 0 || shaker.axis > 2 || !positive(shaker.frequency_hz) ||
       !nonNegative(shaker.amplitude_mps2) || !positive(shaker.duration_s)) {
     return fail(why, "shaker scenario: axis 0..2, positive frequency and duration");
+  }
+  if (!posesValid(holds.poses, "holds scenario", why)) return false;
+  if (holds.hold_s.size() != holds.poses.size() || !positive(holds.move_s) ||
+      !nonNegative(holds.tremor_deg) || !nonNegative(holds.tremor_acc_mps2)) {
+    return fail(why, "holds scenario: one hold time per pose, a positive move time");
+  }
+  for (double h : holds.hold_s) {
+    if (!positive(h)) return fail(why, "holds scenario: hold times must be positive");
+  }
+  const CyclicScenario& cy = cyclic;
+  if (!nonNegative(cy.start_marker_s) || !nonNegative(cy.reaction_s) || cy.cycles < 1 ||
+      cy.cycles > 10000 || !positive(cy.first_period_s) || !positive(cy.last_period_s) ||
+      !positive(cy.stroke_m) || !(cy.drive_fraction > 0.1 && cy.drive_fraction < 0.9) ||
+      !nonNegative(cy.end_rest_s)) {
+    return fail(why, "cyclic scenario: positive periods and stroke, 1..10000 cycles, a drive "
+                     "fraction in (0.1, 0.9)");
   }
   for (const ExtraDisturbance& e : extra_disturbances) {
     if (!nonNegative(e.start_s) || !(e.end_s > e.start_s) || !std::isfinite(e.end_s) ||

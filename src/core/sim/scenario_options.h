@@ -28,6 +28,8 @@ enum class Scenario {
   kDisturbed,    // holds and slow moves with metal nearby (field norm up to 2×)
   kShaker,       // vibration table: a sinusoidal acceleration along one axis
   kArcheryBow,   // the archery shot seen by a second medallion on the bow (its own clock)
+  kHolds,        // gymnastics: held positions of various lengths joined by quick moves
+  kCyclic,       // a start signal, a reaction time, then strokes at a changing cadence
 };
 
 std::string_view scenarioName(Scenario scenario);  // "calibration", "dynamic-z", ...
@@ -150,6 +152,31 @@ struct LiftingScenario {
   double velocity_loss_pct = 0.0;
 };
 
+struct HoldsScenario {
+  // The positions held (a ring routine: hang, L-sit, support, inverted hang, ...) and how
+  // long each is held; some are shorter than the 2 s a strength element needs [deg, s].
+  std::vector<Pose> poses = {{0, 0, 0},   {0, 60, 0},   {0, 0, 90},  {180, 0, 90},
+                             {0, -45, 90}, {90, 0, 90}, {0, 0, 0}};
+  std::vector<double> hold_s = {3.0, 2.5, 1.5, 4.0, 2.2, 1.0, 3.0};
+  double move_s = 0.8;             // quick moves between holds (minimum jerk) [s]
+  double tremor_deg = 0.1;         // the body's angular tremor while holding, 8-12 Hz [deg]
+  double tremor_acc_mps2 = 0.01;   // [m/s²]
+};
+
+// Strokes (rowing, pedalling, running arm swing) after a start signal. The sensor moves back
+// and forth along the earth's north axis (stroke_m each way, minimum jerk), the periods going
+// linearly from first_period_s to last_period_s.
+struct CyclicScenario {
+  double start_marker_s = 3.0;     // the start signal [s]; still before it
+  double reaction_s = 0.25;        // first motion after the signal [s]
+  int cycles = 20;
+  double first_period_s = 1.2;     // [s]
+  double last_period_s = 0.9;      // [s]
+  double stroke_m = 0.4;           // [m]
+  double drive_fraction = 0.45;    // share of a cycle spent on the forward stroke [-]
+  double end_rest_s = 2.0;         // still after the last cycle [s]
+};
+
 struct DisturbedScenario {
   std::vector<Pose> poses = {{0, 0, 0}, {0, 0, 90}, {30, 20, 180}, {-20, 40, -90}, {0, -30, 45}};
   double hold_s = 6.0;    // [s]
@@ -192,6 +219,8 @@ struct ScenarioOptions {
   LiftingScenario lifting;
   DisturbedScenario disturbed;
   ShakerScenario shaker;
+  HoldsScenario holds;
+  CyclicScenario cyclic;
   std::vector<ExtraDisturbance> extra_disturbances;
   bool record_truth_samples = true;  // keep the per-sample truth (memory: ~250 B per sample)
   ProgressCallback progress;         // fraction of samples made; false cancels

@@ -105,6 +105,7 @@ Result<SimulatedSession> simulate(const ScenarioOptions& options) {
   truth.reps = trajectory->reps;
   truth.shots = trajectory->shots;
   truth.clock_lead_s = trajectory->clock_lead_s;
+  truth.cyclic = trajectory->cyclic;
   if (options.record_truth_samples) truth.series.reserve(count);
 
   std::array<std::vector<double>, 7> volts;

@@ -59,6 +59,7 @@ struct Truth {
   std::vector<RepTruth> reps;
   std::vector<ShotTruth> shots;
   std::optional<double> clock_lead_s;
+  std::optional<CyclicTruth> cyclic;
   std::vector<TruthSample> series;  // empty when ScenarioOptions::record_truth_samples is off
 };
 

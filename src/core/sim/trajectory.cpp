@@ -52,6 +52,8 @@ Result<Trajectory> buildTrajectory(const ScenarioOptions& options,
       break;
     case Scenario::kShaker: t = buildShaker(options); break;
     case Scenario::kArcheryBow: t = buildArcheryBow(options, rng); break;
+    case Scenario::kHolds: t = buildHolds(options, rng); break;
+    case Scenario::kCyclic: t = buildCyclic(options); break;
   }
   // Extra windows are drawn after the scenario's own draws, so adding one does not move the
   // scenario's trajectory.

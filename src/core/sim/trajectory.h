@@ -52,6 +52,18 @@ struct ShotTruth {
   double last_jerk_end_s = 0.0;  // end of the last jerk (pull_end_s when none)
 };
 
+// Cyclic: the start signal, the first motion, every cycle.
+struct CycleTruth {
+  double start_s = 0.0;     // start of the forward stroke [s]
+  double duration_s = 0.0;  // to the next cycle's start [s]
+};
+struct CyclicTruth {
+  double start_marker_s = 0.0;
+  double movement_onset_s = 0.0;
+  double reaction_time_s = 0.0;
+  std::vector<CycleTruth> cycles;
+};
+
 struct MotionState {
   Attitude attitude;
   TranslationState translation;   // earth frame, motion only (gravity excluded)
@@ -73,6 +85,7 @@ struct Trajectory {
   std::vector<RepTruth> reps;        // lifting
   std::vector<ShotTruth> shots;      // archery, archery-bow
   std::optional<double> clock_lead_s;  // archery-bow: bow time − wrist time
+  std::optional<CyclicTruth> cyclic;   // cyclic
 
   MotionState at(double t_s) const;
   int phaseAt(double t_s) const;

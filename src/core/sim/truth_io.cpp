@@ -105,6 +105,18 @@ Json parametersJson(const SimulatedSession& s) {
       return {{"poses_rpy_deg", poses(o.disturbed.poses)}, {"hold_s", o.disturbed.hold_s},
               {"move_s", o.disturbed.move_s}, {"peak_ratios", o.disturbed.peak_ratios},
               {"ramp_s", o.disturbed.ramp_s}};
+    case Scenario::kHolds: {
+      const HoldsScenario& h = o.holds;
+      return {{"poses_rpy_deg", poses(h.poses)}, {"hold_s", h.hold_s}, {"move_s", h.move_s},
+              {"tremor_deg", h.tremor_deg}, {"tremor_acc_mps2", h.tremor_acc_mps2}};
+    }
+    case Scenario::kCyclic: {
+      const CyclicScenario& c = o.cyclic;
+      return {{"start_marker_s", c.start_marker_s}, {"reaction_s", c.reaction_s},
+              {"cycles", c.cycles}, {"first_period_s", c.first_period_s},
+              {"last_period_s", c.last_period_s}, {"stroke_m", c.stroke_m},
+              {"drive_fraction", c.drive_fraction}, {"end_rest_s", c.end_rest_s}};
+    }
     case Scenario::kShaker:
       return {{"axis", std::string(1, "xyz"[o.shaker.axis])},
               {"frequency_hz", o.shaker.frequency_hz},
@@ -199,6 +211,18 @@ Json truthJson(const SimulatedSession& s) {
   }
   j["shots"] = shots;
   j["clock_lead_s"] = t.clock_lead_s ? Json(*t.clock_lead_s) : Json(nullptr);
+  if (t.cyclic) {
+    Json cycles = Json::array();
+    for (const CycleTruth& cycle : t.cyclic->cycles) {
+      cycles.push_back({{"start_s", cycle.start_s}, {"duration_s", cycle.duration_s}});
+    }
+    j["cyclic"] = {{"start_marker_s", t.cyclic->start_marker_s},
+                   {"movement_onset_s", t.cyclic->movement_onset_s},
+                   {"reaction_time_s", t.cyclic->reaction_time_s},
+                   {"cycles", cycles}};
+  } else {
+    j["cyclic"] = nullptr;
+  }
   j["parameters"] = parametersJson(s);
   return j;
 }
