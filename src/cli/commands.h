@@ -24,4 +24,10 @@ void registerAttitudeCommand(CLI::App& app, int& exit_status);
 
 void registerDynamicCommand(CLI::App& app, int& exit_status);
 
+void registerProtocolCommand(CLI::App& app, int& exit_status);
+
+void registerReportCommand(CLI::App& app, int& exit_status);
+
+void registerFeedbackCommand(CLI::App& app, int& exit_status);
+
 }  // namespace geste::cli

@@ -19,6 +19,9 @@ const RegisterCommand kCommands[] = {
     registerCalibrateCommand,
     registerAttitudeCommand,
     registerDynamicCommand,
+    registerProtocolCommand,
+    registerReportCommand,
+    registerFeedbackCommand,
     nullptr,
 };
 }  // namespace geste::cli

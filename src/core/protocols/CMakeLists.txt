@@ -1,2 +1,2 @@
-geste_add_core_module(protocols DEPENDS geste_analysis geste_attitude geste_dsp geste_model
+geste_add_core_module(protocols DEPENDS geste_analysis geste_attitude geste_dsp geste_model geste_io
                       nlohmann_json::nlohmann_json)
