@@ -4,7 +4,7 @@
 <context>
     <name>Report</name>
     <message>
-        <location filename="../../src/report/report.cpp" line="+35"/>
+        <location filename="../../src/report/report.cpp" line="+40"/>
         <source>Rep</source>
         <translation type="unfinished"></translation>
     </message>
@@ -210,12 +210,12 @@
     </message>
     <message>
         <location line="+1"/>
-        <location line="+36"/>
+        <location line="+44"/>
         <source>Holds</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location line="-35"/>
+        <location line="-43"/>
         <source>Minimum hold</source>
         <translation type="unfinished"></translation>
     </message>
@@ -252,6 +252,11 @@
     <message>
         <location line="+1"/>
         <source>Reaction time</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Cycles</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -292,6 +297,26 @@
     <message>
         <location line="+1"/>
         <source>Cadence over time</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Attitude (roll, pitch, yaw)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>roll</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>pitch</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>yaw</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -340,7 +365,7 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location line="+70"/>
+        <location line="+72"/>
         <source>good</source>
         <translation type="unfinished"></translation>
     </message>
@@ -426,7 +451,7 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location line="+35"/>
+        <location line="+37"/>
         <source>yes</source>
         <translation type="unfinished"></translation>
     </message>

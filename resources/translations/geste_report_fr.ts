@@ -4,7 +4,7 @@
 <context>
     <name>Report</name>
     <message>
-        <location filename="../../src/report/report.cpp" line="+35"/>
+        <location filename="../../src/report/report.cpp" line="+40"/>
         <source>Rep</source>
         <translation>Rép.</translation>
     </message>
@@ -206,16 +206,16 @@
     <message>
         <location line="+1"/>
         <source>Bow clock offset</source>
-        <translation>Décalage d'horloge de l'arc</translation>
+        <translation>Décalage d&apos;horloge de l&apos;arc</translation>
     </message>
     <message>
         <location line="+1"/>
-        <location line="+36"/>
+        <location line="+44"/>
         <source>Holds</source>
         <translation>Maintiens</translation>
     </message>
     <message>
-        <location line="-35"/>
+        <location line="-43"/>
         <source>Minimum hold</source>
         <translation>Maintien minimal</translation>
     </message>
@@ -255,6 +255,11 @@
         <translation>Temps de réaction</translation>
     </message>
     <message>
+        <location line="+1"/>
+        <source>Cycles</source>
+        <translation>Cycles</translation>
+    </message>
+    <message>
         <location line="+4"/>
         <source>Velocity along the guide</source>
         <translation>Vitesse le long du guide</translation>
@@ -272,7 +277,7 @@
     <message>
         <location line="+1"/>
         <source>Acceleration off gravity, | |a| − g |</source>
-        <translation>Écart d'accélération à la pesanteur, | |a| − g |</translation>
+        <translation>Écart d&apos;accélération à la pesanteur, | |a| − g |</translation>
     </message>
     <message>
         <location line="+1"/>
@@ -293,6 +298,26 @@
         <location line="+1"/>
         <source>Cadence over time</source>
         <translation>Cadence au fil du temps</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Attitude (roll, pitch, yaw)</source>
+        <translation>Attitude (roulis, tangage, lacet)</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>roll</source>
+        <translation>roulis</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>pitch</source>
+        <translation>tangage</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>yaw</source>
+        <translation>lacet</translation>
     </message>
     <message>
         <location line="+4"/>
@@ -332,7 +357,7 @@
     <message>
         <location line="+1"/>
         <source>Archery</source>
-        <translation>Tir à l'arc</translation>
+        <translation>Tir à l&apos;arc</translation>
     </message>
     <message>
         <location line="+2"/>
@@ -340,7 +365,7 @@
         <translation>Sport cyclique</translation>
     </message>
     <message>
-        <location line="+70"/>
+        <location line="+72"/>
         <source>good</source>
         <translation>bonne</translation>
     </message>
@@ -368,7 +393,7 @@
         <location line="+16"/>
         <location line="+2"/>
         <source>Coach&apos;s report</source>
-        <translation>Rapport pour l'entraîneur</translation>
+        <translation>Rapport pour l&apos;entraîneur</translation>
     </message>
     <message>
         <location line="+4"/>
@@ -426,7 +451,7 @@
         <translation>Temps (s)</translation>
     </message>
     <message>
-        <location line="+35"/>
+        <location line="+37"/>
         <source>yes</source>
         <translation>oui</translation>
     </message>
@@ -448,7 +473,7 @@
     <message>
         <location line="+4"/>
         <source>Smoothness: the jerk RMS over the last %1 s of the draw, lower is smoother; a draw is smooth up to %2 m/s³.</source>
-        <translation>Régularité : le jerk RMS sur les %1 dernières secondes de la traction, plus il est bas plus la traction est régulière ; elle est régulière jusqu'à %2 m/s³.</translation>
+        <translation>Régularité : le jerk RMS sur les %1 dernières secondes de la traction, plus il est bas plus la traction est régulière ; elle est régulière jusqu&apos;à %2 m/s³.</translation>
     </message>
     <message>
         <location line="+5"/>

@@ -94,6 +94,7 @@ const Label kSummaryLabels[] = {
     {"mean_cycle_s", QT_TRANSLATE_NOOP("Report", "Mean cycle")},
     {"std_cycle_s", QT_TRANSLATE_NOOP("Report", "Cycle spread (SD)")},
     {"reaction_time_s", QT_TRANSLATE_NOOP("Report", "Reaction time")},
+    {"cycles", QT_TRANSLATE_NOOP("Report", "Cycles")},
 };
 
 const Label kPlotTitles[] = {
@@ -105,6 +106,13 @@ const Label kPlotTitles[] = {
     {"differential", QT_TRANSLATE_NOOP("Report", "Hand − bow acceleration (earth frame)")},
     {"acceleration_norm", QT_TRANSLATE_NOOP("Report", "Acceleration |a|")},
     {"cadence", QT_TRANSLATE_NOOP("Report", "Cadence over time")},
+    {"attitude", QT_TRANSLATE_NOOP("Report", "Attitude (roll, pitch, yaw)")},
+};
+
+const Label kSeriesLabels[] = {
+    {"roll", QT_TRANSLATE_NOOP("Report", "roll")},
+    {"pitch", QT_TRANSLATE_NOOP("Report", "pitch")},
+    {"yaw", QT_TRANSLATE_NOOP("Report", "yaw")},
 };
 
 const Label kSpanLabels[] = {
@@ -171,7 +179,9 @@ QString formatValue(const QLocale& locale, double x, const std::string& unit, bo
   else if (unit == "%") decimals = 1;
   else if (unit == "m/s³") decimals = 1;
   else if (unit == "Hz") decimals = 3;
-  return locale.toString(x, 'f', decimals);
+  // No "-0.0": a value that rounds to zero is written as zero.
+  if (std::abs(x) < 0.5 * std::pow(10.0, -decimals)) x = 0.0;
+  return locale.toString(x + 0.0, 'f', decimals);
 }
 
 QString esc(const QString& s) { return s.toHtmlEscaped(); }
@@ -268,7 +278,7 @@ Built build(const protocols::ProtocolOutcome& o, const ReportFacts& f, const Rep
     pl.title = label(lang, kPlotTitles, p.key);
     pl.time_axis = say(QT_TRANSLATE_NOOP("Report", "Time (s)"));
     pl.value_axis = QString::fromStdString(p.unit);
-    for (const auto& s : p.series) pl.series << QString::fromStdString(s.name);
+    for (const auto& s : p.series) pl.series << label(lang, kSeriesLabels, s.name);
     for (const auto& s : p.spans) pl.spans << label(lang, kSpanLabels, s.label);
     pl.locale = locale;
     const int height = plots == 3 ? opt.plot_height_px * 4 / 5 : opt.plot_height_px;

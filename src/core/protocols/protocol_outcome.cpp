@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 
+#include "core/attitude/static_attitude.h"
 #include "core/io/atomic_file.h"
 #include "core/io/shortest_double.h"
 
@@ -227,10 +228,37 @@ ProtocolOutcome holds(const ProtocolSession& s, const HoldsResult& r) {
   addSummary(out, j, "longest_hold_s", "s", r.longest_hold_s);
   out.json = j;
   out.table = t.take();
+  // The attitude of every sample (TRIAD, as an inclinometer: right in the holds, only
+  // indicative during the moves), so the coach sees which position each hold was.
   const std::vector<double> time = s.time.materialize();
-  std::vector<double> norm(s.size());
-  for (std::size_t i = 0; i < s.size(); ++i) norm[i] = s.acc_sensor_mps2[i].norm();
-  Plot p{"acceleration_norm", "m/s²", time, {{"|a|", norm}}, {}, {}};
+  std::vector<double> roll(s.size(), kNaN), pitch(s.size(), kNaN), yaw(s.size(), kNaN);
+  if (auto solver = attitude::StaticSolver::create(s.references, attitude::StaticMethod::kTriad)) {
+    Mat3 c;
+    for (std::size_t i = 0; i < s.size(); ++i) {
+      if (solver->solve(s.acc_sensor_mps2[i], s.field_sensor_unit[i], &c) ==
+          attitude::PairStatus::kOk) {
+        const Vec3 e = eulerDeg(c);
+        roll[i] = e.x();
+        pitch[i] = e.y();
+        yaw[i] = e.z();
+      }
+    }
+  }
+  // Roll and yaw unwrapped, so a hold at ±180° is one line rather than a band of jumps.
+  for (std::vector<double>* angle : {&roll, &yaw}) {
+    double offset = 0.0, previous = kNaN;
+    for (double& a : *angle) {
+      if (std::isnan(a)) continue;
+      if (!std::isnan(previous)) {
+        const double step = a + offset - previous;
+        if (step > 180.0) offset -= 360.0;
+        if (step < -180.0) offset += 360.0;
+      }
+      a += offset;
+      previous = a;
+    }
+  }
+  Plot p{"attitude", "°", time, {{"roll", roll}, {"pitch", pitch}, {"yaw", yaw}}, {}, {}};
   for (const Hold& h : r.holds) {
     p.spans.push_back({h.start_s, h.end_s, h.meets_minimum ? "counted" : "short"});
   }
