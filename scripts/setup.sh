@@ -19,6 +19,7 @@ packages=(
   # tests and benchmarks; python3-scipy/numpy/pandas only regenerate golden files and time
   # the reference scripts (the C++ tests never need Python)
   libgtest-dev libgmock-dev libbenchmark-dev xvfb xauth hyperfine
+  poppler-utils  # pdftoppm/pdfinfo: look at the coach's report as an image (docs/protocols.md)
   python3-scipy python3-numpy python3-pandas
 )
 
