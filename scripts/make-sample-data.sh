@@ -19,6 +19,11 @@ DEVICE=(--device-seed 2007)
   --truth data/dynamic-z.truth.json
 "$GESTE" simulate archery --seed 14 "${DEVICE[@]}" --variant fr --start 2007-04-24T10:12:30.000 \
   -o data/archery-draw.txt --truth data/archery-draw.truth.json
+# The same shot seen by a second medallion on the bow (its own device and calibration), whose
+# recording started 0.37 s before the wrist's: the two-sensor archery study.
+"$GESTE" simulate archery-bow --seed 14 --device-seed 2008 --variant fr \
+  --start 2007-04-24T10:12:29.630 -o data/archery-bow.txt --truth data/archery-bow.truth.json \
+  --truth-calibration data/archery-bow.truth-calibration.json
 "$GESTE" simulate lifting --seed 15 "${DEVICE[@]}" -o data/guided-lift.txt \
   --truth data/guided-lift.truth.json
 "$GESTE" simulate disturbed --seed 16 "${DEVICE[@]}" -o data/magnetic-disturbance.txt \

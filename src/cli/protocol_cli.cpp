@@ -25,6 +25,8 @@ void addProtocolOptions(CLI::App* c, ProtocolCommandOptions& o) {
   c->add_option("--bow", o.bow,
                 "archery: the session of a second medallion on the bow (aligned on the "
                 "release shock; adds the hand - bow differential)");
+  c->add_option("--bow-calibration", o.bow_calibration,
+                "archery: the bow medallion's own calibration (default: --calibration's)");
   c->add_option("--start-marker", o.start_marker_s,
                 "cyclic: time of the start signal [s, session time]: adds the reaction time")
       ->check(finiteNumber());
@@ -68,6 +70,9 @@ Result<ProtocolRun> runProtocolCommand(const ProtocolCommandOptions& o) {
   if (!o.bow.empty() && *protocol != protocols::Protocol::kArchery) {
     return Error::usage("--bow is for --protocol archery");
   }
+  if (!o.bow_calibration.empty() && o.bow.empty()) {
+    return Error::usage("--bow-calibration needs --bow FILE");
+  }
   if (o.mass_kg && *protocol != protocols::Protocol::kLifting) {
     return Error::usage("--mass is for --protocol lifting");
   }
@@ -98,7 +103,13 @@ Result<ProtocolRun> runProtocolCommand(const ProtocolCommandOptions& o) {
   if (!o.bow.empty()) {
     SessionInput bow_input = o.input;
     bow_input.file = o.bow;
-    auto b = prepare(bow_input, run.calibration, *profile, session_options, nullptr);
+    std::optional<Calibration> bow_calibration = run.calibration;
+    if (!o.bow_calibration.empty()) {
+      auto c = readCalibrationFile(o.bow_calibration);
+      if (!c) return c.error();
+      bow_calibration = std::move(*c);
+    }
+    auto b = prepare(bow_input, bow_calibration, *profile, session_options, nullptr);
     if (!b) return b.error();
     bow = std::move(*b);
     options.bow = &*bow;

@@ -20,6 +20,7 @@ struct ProtocolCommandOptions {
   std::optional<double> gravity_mps2;    // --gravity [m/s²]
   std::optional<double> inclination_deg;  // --inclination [deg]
   std::string bow;                       // --bow FILE: archery's second medallion
+  std::string bow_calibration;           // --bow-calibration FILE ("" = --calibration's)
   std::optional<double> start_marker_s;  // --start-marker [s]: cyclic
   std::optional<double> min_hold_s;      // --min-hold [s]: holds
   std::optional<double> max_jerk_rms;    // --max-jerk-rms [m/s³]: archery

@@ -152,3 +152,26 @@ TEST_F(ProtocolCli, UsageAndInputErrors) {
 
 }  // namespace
 }  // namespace geste::cli::testing
+
+namespace geste::cli::testing {
+namespace {
+
+TEST_F(ProtocolCli, ArcheryWithTheBundledBowSensor) {
+  const Outcome r = geste({"protocol", sampleData("archery-draw.txt"), "--protocol", "archery",
+                           "--calibration", sampleCalibration(), "--bow",
+                           sampleData("archery-bow.txt"), "--bow-calibration",
+                           sampleData("archery-bow.truth-calibration.json"), "--json"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = parseJsonOut(r);
+  ASSERT_TRUE(j["bow"].is_object());
+  EXPECT_NEAR(j["bow"]["clock_offset_s"].get<double>(), 0.37, 0.0025);
+  EXPECT_TRUE(j["shots"][0].contains("differential_holding_rms_mps2"));
+  EXPECT_EQ(geste({"protocol", sampleData("archery-draw.txt"), "--protocol", "archery",
+                   "--calibration", sampleCalibration(), "--bow-calibration",
+                   sampleCalibration()})
+                .status,
+            2);
+}
+
+}  // namespace
+}  // namespace geste::cli::testing

@@ -129,6 +129,29 @@ TEST(Archery, TwoSensorsAlignedByTheReleaseShock) {
   }
 }
 
+// The bundled pair: data/archery-draw.txt (wrist) and data/archery-bow.txt (another
+// medallion, its own calibration, its recording started 0.37 s earlier).
+TEST(Archery, BundledWristAndBowPairMatchesTruth) {
+  auto wrist = loadSample("archery-draw");
+  ASSERT_TRUE(wrist);
+  auto bow_session = io::readSession(testing::sampleDataPath("archery-bow.txt"));
+  ASSERT_TRUE(bow_session.ok()) << bow_session.error().toString();
+  auto bow_calibration =
+      readCalibrationFile(testing::sampleDataPath("archery-bow.truth-calibration.json"));
+  ASSERT_TRUE(bow_calibration.ok());
+  auto bow = prepareSession(*bow_session, *bow_calibration, SensorProfile::medallion());
+  ASSERT_TRUE(bow.ok()) << bow.error().toString();
+  const auto truth = testing::readJsonFile(testing::sampleDataPath("archery-bow.truth.json"));
+  auto r = analyzeArcheryPair(wrist->session, *bow);
+  ASSERT_TRUE(r.ok()) << r.error().toString();
+  EXPECT_NEAR(r->clock_offset_s, truth["clock_lead_s"].get<double>(), 0.0025);
+  ASSERT_EQ(r->bow.shots.size(), 1u);
+  EXPECT_NEAR(r->bow.shots[0].release_s, truth["shots"][0]["release_s"].get<double>(), 0.0051);
+  ASSERT_EQ(r->wrist.shots.size(), 1u);
+  EXPECT_LT(r->wrist.shots[0].differential_holding_rms_mps2, 0.15);
+  EXPECT_LT(r->wrist.shots[0].differential_draw_rms_mps2, 1.0);
+}
+
 TEST(Archery, NoReleaseGivesNoShotAndAWarning) {
   auto s = simulateSession(scenario(sim::Scenario::kLifting, 1));
   ASSERT_TRUE(s);

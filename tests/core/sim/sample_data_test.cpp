@@ -50,6 +50,31 @@ TEST(SampleData, ArcheryDrawIsTheSimulatorsOutputByteForByte) {
   EXPECT_TRUE(out.str() == shipped) << "data/archery-draw.txt is stale: run scripts/make-sample-data.sh";
 }
 
+TEST(SampleData, ArcheryBowIsTheSimulatorsOutputByteForByte) {
+  // geste simulate archery-bow --seed 14 --device-seed 2008 --variant fr
+  //   --start 2007-04-24T10:12:29.630
+  ScenarioOptions o;
+  o.scenario = Scenario::kArcheryBow;
+  o.seed = 14;
+  o.device_seed = 2008;
+  auto s = simulate(o);
+  ASSERT_TRUE(s.ok());
+  io::NiTextWriteOptions w;
+  w.variant = io::NiTextVariant::kFrench;
+  w.year = 2007;
+  w.month = 4;
+  w.day = 24;
+  w.hour = 10;
+  w.minute = 12;
+  w.second = 29;
+  w.millisecond = 630;
+  std::ostringstream out;
+  ASSERT_TRUE(io::writeNiText(s->session, out, w).ok());
+  const std::string shipped = slurp(kData + "/archery-bow.txt");
+  ASSERT_FALSE(shipped.empty());
+  EXPECT_TRUE(out.str() == shipped) << "data/archery-bow.txt is stale: run scripts/make-sample-data.sh";
+}
+
 TEST(SampleData, OneTrueCalibrationForEverySession) {
   auto cal = readCalibrationFile(kData + "/calibration-tumble.truth-calibration.json");
   ASSERT_TRUE(cal.ok()) << cal.error().toString();
