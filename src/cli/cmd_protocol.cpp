@@ -24,7 +24,7 @@ struct Options {
 
 void printTable(const protocols::ProtocolOutcome& o) {
   const protocols::ProtocolTable& t = o.table;
-  for (const auto& c : t.columns) std::printf("%s%s\t", c.key.c_str(), "");
+  for (const auto& c : t.columns) std::printf("%s\t", c.key.c_str());
   std::printf("\n");
   for (const auto& row : t.rows) {
     for (std::size_t c = 0; c < row.size(); ++c) {

@@ -44,6 +44,7 @@ struct SimulateCommandOptions {
   std::optional<double> pause_s;
   std::optional<int> draw_jerks;
   std::optional<double> clock_lead_s;
+  std::optional<int> cycles;
   std::vector<std::string> disturb;  // "T0,T1,RATIO"
   std::string start;                 // YYYY-MM-DDTHH:MM:SS[.mmm]
   int decimals = 7;
@@ -111,6 +112,7 @@ int runSimulate(const SimulateCommandOptions& c) {
   if (c.pause_s) o.lifting.pause_s = *c.pause_s;
   if (c.draw_jerks) o.archery.draw_jerks = *c.draw_jerks;
   if (c.clock_lead_s) o.archery.bow_clock_lead_s = *c.clock_lead_s;
+  if (c.cycles) o.cyclic.cycles = *c.cycles;
   o.shaker.axis = c.shaker_axis[0] - 'x';
   o.shaker.frequency_hz = c.shaker_frequency_hz;
   o.shaker.amplitude_mps2 = c.shaker_amplitude_mps2;
@@ -222,6 +224,8 @@ void registerSimulateCommand(CLI::App& app, int& exit_status) {
                   "archery-bow: the bow's recording started this long before the wrist's [s] "
                   "(default 0.37)")
       ->check(CLI::Range(0.0, 60.0));
+  cmd->add_option("--cycles", c->cycles, "cyclic: strokes after the start signal (default 20)")
+      ->check(CLI::Range(1, 10000));
   cmd->add_option("--disturb", c->disturb,
                   "magnetic disturbance window START_S,END_S,RATIO (|H| up to RATIO x); "
                   "repeatable, any scenario");

@@ -15,6 +15,7 @@
 #include <QUrl>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -420,6 +421,13 @@ ReportFacts factsFrom(const Session& session, const std::optional<Calibration>& 
 void ensureGuiApplication() {
   if (QGuiApplication::instance() != nullptr) return;
   if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
+  // A command-line tool's stderr carries its own messages: Qt's debug and warning chatter
+  // (an unset XDG_RUNTIME_DIR, font lookups) is dropped, its critical messages kept.
+  qInstallMessageHandler([](QtMsgType type, const QMessageLogContext&, const QString& message) {
+    if (type == QtCriticalMsg || type == QtFatalMsg) {
+      std::fprintf(stderr, "geste: Qt: %s\n", message.toLocal8Bit().constData());
+    }
+  });
   static int argc = 1;
   static char name[] = "geste";
   static char* argv[] = {name, nullptr};

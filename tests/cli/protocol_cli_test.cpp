@@ -13,6 +13,16 @@ namespace {
 
 class ProtocolCli : public CliTest {};
 
+// Pages of a PDF written by Qt: one "/Type /Page" object per page (and one "/Type /Pages").
+int pdfPages(const std::string& bytes) {
+  int pages = 0;
+  for (std::size_t at = bytes.find("/Type /Page"); at != std::string::npos;
+       at = bytes.find("/Type /Page", at + 1)) {
+    if (bytes.compare(at, 12, "/Type /Pages") != 0) ++pages;
+  }
+  return pages;
+}
+
 void expectKeys(const nlohmann::json& object, std::initializer_list<const char*> keys) {
   for (const char* k : keys) EXPECT_TRUE(object.contains(k)) << "missing key " << k;
 }
@@ -96,6 +106,19 @@ TEST_F(ProtocolCli, ReportsArePdfAndHtmlInBothLanguages) {
   const std::string bytes = read(pdf);
   EXPECT_EQ(bytes.rfind("%PDF-", 0), 0u);
   EXPECT_GT(bytes.size(), 10000u);
+  EXPECT_EQ(pdfPages(bytes), 1);
+  // A long table (60 cycles) still makes one page, the rows beyond the page counted.
+  const std::string strokes = path("strokes.txt");
+  ASSERT_EQ(geste({"simulate", "cyclic", "--seed", "4", "--device-seed", "2007", "--cycles", "60",
+                   "-o", strokes})
+                .status,
+            0);
+  const std::string many = path("strokes.pdf");
+  r = geste({"report", strokes, "--protocol", "cyclic", "--calibration", sampleCalibration(),
+             "-o", many});
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(pdfPages(read(many)), 1);
+  EXPECT_TRUE(r.err.empty()) << r.err;  // no Qt chatter on stderr
   const std::string html = path("arc.html");
   r = geste({"report", sampleData("archery-draw.txt"), "--protocol", "archery",
              "--calibration", sampleCalibration(), "--lang", "fr", "-o", html});

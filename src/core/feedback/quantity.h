@@ -6,7 +6,8 @@
 //
 // Earth-frame quantities need an attitude, and without a gyroscope the attitude is only
 // known while the sensor is still: the front end takes it (TRIAD of the still window's mean
-// gravity and field) at every still sample and keeps the last one while the sensor moves —
+// gravity and field) at every still sample, from a window 0.15 s old, and keeps the last one
+// while the sensor moves —
 // right for a guided bar or a hand that does not turn much during a draw, wrong for a sensor
 // that turns while it moves (docs/feedback.md). Before the first still period those
 // quantities are NaN, and a rule on them stays off.
