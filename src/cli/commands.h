@@ -30,4 +30,10 @@ void registerEvaluateCommand(CLI::App& app, int& exit_status);
 
 void registerRecordCommand(CLI::App& app, int& exit_status);
 
+void registerProtocolCommand(CLI::App& app, int& exit_status);
+
+void registerReportCommand(CLI::App& app, int& exit_status);
+
+void registerFeedbackCommand(CLI::App& app, int& exit_status);
+
 }  // namespace geste::cli

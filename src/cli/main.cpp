@@ -22,6 +22,9 @@ const RegisterCommand kCommands[] = {
     registerOrientationCommand,
     registerEvaluateCommand,
     registerRecordCommand,
+    registerProtocolCommand,
+    registerReportCommand,
+    registerFeedbackCommand,
     nullptr,
 };
 }  // namespace geste::cli

@@ -17,6 +17,7 @@ std::string_view optionFlag(Option option) {
     case Option::kGyrUnit: return "--gyr-unit";
     case Option::kAcceleration: return "--with-acceleration";
     case Option::kGyroBias: return "--with-bias";
+    case Option::kMass: return "--mass";
   }
   return "";
 }

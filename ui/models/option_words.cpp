@@ -18,6 +18,7 @@ QString WorkbenchWords::name(Option option) {
     case Option::kGyrUnit: return tr("the gyroscope's unit (File > Import…)");
     case Option::kAcceleration: return tr("the earth-frame acceleration columns (File > Export)");
     case Option::kGyroBias: return tr("the gyroscope bias columns (File > Export)");
+    case Option::kMass: return tr("the lifted mass");
   }
   return {};
 }

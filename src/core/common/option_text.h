@@ -39,16 +39,17 @@ enum class Option : std::uint8_t {
   kGyrUnit,         // fusion::ImuFromSessionOptions::gyr_unit
   kAcceleration,    // pipeline::ExportOptions::acceleration
   kGyroBias,        // pipeline::ExportOptions::gyro_bias
+  kMass,            // protocols::LiftingOptions::mass_kg
 };
 inline constexpr Option kAllOptions[] = {
     Option::kRateHz,      Option::kColumns, Option::kSite,      Option::kGravity,
     Option::kInclination, Option::kCalibration, Option::kLowpass, Option::kPrefilter,
     Option::kStaticUntil, Option::kSensors, Option::kGyrUnit, Option::kAcceleration,
-    Option::kGyroBias};
+    Option::kGyroBias, Option::kMass};
 
 // The field's name as a placeholder writes it: "rate_hz", "columns", "site", "gravity_mps2",
 // "inclination_deg", "calibration", "lowpass_hz", "prefilter_hz", "static_until_s", "sensors",
-// "gyr_unit", "acceleration", "gyro_bias".
+// "gyr_unit", "acceleration", "gyro_bias", "mass_kg".
 std::string_view optionKey(Option option);
 std::optional<Option> optionFromKey(std::string_view key);
 

@@ -56,6 +56,9 @@ Result<SampleStream> SampleStream::create(const ScenarioOptions& options) {
   truth.initial_attitude = trajectory->initial_attitude;
   truth.mass_kg = trajectory->mass_kg;
   truth.reps = trajectory->reps;
+  truth.shots = trajectory->shots;
+  truth.clock_lead_s = trajectory->clock_lead_s;
+  truth.cyclic = trajectory->cyclic;
 
   if (chain.bandwidth) {
     s.filters_.assign(6, ButterworthLowpass2(chain.bandwidth_hz, s.internal_rate_hz_));

@@ -8,7 +8,8 @@ namespace geste::sim {
 const std::vector<std::string_view>& scenarioNames() {
   static const std::vector<std::string_view> names = {
       "calibration", "static", "dynamic-x", "dynamic-y", "dynamic-z",
-      "archery",     "lifting", "disturbed", "shaker"};
+      "archery",     "lifting", "disturbed", "shaker",    "archery-bow",
+      "holds",       "cyclic"};
   return names;
 }
 
@@ -96,6 +97,15 @@ bool ScenarioOptions::isValid(std::string* why) const {
                    a.end_rest_s}) {
     if (!isPositiveFinite(x)) return fail(why, "archery scenario: durations and lengths must be positive");
   }
+  if (a.draw_jerks < 0 || a.draw_jerks > 20 || !isPositiveFinite(a.draw_jerk_s) ||
+      !isNonNegativeFinite(a.draw_jerk_m) || a.draw_jerks * a.draw_jerk_s > a.creep_s) {
+    return fail(why, "archery scenario: 0-20 draw jerks that fit in the creep");
+  }
+  if (!isNonNegativeFinite(a.bow_clock_lead_s) || a.bow_clock_lead_s > 60.0 ||
+      !isNonNegativeFinite(a.bow_release_peak_acc_mps2) || !isNonNegativeFinite(a.bow_tremor_acc_mps2) ||
+      !isNonNegativeFinite(a.bow_tremor_deg)) {
+    return fail(why, "archery scenario: invalid bow parameter (clock lead 0..60 s)");
+  }
   if (!isNonNegativeFinite(a.draw_end_speed_mps) || !isNonNegativeFinite(a.follow_through_m) ||
       !isNonNegativeFinite(a.tremor_acc_mps2) || !isNonNegativeFinite(a.tremor_deg) ||
       !std::isfinite(a.target_azimuth_deg)) {
@@ -103,8 +113,9 @@ bool ScenarioOptions::isValid(std::string* why) const {
   }
   const LiftingScenario& l = lifting;
   if (!isPositiveFinite(l.mass_kg) || l.reps < 1 || !isPositiveFinite(l.lift_m) || !isPositiveFinite(l.up_s) ||
-      !isPositiveFinite(l.down_s) || !isNonNegativeFinite(l.pause_s) || !isNonNegativeFinite(l.still_s)) {
-    return fail(why, "lifting scenario: mass, reps, lift and phases must be positive");
+      !isPositiveFinite(l.down_s) || !isNonNegativeFinite(l.pause_s) || !isNonNegativeFinite(l.still_s) ||
+      !isNonNegativeFinite(l.velocity_loss_pct) || !(l.velocity_loss_pct < 90.0)) {
+    return fail(why, "lifting scenario: mass, reps, lift and phases must be positive, velocity loss in [0, 90) %");
   }
   if (!posesValid(disturbed.poses, "disturbed scenario", why)) return false;
   if (!isPositiveFinite(disturbed.hold_s) || !isPositiveFinite(disturbed.move_s) ||
@@ -125,6 +136,22 @@ bool ScenarioOptions::isValid(std::string* why) const {
   if (shaker.axis < 0 || shaker.axis > 2 || !isPositiveFinite(shaker.frequency_hz) ||
       !isNonNegativeFinite(shaker.amplitude_mps2) || !isPositiveFinite(shaker.duration_s)) {
     return fail(why, "shaker scenario: axis 0..2, positive frequency and duration");
+  }
+  if (!posesValid(holds.poses, "holds scenario", why)) return false;
+  if (holds.hold_s.size() != holds.poses.size() || !isPositiveFinite(holds.move_s) ||
+      !isNonNegativeFinite(holds.tremor_deg) || !isNonNegativeFinite(holds.tremor_acc_mps2)) {
+    return fail(why, "holds scenario: one hold time per pose, a positive move time");
+  }
+  for (double h : holds.hold_s) {
+    if (!isPositiveFinite(h)) return fail(why, "holds scenario: hold times must be positive");
+  }
+  const CyclicScenario& cy = cyclic;
+  if (!isNonNegativeFinite(cy.start_marker_s) || !isNonNegativeFinite(cy.reaction_s) || cy.cycles < 1 ||
+      cy.cycles > 10000 || !isPositiveFinite(cy.first_period_s) || !isPositiveFinite(cy.last_period_s) ||
+      !isPositiveFinite(cy.stroke_m) || !(cy.drive_fraction > 0.1 && cy.drive_fraction < 0.9) ||
+      !isNonNegativeFinite(cy.end_rest_s)) {
+    return fail(why, "cyclic scenario: positive periods and stroke, 1..10000 cycles, a drive "
+                     "fraction in (0.1, 0.9)");
   }
   for (const ExtraDisturbance& e : extra_disturbances) {
     if (!isNonNegativeFinite(e.start_s) || !(e.end_s > e.start_s) || !std::isfinite(e.end_s) ||

@@ -27,6 +27,9 @@ enum class Scenario {
   kLifting,      // guided bar reps, vertical only, known mass
   kDisturbed,    // holds and slow moves with metal nearby (field norm up to 2×)
   kShaker,       // vibration table: a sinusoidal acceleration along one axis
+  kArcheryBow,   // the archery shot seen by a second medallion on the bow (its own clock)
+  kHolds,        // gymnastics: held positions of various lengths joined by quick moves
+  kCyclic,       // a start signal, a reaction time, then strokes at a changing cadence
 };
 
 std::string_view scenarioName(Scenario scenario);  // "calibration", "dynamic-z", ...
@@ -120,6 +123,18 @@ struct ArcheryScenario {
   double end_rest_s = 2.0;          // still after the follow-through [s]
   double tremor_acc_mps2 = 0.003;   // hand tremor per axis, 6-10 Hz [m/s²]
   double tremor_deg = 0.05;         // wrist angular tremor per axis [deg]
+  // A draw that is not smooth: this many stick-slip jerks during the creep, each a slip of
+  // draw_jerk_m towards the target and back over draw_jerk_s (0 = the smooth draw).
+  int draw_jerks = 0;
+  double draw_jerk_m = 0.004;       // [m]
+  double draw_jerk_s = 0.08;        // [s]
+  // archery-bow: the second medallion on the bow's riser. Its recording started this long
+  // before the wrist's, so an instant at wrist time t is at bow time t + bow_clock_lead_s;
+  // the release shock is what aligns the two [s].
+  double bow_clock_lead_s = 0.37;
+  double bow_release_peak_acc_mps2 = 30.0;  // the bow's forward jump at the release [m/s²]
+  double bow_tremor_acc_mps2 = 0.01;        // bow arm sway per axis, 6-10 Hz [m/s²]
+  double bow_tremor_deg = 0.1;              // [deg]
 };
 
 struct LiftingScenario {
@@ -131,6 +146,35 @@ struct LiftingScenario {
   double pause_s = 2.0;     // still between reps (bar racked or held) [s]
   double still_s = 3.0;     // still at the start [s]
   Pose bar_attitude{0.0, 0.0, 35.0};  // fixed attitude of the sensor on the bar
+  // Fatigue across the set: the last rep's concentric velocity is this much below the
+  // first's, linearly in between (the concentric phase lasts up_s / (1 − loss·k/(reps − 1))
+  // for rep k from 0); 0 = identical reps [%].
+  double velocity_loss_pct = 0.0;
+};
+
+struct HoldsScenario {
+  // The positions held (a ring routine: hang, L-sit, support, inverted hang, ...) and how
+  // long each is held; some are shorter than the 2 s a strength element needs [deg, s].
+  std::vector<Pose> poses = {{0, 0, 0},   {0, 60, 0},   {0, 0, 90},  {180, 0, 90},
+                             {0, -45, 90}, {90, 0, 90}, {0, 0, 0}};
+  std::vector<double> hold_s = {3.0, 2.5, 1.5, 4.0, 2.2, 1.0, 3.0};
+  double move_s = 0.8;             // quick moves between holds (minimum jerk) [s]
+  double tremor_deg = 0.1;         // the body's angular tremor while holding, 8-12 Hz [deg]
+  double tremor_acc_mps2 = 0.01;   // [m/s²]
+};
+
+// Strokes (rowing, pedalling, running arm swing) after a start signal. The sensor moves back
+// and forth along the earth's north axis (stroke_m each way, minimum jerk), the periods going
+// linearly from first_period_s to last_period_s.
+struct CyclicScenario {
+  double start_marker_s = 3.0;     // the start signal [s]; still before it
+  double reaction_s = 0.25;        // first motion after the signal [s]
+  int cycles = 20;
+  double first_period_s = 1.2;     // [s]
+  double last_period_s = 0.9;      // [s]
+  double stroke_m = 0.4;           // [m]
+  double drive_fraction = 0.45;    // share of a cycle spent on the forward stroke [-]
+  double end_rest_s = 2.0;         // still after the last cycle [s]
 };
 
 struct DisturbedScenario {
@@ -175,6 +219,8 @@ struct ScenarioOptions {
   LiftingScenario lifting;
   DisturbedScenario disturbed;
   ShakerScenario shaker;
+  HoldsScenario holds;
+  CyclicScenario cyclic;
   std::vector<ExtraDisturbance> extra_disturbances;
   bool record_truth_samples = true;  // keep the per-sample truth (memory: ~250 B per sample)
   ProgressCallback progress;         // fraction of samples made; false cancels

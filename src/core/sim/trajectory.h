@@ -37,6 +37,33 @@ struct RepTruth {
   double mean_concentric_power_W = 0.0;  // m·g·h / T_up (kinetic energy is 0 at both ends)
 };
 
+// One archery shot's instants, in the session's own clock [s]. The creep at the end of the
+// draw is at constant speed (no acceleration), so what a sensor sees end is the pull's:
+// pull_end_s; anchor_s is when the creep stops (the phase "anchor" starts).
+struct ShotTruth {
+  double raise_start_s = 0.0;
+  double draw_start_s = 0.0;
+  double pull_end_s = 0.0;
+  double anchor_s = 0.0;
+  double release_s = 0.0;
+  double follow_through_end_s = 0.0;
+  bool smooth_draw = true;       // no stick-slip jerk in the draw
+  int draw_jerks = 0;
+  double last_jerk_end_s = 0.0;  // end of the last jerk (pull_end_s when none)
+};
+
+// Cyclic: the start signal, the first motion, every cycle.
+struct CycleTruth {
+  double start_s = 0.0;     // start of the forward stroke [s]
+  double duration_s = 0.0;  // to the next cycle's start [s]
+};
+struct CyclicTruth {
+  double start_marker_s = 0.0;
+  double movement_onset_s = 0.0;
+  double reaction_time_s = 0.0;
+  std::vector<CycleTruth> cycles;
+};
+
 struct MotionState {
   Attitude attitude;
   TranslationState translation;   // earth frame, motion only (gravity excluded)
@@ -56,6 +83,9 @@ struct Trajectory {
   std::optional<Quat> initial_attitude;  // dynamic: C0
   std::optional<double> mass_kg;     // lifting
   std::vector<RepTruth> reps;        // lifting
+  std::vector<ShotTruth> shots;      // archery, archery-bow
+  std::optional<double> clock_lead_s;  // archery-bow: bow time − wrist time
+  std::optional<CyclicTruth> cyclic;   // cyclic
 
   MotionState at(double t_s) const;
   int phaseAt(double t_s) const;

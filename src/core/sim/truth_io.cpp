@@ -78,9 +78,13 @@ Json parametersJson(const SimulatedSession& s) {
               {"tilt_limit_deg", d.tilt_limit_deg}, {"elevation_max_deg", d.elevation_max_deg},
               {"end_rest_s", d.end_rest_s}};
     }
-    case Scenario::kArchery: {
+    case Scenario::kArchery:
+    case Scenario::kArcheryBow: {
       const ArcheryScenario& a = o.archery;
-      return {{"target_azimuth_deg", a.target_azimuth_deg}, {"draw_length_m", a.draw_length_m},
+      return {{"draw_jerks", a.draw_jerks}, {"draw_jerk_m", a.draw_jerk_m},
+              {"draw_jerk_s", a.draw_jerk_s}, {"bow_clock_lead_s", a.bow_clock_lead_s},
+              {"bow_release_peak_acc_mps2", a.bow_release_peak_acc_mps2},
+              {"target_azimuth_deg", a.target_azimuth_deg}, {"draw_length_m", a.draw_length_m},
               {"draw_s", a.draw_s}, {"draw_end_speed_mps", a.draw_end_speed_mps},
               {"creep_s", a.creep_s}, {"anchor_s", a.anchor_s},
               {"release_peak_acc_mps2", a.release_peak_acc_mps2},
@@ -92,6 +96,7 @@ Json parametersJson(const SimulatedSession& s) {
       const LiftingScenario& l = o.lifting;
       return {{"mass_kg", l.mass_kg}, {"reps", l.reps}, {"lift_m", l.lift_m}, {"up_s", l.up_s},
               {"down_s", l.down_s}, {"pause_s", l.pause_s}, {"still_s", l.still_s},
+              {"velocity_loss_pct", l.velocity_loss_pct},
               {"bar_attitude_rpy_deg", Json::array({l.bar_attitude.roll_deg,
                                                     l.bar_attitude.pitch_deg,
                                                     l.bar_attitude.yaw_deg})}};
@@ -100,6 +105,18 @@ Json parametersJson(const SimulatedSession& s) {
       return {{"poses_rpy_deg", poses(o.disturbed.poses)}, {"hold_s", o.disturbed.hold_s},
               {"move_s", o.disturbed.move_s}, {"peak_ratios", o.disturbed.peak_ratios},
               {"ramp_s", o.disturbed.ramp_s}};
+    case Scenario::kHolds: {
+      const HoldsScenario& h = o.holds;
+      return {{"poses_rpy_deg", poses(h.poses)}, {"hold_s", h.hold_s}, {"move_s", h.move_s},
+              {"tremor_deg", h.tremor_deg}, {"tremor_acc_mps2", h.tremor_acc_mps2}};
+    }
+    case Scenario::kCyclic: {
+      const CyclicScenario& c = o.cyclic;
+      return {{"start_marker_s", c.start_marker_s}, {"reaction_s", c.reaction_s},
+              {"cycles", c.cycles}, {"first_period_s", c.first_period_s},
+              {"last_period_s", c.last_period_s}, {"stroke_m", c.stroke_m},
+              {"drive_fraction", c.drive_fraction}, {"end_rest_s", c.end_rest_s}};
+    }
     case Scenario::kShaker:
       return {{"axis", std::string(1, "xyz"[o.shaker.axis])},
               {"frequency_hz", o.shaker.frequency_hz},
@@ -180,6 +197,32 @@ Json truthJson(const SimulatedSession& s) {
                     {"mean_concentric_power_W", r.mean_concentric_power_W}});
   }
   j["reps"] = reps;
+  Json shots = Json::array();
+  for (const ShotTruth& shot : t.shots) {
+    shots.push_back({{"raise_start_s", shot.raise_start_s},
+                     {"draw_start_s", shot.draw_start_s},
+                     {"pull_end_s", shot.pull_end_s},
+                     {"anchor_s", shot.anchor_s},
+                     {"release_s", shot.release_s},
+                     {"follow_through_end_s", shot.follow_through_end_s},
+                     {"smooth_draw", shot.smooth_draw},
+                     {"draw_jerks", shot.draw_jerks},
+                     {"last_jerk_end_s", shot.last_jerk_end_s}});
+  }
+  j["shots"] = shots;
+  j["clock_lead_s"] = t.clock_lead_s ? Json(*t.clock_lead_s) : Json(nullptr);
+  if (t.cyclic) {
+    Json cycles = Json::array();
+    for (const CycleTruth& cycle : t.cyclic->cycles) {
+      cycles.push_back({{"start_s", cycle.start_s}, {"duration_s", cycle.duration_s}});
+    }
+    j["cyclic"] = {{"start_marker_s", t.cyclic->start_marker_s},
+                   {"movement_onset_s", t.cyclic->movement_onset_s},
+                   {"reaction_time_s", t.cyclic->reaction_time_s},
+                   {"cycles", cycles}};
+  } else {
+    j["cyclic"] = nullptr;
+  }
   j["parameters"] = parametersJson(s);
   return j;
 }

@@ -18,7 +18,7 @@
 #include "core/io/session_reader.h"
 #include "core/model/calibration_json.h"
 #include "core/pipeline/process.h"
-#include "pipeline_test_helpers.h"
+#include "pipeline_test_support.h"
 
 namespace geste::pipeline {
 namespace {
@@ -113,6 +113,9 @@ ProcessingOptions causal(Calibration calibration, double lowpass_hz, double pref
   o.filter.zero_phase = false;
   o.filter.lowpass_hz = lowpass_hz;
   o.filter.prefilter_hz = prefilter_hz;
+  // A live filter cannot wait for a reliable stretch to end: it runs one pass over every
+  // sample, which is the batch's --lowpass-across-unreliable.
+  o.filter.across_unreliable = true;
   o.threads = 1;
   return o;
 }
