@@ -8,26 +8,11 @@
 #include <vector>
 
 #include "core/io/atomic_file.h"
+#include "core/io/write_stamp.h"
 
 namespace geste::io {
 
-bool NiTextWriteOptions::isValid(std::string* why) const {
-  auto fail = [why](const char* text) {
-    if (why) *why = text;
-    return false;
-  };
-  if (year < 1 || year > 9999 || month < 1 || month > 12 || day < 1 || day > 31) {
-    return fail("date must be a valid year (1-9999), month (1-12) and day (1-31)");
-  }
-  if (hour < 0 || hour > 23 || minute < 0 || minute > 59 || second < 0 || second > 60 ||
-      millisecond < 0 || millisecond > 999) {
-    return fail("start time must be hh (0-23), mm (0-59), ss (0-60), ms (0-999)");
-  }
-  if (value_decimals < -1 || value_decimals > 17 || time_decimals < 0 || time_decimals > 12) {
-    return fail("value decimals must be in [-1, 17] and time decimals in [0, 12]");
-  }
-  return true;
-}
+bool NiTextWriteOptions::isValid(std::string* why) const { return writeStampIsValid(*this, why); }
 
 namespace {
 

@@ -27,6 +27,20 @@ bool view(std::vector<io::CsvColumn>& columns, const char* name,
   return true;
 }
 
+// The calibrated accelerometer and field columns, in the contract's order; false when the
+// result holds no calibrated readings.
+bool calibratedColumns(std::vector<io::CsvColumn>& c, const ProcessingResult& r) {
+  if (!view(c, "acc_x_mps2", r.acc_x_mps2)) return false;
+  view(c, "acc_y_mps2", r.acc_y_mps2);
+  view(c, "acc_z_mps2", r.acc_z_mps2);
+  view(c, "acc_norm_mps2", r.acc_norm_mps2);
+  view(c, "field_x", r.field_x);
+  view(c, "field_y", r.field_y);
+  view(c, "field_z", r.field_z);
+  view(c, "field_norm", r.field_norm);
+  return true;
+}
+
 // What the static mode's low-pass filtered: " (angles)" when every sample was filtered (one
 // pass over a session without unreliable samples), else how it went around them or across.
 std::string lowpassScope(const ProcessingOptions& o, const ProcessingResult& r) {
@@ -98,14 +112,7 @@ Result<ExportTable> exportFusion(const ProcessingResult& r, const ExportOptions&
     if (!view(c, "gyr_x_rps", r.gyr_x_rps)) return missing("calibrated readings");
     view(c, "gyr_y_rps", r.gyr_y_rps);
     view(c, "gyr_z_rps", r.gyr_z_rps);
-    view(c, "acc_x_mps2", r.acc_x_mps2);
-    view(c, "acc_y_mps2", r.acc_y_mps2);
-    view(c, "acc_z_mps2", r.acc_z_mps2);
-    view(c, "acc_norm_mps2", r.acc_norm_mps2);
-    view(c, "field_x", r.field_x);
-    view(c, "field_y", r.field_y);
-    view(c, "field_z", r.field_z);
-    view(c, "field_norm", r.field_norm);
+    calibratedColumns(c, r);
   }
   return t;
 }
@@ -183,14 +190,7 @@ Result<ExportTable> exportTable(const ProcessingResult& r, const ExportOptions& 
     }
   }
   if (o.calibrated) {
-    if (!view(c, "acc_x_mps2", r.acc_x_mps2)) return missing("calibrated readings");
-    view(c, "acc_y_mps2", r.acc_y_mps2);
-    view(c, "acc_z_mps2", r.acc_z_mps2);
-    view(c, "acc_norm_mps2", r.acc_norm_mps2);
-    view(c, "field_x", r.field_x);
-    view(c, "field_y", r.field_y);
-    view(c, "field_z", r.field_z);
-    view(c, "field_norm", r.field_norm);
+    if (!calibratedColumns(c, r)) return missing("calibrated readings");
   }
   if (o.reliability) {
     std::vector<double>& reliable = t.owned_.emplace_back(r.flags.size());
