@@ -18,6 +18,7 @@
 #include "ui/controllers/processing_controller.h"
 #include "ui/models/processing_state.h"
 #include "ui/views/processing_panel_site.h"
+#include "ui/models/option_words.h"
 #include "core/earth/decimal_year.h"
 #include "core/earth/model_files.h"
 #include "core/earth/site.h"
@@ -188,8 +189,13 @@ void ProcessingPanelTest::messageLineSaysWhyAndWhatFailed() {
   controller.runNow();  // no session
   QVERIFY(panel.messageLabel()->isVisible());
   QVERIFY(panel.messageLabel()->text().contains(QStringLiteral("Open a session")));
-  emit controller.failed(Error::at("s.txt", 12, 3, "a number", "x"));
-  QVERIFY(panel.messageLabel()->text().contains(QStringLiteral("s.txt:12:3")));
+  // A failure: its short form here (the whole message is the window's banner's), naming the
+  // setting it is about in the panel's words.
+  emit controller.failed(Error::usage("{lowpass_hz}: too long for this session"));
+  const QString text = panel.messageLabel()->text();
+  QVERIFY2(text.contains(WorkbenchWords::name(Option::kLowpass)), qPrintable(text));
+  QVERIFY2(text.contains(QStringLiteral("above the plots")), qPrintable(text));
+  QVERIFY2(!text.contains(QStringLiteral("{")), qPrintable(text));
 }
 
 QTEST_MAIN(ProcessingPanelTest)

@@ -104,7 +104,7 @@ ImportDialog::ImportDialog(const QString& path, const QString& note, QWidget* pa
   Result<io::SessionPreview> preview = io::previewSession(path_.toStdString());
   if (!preview) {
     problem_->setText(tr("This file cannot be read: %1")
-                          .arg(QString::fromStdString(preview.error().toString())));
+                          .arg(WorkbenchWords::render(preview.error())));
     layout->addWidget(problem_);
     layout->addWidget(buttons_);
     buttons_->button(QDialogButtonBox::Open)->setEnabled(false);

@@ -6,6 +6,7 @@
 #include <QMessageBox>
 
 #include "ui/controllers/session_controller.h"
+#include "ui/models/option_words.h"
 
 namespace geste::app {
 
@@ -55,7 +56,7 @@ QMessageBox* showSessionError(QWidget* parent, const Error& error) {
   auto* box = new QMessageBox(QMessageBox::Critical, tr("Could not open the session"),
                               tr("Could not open %1.").arg(name), QMessageBox::Ok, parent);
   box->setObjectName(QStringLiteral("sessionErrorBox"));
-  box->setInformativeText(QString::fromStdString(error.toString()) + QStringLiteral("\n\n") +
+  box->setInformativeText(WorkbenchWords::render(error) + QStringLiteral("\n\n") +
                           adviceFor(error));
   box->setTextInteractionFlags(Qt::TextSelectableByMouse);
   box->setAttribute(Qt::WA_DeleteOnClose);

@@ -11,6 +11,7 @@
 
 #include "ui/models/processing_state.h"
 #include "core/model/calibration_json.h"
+#include "ui/models/option_words.h"
 
 namespace geste::app {
 
@@ -50,7 +51,7 @@ CalibrationEntry readCalibrationEntry(const QString& path) {
   e.date = info.lastModified();
   auto calibration = readCalibrationFile(path.toStdString());
   if (!calibration) {
-    e.error = QString::fromStdString(calibration.error().toString());
+    e.error = WorkbenchWords::render(calibration.error());
     return e;
   }
   e.method = calibrationMethodName(*calibration);

@@ -18,6 +18,7 @@
 #include "ui/views/progress_strip.h"
 #include "ui/models/calibration_library.h"
 #include "ui/models/processing_state.h"
+#include "ui/models/option_words.h"
 
 namespace geste::app {
 
@@ -253,7 +254,7 @@ void CalibrationPanel::showCurrent() {
 
 void CalibrationPanel::showError(const Error& error) {
   error_->setText(tr("%1\nCorrect the file, or load, compute or choose another calibration.")
-                      .arg(QString::fromStdString(error.toString())));
+                      .arg(WorkbenchWords::render(error)));
   error_->show();
 }
 

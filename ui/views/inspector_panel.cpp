@@ -354,7 +354,8 @@ void InspectorPanel::refreshMedallion() {
   const auto attitude = t ? tools_->attitudeAt(*t) : std::nullopt;
   medallion_->setAttitude(attitude);
   if (!tools_->hasAttitudeSource()) {
-    medallion_caption_->setText(tr("No attitude yet: process the session to see the medallion."));
+    medallion_caption_->setText(tr("No attitude: the medallion turns once the session has a "
+                                   "result (a calibration, and no failure above the plots)."));
   } else if (!t) {
     medallion_caption_->setText(tr("Place cursor A to see the attitude at that time."));
   } else if (!attitude) {

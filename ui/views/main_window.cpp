@@ -21,6 +21,9 @@
 #include <QTimer>
 #include <QToolBar>
 #include <QUrl>
+#include <cmath>
+
+#include "core/dsp/lowpass_fit.h"
 
 #include "ui/controllers/calibration_controller.h"
 #include "ui/controllers/export_controller.h"
@@ -39,6 +42,7 @@
 #include "ui/views/calibration_panel.h"
 #include "ui/views/channel_chart_view.h"
 #include "ui/views/cursor_charts.h"
+#include "ui/views/failure_banner.h"
 #include "ui/views/inspector_panel.h"
 #include "ui/views/overview_strip.h"
 #include "ui/views/processing_panel.h"
@@ -176,10 +180,90 @@ void MainWindow::showSession(const std::shared_ptr<const LoadedSession>& session
   for (QAction* action : sessionActions()) action->setEnabled(true);
 }
 
+void MainWindow::showProcessingProblem(const QString& text, std::optional<Option> option,
+                                       bool is_error) {
+  delete fixes_;  // the previous message's buttons went with it
+  fixes_ = new QObject(build_);
+  views_.failure_banner->showMessage(
+      text, fixesFor(option),
+      is_error ? FailureBanner::Severity::kError : FailureBanner::Severity::kNotice);
+}
+
+QList<QAction*> MainWindow::fixesFor(std::optional<Option> option) {
+  QList<QAction*> fixes;
+  const auto fix = [this, &fixes](const QString& text, const QString& tip, auto&& act) {
+    auto* action = new QAction(text, fixes_);
+    action->setToolTip(tip);
+    connect(action, &QAction::triggered, this, std::forward<decltype(act)>(act));
+    fixes.push_back(action);
+  };
+  ProcessingState* state = workbench_->processingState();
+  const auto show_panel = [this] {
+    views_.work_dock->show();
+    views_.work_dock->raise();
+    views_.work_panel->processingPanel()->setFocus(Qt::OtherFocusReason);
+  };
+  if (option == Option::kLowpass || option == Option::kPrefilter) {
+    // What fits this session, from the same rule the pipeline applied (dsp::fitLowpass).
+    const bool lowpass = option == Option::kLowpass;
+    const pipeline::FilterOptions filter = state->options().filter;
+    const double cutoff = lowpass ? filter.lowpass_hz : filter.prefilter_hz;
+    const auto session = workbench_->processing()->session();
+    const double step_s = session ? session->session->time.meanStepS() : 0.0;
+    if (session && cutoff > 0.0 && step_s > 0.0) {
+      // An irregular time column is filtered at its mean rate, as the pipeline does.
+      const TimeBase& time = session->session->time;
+      auto fit = dsp::fitLowpass(time.size(), time.rateHz().value_or(1.0 / step_s), cutoff,
+                                 filter.order);
+      if (fit && !fit->padFits() && fit->max_order >= 1) {
+        const int order = fit->max_order;
+        fix(tr("Use order %1").arg(order),
+            tr("The longest filter this session allows: order %1 instead of %2")
+                .arg(order)
+                .arg(filter.order),
+            [state, order] {
+              pipeline::FilterOptions f = state->options().filter;
+              f.order = order;
+              state->setFilter(f);
+            });
+      } else if (fit && fit->padFits() && fit->belowNyquist() && !fit->settles() &&
+                 fit->min_cutoff_hz > 0.0) {
+        // Rounded up to two significant digits, so the offer is a number a user would type.
+        const double step = std::pow(10.0, std::floor(std::log10(fit->min_cutoff_hz)) - 1.0);
+        const double hz = std::ceil(fit->min_cutoff_hz / step) * step;
+        fix(tr("Use %1 Hz").arg(QLocale().toString(hz, 'g', 3)),
+            tr("The lowest cut-off whose start-up transients leave some of this session clear"),
+            [state, hz, lowpass] {
+              pipeline::FilterOptions f = state->options().filter;
+              (lowpass ? f.lowpass_hz : f.prefilter_hz) = hz;
+              state->setFilter(f);
+            });
+      }
+      fix(lowpass ? tr("Turn the low-pass off") : tr("Turn the pre-filter off"),
+          tr("Process the session without this filter"), [state, lowpass] {
+            pipeline::FilterOptions f = state->options().filter;
+            (lowpass ? f.lowpass_hz : f.prefilter_hz) = 0.0;
+            state->setFilter(f);
+          });
+    }
+  } else if (option == Option::kRateHz || option == Option::kColumns ||
+             option == Option::kGyrUnit) {
+    fix(actions_.import->text(), tr("Open the file again with its rate and column roles"),
+        [this] { actions_.import->trigger(); });
+  } else if (option == Option::kCalibration) {
+    fix(actions_.load_calibration->text(), actions_.load_calibration->statusTip(),
+        [this] { actions_.load_calibration->trigger(); });
+  }
+  fix(tr("Show the Processing panel"), tr("The settings this message is about"), show_panel);
+  return fixes;
+}
+
 void MainWindow::createViews() {
   pages_ = new QStackedWidget(this);
   views_.start_page = new StartPage(pages_);
   views_.plots = new TimePlotsView(workbench_->timeWindow(), pages_);
+  views_.failure_banner = new FailureBanner(views_.plots);
+  views_.plots->setBanner(views_.failure_banner);
   pages_->addWidget(views_.start_page);
   pages_->addWidget(views_.plots);
   setCentralWidget(pages_);
@@ -448,10 +532,24 @@ void MainWindow::connectProcessing() {
   // A run that cannot start ends the strip of the one it replaced, without a word there.
   connect(processing, &ProcessingController::blocked, views_.processing_progress,
           &ProgressStrip::finish);
-  connect(processing, &ProcessingController::failed, statusBar(), [this](const Error& error) {
-    statusBar()->showMessage(
-        tr("Processing failed: %1").arg(WorkbenchWords::message(error)), kStatusMessageMs);
+  connect(processing, &ProcessingController::failed, build_, [this](const Error& error) {
+    const QString text = tr("Processing failed: %1").arg(WorkbenchWords::message(error));
+    statusBar()->showMessage(text, kStatusMessageMs);
+    std::optional<Option> option = error.fixed_by;
+    if (!option && !error.options().empty()) option = error.options().front();
+    showProcessingProblem(text, option, true);
   });
+  connect(processing, &ProcessingController::blocked, build_, [this](const QString& why) {
+    const bool no_calibration = workbench_->processing()->session() != nullptr &&
+                                !workbench_->processingState()->calibration();
+    if (no_calibration) {
+      showProcessingProblem(why, Option::kCalibration, false);
+    } else {
+      views_.failure_banner->clear();
+    }
+  });
+  connect(processing, &ProcessingController::finished, views_.failure_banner,
+          &FailureBanner::clear);
   CalibrationPanel* calibration = views_.work_panel->calibrationPanel();
   QLabel* status = views_.calibration_status;
   const auto say = [status](const QString& text) {
@@ -471,7 +569,7 @@ void MainWindow::connectExports() {
           [this] { statusBar()->showMessage(tr("Export cancelled"), kStatusMessageMs); });
   connect(exports, &ExportController::failed, build_, [this](const Error& e) {
     openBox(QMessageBox::Warning, QStringLiteral("exportErrorBox"), tr("Export failed"),
-            tr("The file could not be written."), QString::fromStdString(e.toString()), this)
+            tr("The file could not be written."), WorkbenchWords::render(e), this)
         ->open();
   });
 }
@@ -491,7 +589,7 @@ void MainWindow::connectProjects() {
   });
   connect(projects, &ProjectController::failed, build_, [this](const Error& e) {
     openBox(QMessageBox::Warning, QStringLiteral("exportErrorBox"), tr("Project"),
-            tr("The project could not be saved or opened."), QString::fromStdString(e.toString()),
+            tr("The project could not be saved or opened."), WorkbenchWords::render(e),
             this)
         ->open();
   });

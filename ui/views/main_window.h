@@ -12,13 +12,16 @@
 // One rebuild rather than a retranslate() in each of twenty widgets, which would have to repeat
 // every label they set and could forget one.
 
+#include <QList>
 #include <QMainWindow>
 #include <QTimer>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "core/common/error.h"
+#include "core/common/option_text.h"
 
 class QAction;
 class QDockWidget;
@@ -32,6 +35,7 @@ namespace geste::app {
 
 struct LoadedSession;
 class CursorCharts;
+class FailureBanner;
 class InspectorPanel;
 class OverviewStrip;
 class ProgressStrip;
@@ -62,6 +66,7 @@ class MainWindow : public QMainWindow {
     ProgressStrip* project_progress = nullptr;
     QLabel* summary = nullptr;             // format · rate · duration · channels
     QLabel* calibration_status = nullptr;  // "Calibration: …"
+    FailureBanner* failure_banner = nullptr;  // over the plots: why they are not what was asked
     QDockWidget* work_dock = nullptr;
     QDockWidget* inspector_dock = nullptr;
     QDockWidget* overview_dock = nullptr;
@@ -120,6 +125,9 @@ class MainWindow : public QMainWindow {
   void createMenus();
   void connectSessions();
   void connectProcessing();
+  // The banner over the plots with `text` and the fixes for the option that caused it.
+  void showProcessingProblem(const QString& text, std::optional<Option> option, bool is_error);
+  QList<QAction*> fixesFor(std::optional<Option> option);
   void connectExports();
   void connectProjects();
   // The actions that need a session, enabled once one is shown.
@@ -129,6 +137,7 @@ class MainWindow : public QMainWindow {
 
   Workbench* workbench_;
   QObject* build_ = nullptr;  // owns the actions and the window's own connections of one build
+  QObject* fixes_ = nullptr;  // owns the failure banner's fix actions of the message shown
   QStackedWidget* pages_ = nullptr;
   QToolBar* toolbar_ = nullptr;
   QTimer rebuild_timer_;

@@ -16,6 +16,7 @@
 #include "ui/controllers/processing_controller.h"
 #include "ui/models/processing_state.h"
 #include "ui/views/processing_panel_site.h"
+#include "ui/models/option_words.h"
 
 namespace geste::app {
 
@@ -241,7 +242,14 @@ void ProcessingPanel::showMessage(const QString& text, bool is_error) {
 }
 
 void ProcessingPanel::showFailure(const Error& error) {
-  showMessage(tr("Processing failed: %1").arg(QString::fromStdString(error.toString())), true);
+  // The whole message and its fixes are in the banner over the plots, where the user looks;
+  // here only its short form, beside the settings it is about.
+  std::optional<Option> option = error.fixed_by;
+  if (!option && !error.options().empty()) option = error.options().front();
+  showMessage(option ? tr("Processing failed (%1): see the message above the plots.")
+                           .arg(WorkbenchWords::name(*option))
+                     : tr("Processing failed: see the message above the plots."),
+              true);
 }
 
 void ProcessingPanel::clearMessage() { showMessage(QString(), false); }

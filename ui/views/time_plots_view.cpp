@@ -103,6 +103,10 @@ std::vector<ChannelChartView*> TimePlotsView::shownCharts() const {
   return shown;
 }
 
+void TimePlotsView::setBanner(QWidget* banner) {
+  static_cast<QVBoxLayout*>(layout())->insertWidget(0, banner);
+}
+
 void TimePlotsView::resetValueZoom() {
   for (const QPointer<ChannelChartView>& chart : leading_) {
     if (chart) chart->resetValueZoom();

@@ -43,6 +43,9 @@ class TimePlotsView : public QWidget {
   // gap) and aligns their plot areas on the next event, once their layout has settled.
   void requestAlignment();
 
+  // A bar shown over the charts, outside their scrolling (the window's failure banner).
+  void setBanner(QWidget* banner);
+
   // Every chart's value axis back to fitting its visible curves (after Shift+wheel).
   void resetValueZoom();
 
