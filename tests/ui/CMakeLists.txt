@@ -8,7 +8,7 @@ endif()
 find_package(Qt6 6.4 REQUIRED COMPONENTS Test)
 
 add_library(geste_app_test_support STATIC test_support.cpp test_support.h)
-target_link_libraries(geste_app_test_support PUBLIC geste_app Qt6::Test)
+target_link_libraries(geste_app_test_support PUBLIC geste_app geste_sim Qt6::Test)
 target_include_directories(geste_app_test_support PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 geste_set_warnings(geste_app_test_support)
 

@@ -24,7 +24,9 @@
 #include "ui/views/progress_strip.h"
 #include "core/calibration/calibrate.h"
 #include "core/io/session_reader.h"
+#include "core/io/ni_text_writer.h"
 #include "core/model/calibration_json.h"
+#include "core/sim/simulator.h"
 #include "test_support.h"
 
 using namespace geste;
@@ -64,6 +66,7 @@ class CalibrationControllerTest : public QObject {
   void sampleSessionsGetTheSampleCalibration();
   void cancelStopsTheFit();
   void unreadableSessionIsAnError();
+  void aRefusedReportIsPlainAndGoesWithTheNextSession();
 
  private:
   QTemporaryDir dir_;
@@ -288,6 +291,57 @@ void CalibrationControllerTest::unreadableSessionIsAnError() {
   QVERIFY(failed.wait(kWaitMs));
   QVERIFY(panel.errorLabel()->text().contains(QStringLiteral("missing.txt")));
   QVERIFY(!state.calibration().has_value());
+}
+
+// A session near metal (the simulator's disturbed scenario) is refused: the report gives each
+// reason once, in its sensor's block, in plain words (no figure numbers of the report, no
+// --flags), says what "before" and "after" compare, and lists the core's findings; opening
+// another session puts the report away.
+void CalibrationControllerTest::aRefusedReportIsPlainAndGoesWithTheNextSession() {
+  sim::ScenarioOptions scenario;
+  scenario.scenario = sim::Scenario::kDisturbed;
+  scenario.seed = 2;
+  auto simulated = sim::simulate(scenario);
+  QVERIFY(simulated.ok());
+  const QString path = dir_.filePath(QStringLiteral("disturbed.txt"));
+  QVERIFY(io::writeNiText(simulated->session, path.toStdString()).ok());
+
+  ProcessingState state;
+  CalibrationController controller(&state, nullptr);
+  CalibrationPanel panel(&controller);
+  panel.show();
+  QSignalSpy finished(&controller, &CalibrationController::computeFinished);
+  controller.compute(path, calib::Method::kEllipsoid);
+  QVERIFY(finished.wait(kWaitMs));
+  const auto computed = controller.computed();
+  QVERIFY(computed);
+  QVERIFY(computed->report.verdict == calib::Verdict::kRefuse);
+  const calib::SensorReport& mag = *computed->report.magnetometer;
+  QVERIFY(!mag.findings.empty());
+
+  const QString text = panel.reportLabel()->text();
+  QVERIFY2(!text.contains(QStringLiteral("Fig.")), qPrintable(text));
+  QVERIFY2(!text.contains(QStringLiteral("--")), qPrintable(text));
+  QVERIFY2(text.contains(QStringLiteral("for a plain fit of every sample")), qPrintable(text));
+  QVERIFY2(text.contains(QStringLiteral("for this calibration on the samples used")),
+           qPrintable(text));
+  for (const calib::Finding& f : mag.findings) {
+    QVERIFY2(text.contains(findingText(f)), qPrintable(findingText(f)));
+  }
+  QStringList reasons;
+  for (const QString& line : text.split(QLatin1Char('\n'))) {
+    if (line.startsWith(QStringLiteral("  • "))) reasons << line;
+  }
+  QVERIFY(!reasons.isEmpty());
+  QCOMPARE(QSet<QString>(reasons.begin(), reasons.end()).size(), reasons.size());
+  QVERIFY(text.contains(QStringLiteral("metal nearby")));
+
+  QSignalSpy dismissed(&controller, &CalibrationController::computedDismissed);
+  controller.sessionOpened(loadedAt(dir_.filePath(QStringLiteral("trial.txt")).toStdString()));
+  QCOMPARE(dismissed.count(), 1);
+  QVERIFY(!controller.computed());
+  QVERIFY(panel.reportLabel()->isHidden());
+  QVERIFY(panel.verdictLabel()->isHidden());
 }
 
 QTEST_MAIN(CalibrationControllerTest)

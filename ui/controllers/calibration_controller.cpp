@@ -44,9 +44,98 @@ QString verdictWord(calib::Verdict verdict) {
   return QString();
 }
 
-QString reportText(const calib::CalibrationReport& report) {
+QString findingText(const calib::Finding& f) {
+  using calib::FindingKind;
+  const QLocale locale;
+  const auto pct = [&locale](double v) { return locale.toString(v, 'f', v < 10.0 ? 1 : 0); };
+  switch (f.kind) {
+    case FindingKind::kFewSamples:
+      return CalibrationController::tr("only %1 usable samples (%2 needed): record a longer, "
+                                       "slower tumble")
+          .arg(f.count)
+          .arg(static_cast<qulonglong>(f.limit));
+    case FindingKind::kCoverage:
+      return CalibrationController::tr("%1 % of the directions seen (%2 % wanted)")
+          .arg(pct(f.value), pct(f.limit));
+    case FindingKind::kResidual:
+      return CalibrationController::tr("the norm still varies by %1 % after calibration (%2 % "
+                                       "allowed): the data do not fit the sensor model")
+          .arg(percent(f.value), percent(f.limit));
+    case FindingKind::kCondition:
+      return CalibrationController::tr("the directions seen do not separate offset from scale "
+                                       "(condition number %1): turn through every direction")
+          .arg(locale.toString(f.value, 'f', f.value >= 100.0 ? 0 : 1));
+    case FindingKind::kSingular:
+      return CalibrationController::tr("the fit is not determined by the data");
+    case FindingKind::kUnstableFieldNorm:
+      return CalibrationController::tr("%1 % of the samples are off the earth's field (metal "
+                                       "nearby?)")
+          .arg(pct(f.value));
+    case FindingKind::kRejected:
+      if (f.motion > 0.0 || f.acceleration > 0.0) {
+        return CalibrationController::tr("%1 % of the samples set aside (moving %2 %, jolts %3 "
+                                         "%): hold the sensor gently, turn it slowly")
+            .arg(pct(f.value), pct(f.motion), pct(f.acceleration));
+      }
+      return CalibrationController::tr("%1 % of the samples set aside as magnetically disturbed")
+          .arg(pct(f.value));
+    case FindingKind::kFieldChangedWhileStill:
+      return CalibrationController::tr("the field changed by %1 % while the sensor was still "
+                                       "(%2–%3 s; metal nearby?)")
+          .arg(pct(f.value), locale.toString(f.from_s, 'f', 1), locale.toString(f.to_s, 'f', 1));
+    case FindingKind::kDipAngle:
+      return CalibrationController::tr("gravity and field are %1° apart where the site gives "
+                                       "%2°: a wrong site, or metal nearby")
+          .arg(locale.toString(f.value, 'f', 1), locale.toString(f.limit, 'f', 1));
+  }
+  return QString();
+}
+
+QString missingText(const calib::MissingRegion& region, SensorKind kind, FieldPolarity polarity) {
+  // region.axes is "+x", "-y+z", ...: the reading never seen, component by component.
+  struct Component {
+    QChar axis;
+    int sign;
+  };
+  std::vector<Component> parts;
+  const QString axes = QString::fromStdString(region.axes);
+  for (qsizetype i = 0; i + 1 < axes.size(); i += 2) {
+    parts.push_back({axes[i + 1], axes[i] == QLatin1Char('-') ? -1 : 1});
+  }
+  if (parts.empty()) return QString::fromStdString(region.advice);
+  QStringList words;
+  if (kind == SensorKind::kAccelerometer) {
+    // At rest the accelerometer reads "up": a reading never seen along +k means +k never
+    // pointed up.
+    for (const Component& c : parts) {
+      words << (c.sign > 0 ? CalibrationController::tr("+%1 points up").arg(c.axis)
+                           : CalibrationController::tr("+%1 points down").arg(c.axis));
+    }
+    QString text = CalibrationController::tr("turn the sensor so that %1")
+                       .arg(words.join(CalibrationController::tr(" and ")));
+    if (parts.size() == 2) text = CalibrationController::tr("%1, each 45° from the vertical").arg(text);
+    if (parts.size() == 3) text = CalibrationController::tr("%1, each 55° from the vertical").arg(text);
+    return text;
+  }
+  // A −B sensor reads the field's opposite: the direction to point along the field line is
+  // the missing reading's opposite.
+  for (const Component& c : parts) {
+    const int sign = polarity == FieldPolarity::kMinusB ? -c.sign : c.sign;
+    words << QStringLiteral("%1%2").arg(sign > 0 ? QLatin1Char('+') : QChar(0x2212)).arg(c.axis);
+  }
+  const QString direction =
+      words.size() == 1 ? words.front()
+                        : CalibrationController::tr("the direction halfway between %1")
+                              .arg(words.join(CalibrationController::tr(" and ")));
+  return CalibrationController::tr("turn the sensor so that %1 points along the magnetic field "
+                                   "(towards magnetic north, dipping like the local field)")
+      .arg(direction);
+}
+
+QString reportText(const calib::CalibrationReport& report, FieldPolarity polarity) {
+  // Per sensor: its verdict, then why (each reason once, in its own sensor's block), then the
+  // norm error explained, the coverage and where to turn.
   QStringList lines;
-  for (const std::string& reason : report.reasons) lines << QString::fromStdString(reason);
   for (const auto* sensor : {&report.accelerometer, &report.magnetometer}) {
     if (!*sensor) continue;
     const calib::SensorReport& s = **sensor;
@@ -56,16 +145,38 @@ QString reportText(const calib::CalibrationReport& report) {
     lines << CalibrationController::tr("%1 (%2): %3")
                  .arg(name, QString::fromStdString(std::string(calib::toString(s.method))),
                       verdictWord(s.verdict));
-    lines << CalibrationController::tr("  norm residual %1 % before, %2 % after")
+    QStringList seen;
+    bool metal = false;
+    bool coverage_said = false;
+    for (const calib::Finding& f : s.findings) {
+      const QString text = findingText(f);
+      if (text.isEmpty() || seen.contains(text)) continue;
+      seen << text;
+      lines << CalibrationController::tr("  • %1").arg(text);
+      metal = metal || f.kind == calib::FindingKind::kUnstableFieldNorm ||
+              f.kind == calib::FindingKind::kFieldChangedWhileStill;
+      coverage_said = coverage_said || f.kind == calib::FindingKind::kCoverage;
+    }
+    if (metal) lines << CalibrationController::tr("  → Calibrate away from metal.");
+    // "Before" is the plain ellipsoid regression of every sample the fit starts from, "after"
+    // this calibration on the samples it kept: what the sample selection and the fit gained.
+    lines << CalibrationController::tr("  norm error (RMS): %1 % for a plain fit of every "
+                                       "sample, %2 % for this calibration on the samples used")
                  .arg(percent(s.residuals.before_percent), percent(s.residuals.after_percent));
-    lines << CalibrationController::tr("  %1 % of the directions seen, %2 of %3 samples used")
-                 .arg(QLocale().toString(100.0 * s.coverage.fraction, 'f', 0))
-                 .arg(s.counts.used)
-                 .arg(s.counts.total);
+    if (coverage_said) {
+      lines << CalibrationController::tr("  %1 of %2 samples used")
+                   .arg(QLocale().toString(static_cast<qulonglong>(s.counts.used)),
+                        QLocale().toString(static_cast<qulonglong>(s.counts.total)));
+    } else {
+      lines << CalibrationController::tr("  %1 % of the directions seen, %2 of %3 samples used")
+                   .arg(QLocale().toString(100.0 * s.coverage.fraction, 'f', 0),
+                        QLocale().toString(static_cast<qulonglong>(s.counts.used)),
+                        QLocale().toString(static_cast<qulonglong>(s.counts.total)));
+    }
     for (const calib::MissingRegion& missing : s.coverage.missing) {
       lines << CalibrationController::tr("  not seen: %1 — %2")
                    .arg(QString::fromStdString(missing.axes),
-                        QString::fromStdString(missing.advice));
+                        missingText(missing, s.kind, polarity));
     }
   }
   return lines.join(QLatin1Char('\n'));
@@ -241,6 +352,10 @@ QString CalibrationController::sampleCalibrationFor(const QString& session_path)
 
 void CalibrationController::sessionOpened(const std::shared_ptr<const LoadedSession>& session) {
   const QString path = QString::fromStdString(session->session->source_path);
+  if (computed_ && computed_->session_path != path) {
+    computed_.reset();
+    emit computedDismissed();
+  }
   const QString sample = sampleCalibrationFor(path);
   const CalibrationSource::Kind kind = state_->calibrationSource().kind;
   if (sample.isEmpty()) {

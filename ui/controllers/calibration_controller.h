@@ -98,6 +98,9 @@ class CalibrationController : public QObject {
   void computeCancelled();
   void noteChanged(const QString& note);
   void saved(const QString& path);
+  // The computed calibration's report is put away: another session was opened (the report,
+  // its verdict and reasons are about the calibration session). A calibration in use stays.
+  void computedDismissed();
 
  private:
   void setNote(const QString& note);
@@ -118,7 +121,12 @@ class CalibrationController : public QObject {
 QString verdictWord(calib::Verdict verdict);
 // The report in a few lines for the panel: verdict and reasons, per sensor the norm residual
 // before → after, the coverage, and what to do for the directions not seen.
-QString reportText(const calib::CalibrationReport& report);
+QString reportText(const calib::CalibrationReport& report,
+                   FieldPolarity polarity = FieldPolarity::kMinusB);
+// One reason the calibration is not good, translated (the core's Finding).
+QString findingText(const calib::Finding& finding);
+// What to do about a region of directions never seen, translated (the core's advice words).
+QString missingText(const calib::MissingRegion& region, SensorKind kind, FieldPolarity polarity);
 
 }  // namespace geste::app
 

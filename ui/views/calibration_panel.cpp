@@ -236,6 +236,13 @@ CalibrationPanel::CalibrationPanel(CalibrationController* controller, QWidget* p
           &CalibrationPanel::computeEnded);
   connect(controller_, &CalibrationController::saved, this,
           [this] { showComputed(*controller_->computed()); });
+  connect(controller_, &CalibrationController::computedDismissed, this, [this] {
+    for (QWidget* w : {static_cast<QWidget*>(verdict_), static_cast<QWidget*>(report_),
+                       static_cast<QWidget*>(use_anyway_), static_cast<QWidget*>(save_),
+                       static_cast<QWidget*>(save_as_)}) {
+      w->hide();
+    }
+  });
 
   showCurrent();
   showFolder();
@@ -292,7 +299,7 @@ void CalibrationPanel::showComputed(const ComputedCalibration& computed) {
   verdict_->setText(tr("%1: %2").arg(session, verdictWord(report.verdict)));
   verdict_->setStyleSheet(QStringLiteral("color: %1;").arg(verdictColour(report.verdict)));
   verdict_->show();
-  report_->setText(reportText(report));
+  report_->setText(reportText(report, controller_->state()->options().profile.field_polarity));
   report_->show();
   const CalibrationSource& source = controller_->state()->calibrationSource();
   const bool in_use = source.kind == CalibrationSource::Kind::kComputed &&

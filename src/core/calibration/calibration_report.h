@@ -44,6 +44,31 @@ struct NormResiduals {
   double all_max_abs_percent = 0.0;  // largest |deviation| among every sample
 };
 
+// One reason a calibration is not good, as data: the door words it (the CLI prints `reasons`,
+// the workbench translates these), so its numbers are not parsed back out of an English text.
+enum class FindingKind : std::uint8_t {
+  kFewSamples,             // count: samples used, limit: samples needed
+  kCoverage,               // value, limit: % of the directions seen, needed (good or usable)
+  kResidual,               // value, limit: % RMS of the norm after calibration, allowed
+  kCondition,              // value, limit: condition number, allowed
+  kSingular,               // the fit's parameters are not determined by the data
+  kUnstableFieldNorm,      // value: % of the samples off the earth's field
+  kRejected,               // value: % rejected; motion, acceleration: % of each (accelerometer)
+  kFieldChangedWhileStill, // value: % change of |H|; from_s, to_s: the still stretch [s]
+  kDipAngle,               // value: the gravity–field angle seen, limit: the site's [deg]
+};
+struct Finding {
+  FindingKind kind = FindingKind::kFewSamples;
+  Verdict level = Verdict::kUsable;  // what it makes of the verdict
+  double value = 0.0;
+  double limit = 0.0;
+  double motion = 0.0;        // kRejected (accelerometer): % rejected as moving
+  double acceleration = 0.0;  // kRejected (accelerometer): % rejected for |A| off g
+  double from_s = 0.0;
+  double to_s = 0.0;
+  std::size_t count = 0;
+};
+
 struct SensorReport {
   SensorKind kind = SensorKind::kAccelerometer;
   Method method = Method::kEllipsoid;
@@ -67,7 +92,8 @@ struct SensorReport {
   Coverage coverage;
   std::optional<ExtremumFit> extremum;
   Verdict verdict = Verdict::kGood;
-  std::vector<std::string> reasons;  // why not good (empty when good)
+  std::vector<std::string> reasons;  // why not good (empty when good), in English
+  std::vector<Finding> findings;     // the same reasons as data, in the same order
 };
 
 // Checks that need both sensors.

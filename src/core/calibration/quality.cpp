@@ -25,9 +25,11 @@ std::string format(const char* fmt, double a, double b = 0.0, double c = 0.0) {
   return buf;
 }
 
-void add(SensorReport& r, Verdict level, std::string reason) {
+void add(SensorReport& r, Verdict level, std::string reason, Finding finding) {
   r.verdict = worst(r.verdict, level);
   r.reasons.push_back(std::move(reason));
+  finding.level = level;
+  r.findings.push_back(finding);
 }
 
 double median(std::vector<double> v) {
@@ -70,42 +72,53 @@ NormStats normStats(std::span<const Vec3> ratios, SampleMask use, const LinearMo
 void judgeSensor(SensorReport& r, const QualityOptions& q) {
   r.verdict = Verdict::kGood;
   r.reasons.clear();
+  r.findings.clear();
   const SampleCounts& c = r.counts;
   if (c.used < q.min_samples) {
     add(r, Verdict::kRefuse, "only " + std::to_string(c.used) + " usable samples (at least " +
                                  std::to_string(q.min_samples) + " are needed): record a longer "
-                                 "tumble, turning the sensor slowly");
+                                 "tumble, turning the sensor slowly",
+        {.kind = FindingKind::kFewSamples,
+         .limit = static_cast<double>(q.min_samples),
+         .count = c.used});
   }
   const double coverage_pct = 100.0 * r.coverage.fraction;
   if (r.coverage.fraction < q.usable_coverage) {
     add(r, Verdict::kRefuse,
         format("the tumble covers only %.0f %% of the directions (%.0f %% needed)", coverage_pct,
-               100.0 * q.usable_coverage) + missingAdvice(r.coverage));
+               100.0 * q.usable_coverage) + missingAdvice(r.coverage),
+        {.kind = FindingKind::kCoverage, .value = coverage_pct, .limit = 100.0 * q.usable_coverage});
   } else if (r.coverage.fraction < q.good_coverage) {
     add(r, Verdict::kUsable,
         format("the tumble covers %.0f %% of the directions (%.0f %% for a good calibration)",
-               coverage_pct, 100.0 * q.good_coverage) + missingAdvice(r.coverage));
+               coverage_pct, 100.0 * q.good_coverage) + missingAdvice(r.coverage),
+        {.kind = FindingKind::kCoverage, .value = coverage_pct, .limit = 100.0 * q.good_coverage});
   }
   const double res = r.residuals.after_percent;
   if (res > q.usable_residual_percent) {
     add(r, Verdict::kRefuse, format("the norm still varies by %.2f %% RMS after calibration "
                                     "(%.2f %% at most): the data do not fit the sensor model",
-                                    res, q.usable_residual_percent));
+                                    res, q.usable_residual_percent),
+        {.kind = FindingKind::kResidual, .value = res, .limit = q.usable_residual_percent});
   } else if (res > q.good_residual_percent) {
     add(r, Verdict::kUsable, format("the norm varies by %.2f %% RMS after calibration (%.2f %% "
-                                    "for a good calibration)", res, q.good_residual_percent));
+                                    "for a good calibration)", res, q.good_residual_percent),
+        {.kind = FindingKind::kResidual, .value = res, .limit = q.good_residual_percent});
   }
   if (!(r.condition_number <= q.usable_condition)) {
     add(r, Verdict::kRefuse,
         format("the fit is ill-conditioned (condition number %.3g): the directions seen do not "
                "separate offset from scale; turn the sensor through every direction",
-               r.condition_number));
+               r.condition_number),
+        {.kind = FindingKind::kCondition, .value = r.condition_number, .limit = q.usable_condition});
   } else if (r.condition_number > q.good_condition) {
-    add(r, Verdict::kUsable, format("the fit is weakly conditioned (condition number %.3g)",
-                                    r.condition_number));
+    add(r, Verdict::kUsable,
+        format("the fit is weakly conditioned (condition number %.3g)", r.condition_number),
+        {.kind = FindingKind::kCondition, .value = r.condition_number, .limit = q.good_condition});
   }
   if (r.method != Method::kExtremum && r.covariance.size() == 0) {
-    add(r, Verdict::kRefuse, "the fit is singular: its parameters are not determined by the data");
+    add(r, Verdict::kRefuse, "the fit is singular: its parameters are not determined by the data",
+        {.kind = FindingKind::kSingular});
   }
   const double rejected = c.rejectedFraction();
   const bool field = r.kind == SensorKind::kMagnetometer;
@@ -114,10 +127,19 @@ void judgeSensor(SensorReport& r, const QualityOptions& q) {
   if (field && norm_fraction > q.metal_rejected_fraction) {
     add(r, Verdict::kRefuse,
         format("the field norm is unstable: %.0f %% of the samples are off the earth's field by "
-               "more than the tolerance (up to %.0f %%): metal nearby? Calibrate away from metal "
-               "(the report's Fig. 21: up to 2x by a weight-training bench)",
-               100.0 * norm_fraction, r.residuals.all_max_abs_percent));
+               "more than the tolerance (up to %.0f %%): metal nearby? Calibrate away from metal",
+               100.0 * norm_fraction, r.residuals.all_max_abs_percent),
+        {.kind = FindingKind::kUnstableFieldNorm,
+         .value = 100.0 * norm_fraction,
+         .limit = r.residuals.all_max_abs_percent});
   }
+  const double motion_pct =
+      c.total ? 100.0 * static_cast<double>(c.rejected_motion) / static_cast<double>(c.total)
+              : 0.0;
+  const Finding rejected_finding{.kind = FindingKind::kRejected,
+                                 .value = 100.0 * rejected,
+                                 .motion = field ? 0.0 : motion_pct,
+                                 .acceleration = field ? 0.0 : 100.0 * norm_fraction};
   const std::string what =
       field ? format("%.0f %% of the samples were rejected as magnetically disturbed",
                      100.0 * rejected)
@@ -129,9 +151,10 @@ void judgeSensor(SensorReport& r, const QualityOptions& q) {
                              : 0.0,
                      100.0 * norm_fraction);
   if (rejected > q.usable_rejected_fraction) {
-    add(r, Verdict::kRefuse, what + (field ? "" : ": hold the sensor gently, turn it slowly"));
+    add(r, Verdict::kRefuse, what + (field ? "" : ": hold the sensor gently, turn it slowly"),
+        rejected_finding);
   } else if (rejected > q.good_rejected_fraction) {
-    add(r, Verdict::kUsable, what);
+    add(r, Verdict::kUsable, what, rejected_finding);
   }
 }
 
@@ -240,17 +263,23 @@ void judgeReport(CalibrationReport& report, const CalibrationOptions& options) {
     if (x.still_field_change && *x.still_field_change > q.metal_still_change) {
       add(m, Verdict::kRefuse,
           format("the field changed by %.0f %% while the sensor was still (%.1f-%.1f s): a "
-                 "magnetic disturbance, metal nearby? Calibrate away from metal (the report's "
-                 "Fig. 21)",
+                 "magnetic disturbance, metal nearby? Calibrate away from metal",
                  100.0 * *x.still_field_change, report.start_s + x.still_change_start_s,
-                 report.start_s + x.still_change_end_s));
+                 report.start_s + x.still_change_end_s),
+          {.kind = FindingKind::kFieldChangedWhileStill,
+           .value = 100.0 * *x.still_field_change,
+           .from_s = report.start_s + x.still_change_start_s,
+           .to_s = report.start_s + x.still_change_end_s});
     }
     if (x.dip_angle_deg && std::abs(*x.dip_angle_deg - x.expected_dip_angle_deg) >
                                q.dip_tolerance_deg) {
       add(m, Verdict::kUsable,
           format("the angle between gravity and field is %.1f° where the site gives %.1f°: a "
                  "wrong site or inclination, or a steady disturbance (metal nearby)",
-                 *x.dip_angle_deg, x.expected_dip_angle_deg));
+                 *x.dip_angle_deg, x.expected_dip_angle_deg),
+          {.kind = FindingKind::kDipAngle,
+           .value = *x.dip_angle_deg,
+           .limit = x.expected_dip_angle_deg});
     }
   }
   report.verdict = Verdict::kGood;

@@ -3,7 +3,7 @@
 // says what was seen and what to do. The thresholds are QualityOptions (docs/calibration.md
 // gives the figures they were set from).
 //
-// Near metal (the report's Fig. 21: the field norm up to 2× by a weight-training bench) the
+// Near metal (the report measured the field norm up to 2× beside a weight-training bench) the
 // magnetometer is refused, from either of two signs that do not depend on each other:
 //   - the field norm is unstable: many field samples off the unit norm under the robust fit;
 //   - the field changes while the accelerometer shows the sensor still (a still sensor in the

@@ -23,6 +23,22 @@ bool anyReasonContains(const SensorReport& r, const std::string& text) {
   return false;
 }
 
+bool hasFinding(const SensorReport& r, FindingKind kind) {
+  for (const Finding& f : r.findings) {
+    if (f.kind == kind) return true;
+  }
+  return false;
+}
+
+// Each reason has its finding, in the same order, no worse than the sensor's verdict and no
+// finding is worse than the verdict says.
+void expectFindingsMatchReasons(const SensorReport& r) {
+  ASSERT_EQ(r.findings.size(), r.reasons.size());
+  Verdict worst_seen = Verdict::kGood;
+  for (const Finding& f : r.findings) worst_seen = worst(worst_seen, f.level);
+  EXPECT_EQ(worst_seen, r.verdict);
+}
+
 void expectEq3Within(const SensorReport& r, const sim::SensorTruth& truth, double o_tol,
                      double s_tol) {
   ASSERT_TRUE(r.calibration.eq3.has_value());
@@ -142,6 +158,16 @@ TEST(Robustness, HalfSphereIsFlaggedWithTheMissingDirection) {
     // No metal here: the tumble starts by turning about the vertical, which the accelerometer
     // cannot see (it reads "still") while the field vector turns with the sensor.
     EXPECT_FALSE(anyReasonContains(mag, "metal")) << seed;
+    // The same reasons as data: the coverage found, its number the coverage's own.
+    expectFindingsMatchReasons(acc);
+    expectFindingsMatchReasons(mag);
+    ASSERT_TRUE(hasFinding(acc, FindingKind::kCoverage));
+    for (const Finding& f : acc.findings) {
+      if (f.kind == FindingKind::kCoverage) {
+        EXPECT_DOUBLE_EQ(f.value, 100.0 * acc.coverage.fraction);
+        EXPECT_EQ(f.level, Verdict::kRefuse);
+      }
+    }
   }
 }
 
@@ -158,8 +184,13 @@ TEST(Robustness, DisturbedSessionIsRefusedForMetal) {
     EXPECT_EQ(r->verdict, Verdict::kRefuse);
     EXPECT_EQ(r->magnetometer->verdict, Verdict::kRefuse);
     EXPECT_TRUE(anyReasonContains(*r->magnetometer, "metal")) << seed;
+    EXPECT_FALSE(anyReasonContains(*r->magnetometer, "Fig.")) << seed;  // plain words
     ASSERT_TRUE(r->cross.still_field_change.has_value());
     EXPECT_GT(*r->cross.still_field_change, 0.3);
+    expectFindingsMatchReasons(*r->magnetometer);
+    EXPECT_TRUE(hasFinding(*r->magnetometer, FindingKind::kFieldChangedWhileStill) ||
+                hasFinding(*r->magnetometer, FindingKind::kUnstableFieldNorm))
+        << seed;
   }
 }
 
@@ -192,6 +223,13 @@ TEST(Robustness, WrongInclinationIsReported) {
   EXPECT_NEAR(r->cross.expected_dip_angle_deg, 50.0, 1e-9);
   EXPECT_EQ(r->magnetometer->verdict, Verdict::kUsable);
   EXPECT_TRUE(anyReasonContains(*r->magnetometer, "wrong site or inclination"));
+  expectFindingsMatchReasons(*r->magnetometer);
+  ASSERT_TRUE(hasFinding(*r->magnetometer, FindingKind::kDipAngle));
+  for (const Finding& f : r->magnetometer->findings) {
+    if (f.kind != FindingKind::kDipAngle) continue;
+    EXPECT_DOUBLE_EQ(f.value, *r->cross.dip_angle_deg);
+    EXPECT_DOUBLE_EQ(f.limit, 50.0);
+  }
 }
 
 // Without a Vcc channel the nominal 5 V is used: the supply's 0.2 mV noise no longer
