@@ -68,7 +68,7 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../ui/dialogs/session_dialogs.cpp" line="+17"/>
+        <location filename="../../ui/dialogs/session_dialogs.cpp" line="+18"/>
         <source>Sessions (*.txt *.lvm *.csv *.tsv *.dat);;All files (*)</source>
         <translation type="unfinished"></translation>
     </message>
@@ -464,7 +464,98 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+11"/>
+        <source>only %1 usable samples (%2 needed): record a longer, slower tumble</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>%1 % of the directions seen (%2 % wanted)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>the norm still varies by %1 % after calibration (%2 % allowed): the data do not fit the sensor model</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>the directions seen do not separate offset from scale (condition number %1): turn through every direction</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>the fit is not determined by the data</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>%1 % of the samples are off the earth&apos;s field (metal nearby?)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>%1 % of the samples set aside (moving %2 %, jolts %3 %): hold the sensor gently, turn it slowly</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>%1 % of the samples set aside as magnetically disturbed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>the field changed by %1 % while the sensor was still (%2–%3 s; metal nearby?)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>gravity and field are %1° apart where the site gives %2°: a wrong site, or metal nearby</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+24"/>
+        <source>+%1 points up</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>+%1 points down</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>turn the sensor so that %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <location line="+14"/>
+        <source> and </source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="-13"/>
+        <source>%1, each 45° from the vertical</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1, each 55° from the vertical</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>the direction halfway between %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>turn the sensor so that %1 points along the magnetic field (towards magnetic north, dipping like the local field)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+13"/>
         <source>Accelerometer</source>
         <translation type="unfinished"></translation>
     </message>
@@ -479,22 +570,37 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location line="+3"/>
-        <source>  norm residual %1 % before, %2 % after</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>  %1 % of the directions seen, %2 of %3 samples used</source>
+        <location line="+10"/>
+        <source>  • %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
         <location line="+5"/>
+        <source>  → Calibrate away from metal.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>  norm error (RMS): %1 % for a plain fit of every sample, %2 % for this calibration on the samples used</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>  %1 of %2 samples used</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>  %1 % of the directions seen, %2 of %3 samples used</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+6"/>
         <source>  not seen: %1 — %2</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location line="+183"/>
+        <location line="+187"/>
         <source>The sample calibration was removed: it is the simulated device&apos;s, not the one of %1. Choose this session&apos;s calibration.</source>
         <translation type="unfinished"></translation>
     </message>
@@ -507,7 +613,7 @@
 <context>
     <name>geste::app::CalibrationLibrary</name>
     <message>
-        <location filename="../../ui/models/calibration_library.cpp" line="+39"/>
+        <location filename="../../ui/models/calibration_library.cpp" line="+40"/>
         <source>Good</source>
         <translation type="unfinished"></translation>
     </message>
@@ -550,7 +656,7 @@
 <context>
     <name>geste::app::CalibrationPanel</name>
     <message>
-        <location filename="../../ui/views/calibration_panel.cpp" line="+56"/>
+        <location filename="../../ui/views/calibration_panel.cpp" line="+57"/>
         <source>file</source>
         <translation type="unfinished"></translation>
     </message>
@@ -685,7 +791,7 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location line="+63"/>
+        <location line="+70"/>
         <source>In use: %1</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1179,6 +1285,14 @@ Correct the file, or load, compute or choose another calibration.</source>
     <message>
         <location line="+1"/>
         <source>CSV files (*.csv)</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>geste::app::FailureBanner</name>
+    <message>
+        <location filename="../../ui/views/failure_banner.cpp" line="+32"/>
+        <source>Hide this message</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -1831,11 +1945,11 @@ Correct the file, or load, compute or choose another calibration.</source>
     </message>
     <message>
         <location line="+36"/>
-        <source>No attitude yet: process the session to see the medallion.</source>
+        <source>No attitude: the medallion turns once the session has a result (a calibration, and no failure above the plots).</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <source>Place cursor A to see the attitude at that time.</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1871,7 +1985,7 @@ Correct the file, or load, compute or choose another calibration.</source>
 <context>
     <name>geste::app::MainWindow</name>
     <message>
-        <location filename="../../ui/views/main_window.cpp" line="+120"/>
+        <location filename="../../ui/views/main_window.cpp" line="+124"/>
         <source>Geste workbench</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1881,7 +1995,7 @@ Correct the file, or load, compute or choose another calibration.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location line="+43"/>
+        <location line="+123"/>
         <source>Session, calibration and processing</source>
         <translation type="unfinished"></translation>
     </message>
@@ -2031,7 +2145,7 @@ Correct the file, or load, compute or choose another calibration.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location line="+237"/>
+        <location line="+251"/>
         <source>Unsaved changes</source>
         <translation type="unfinished"></translation>
     </message>
@@ -2046,12 +2160,62 @@ Correct the file, or load, compute or choose another calibration.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location line="-235"/>
+        <location line="-249"/>
         <source>Place cursor &amp;A</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <location line="-152"/>
+        <source>Use order %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <location line="+1"/>
+        <source>The longest filter this session allows: order %1 instead of %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>Use %1 Hz</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The lowest cut-off whose start-up transients leave some of this session clear</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Turn the low-pass off</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Turn the pre-filter off</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Process the session without this filter</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Open the file again with its rate and column roles</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Show the Processing panel</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>The settings this message is about</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+116"/>
         <source>Put cursor A under the pointer, or in the middle of the view</source>
         <translation type="unfinished"></translation>
     </message>
@@ -2181,12 +2345,12 @@ Correct the file, or load, compute or choose another calibration.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location line="+15"/>
+        <location line="+14"/>
         <source>Processing failed: %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+20"/>
         <source>Calibration: %1</source>
         <translation type="unfinished"></translation>
     </message>
@@ -2331,7 +2495,7 @@ Correct the file, or load, compute or choose another calibration.</source>
 <context>
     <name>geste::app::ProcessingPanel</name>
     <message>
-        <location filename="../../ui/views/processing_panel.cpp" line="+51"/>
+        <location filename="../../ui/views/processing_panel.cpp" line="+52"/>
         <source>Automatic (first still period)</source>
         <translation type="unfinished"></translation>
     </message>
@@ -2538,8 +2702,13 @@ Correct the file, or load, compute or choose another calibration.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location line="+12"/>
-        <source>Processing failed: %1</source>
+        <location line="+16"/>
+        <source>Processing failed (%1): see the message above the plots.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Processing failed: see the message above the plots.</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -2930,6 +3099,11 @@ Correct the file, or load, compute or choose another calibration.</source>
     <message>
         <location line="+1"/>
         <source>the gyroscope bias columns (File &gt; Export)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>the lifted mass</source>
         <translation type="unfinished"></translation>
     </message>
     <message>

@@ -68,7 +68,7 @@
         <translation>Construit sur :</translation>
     </message>
     <message>
-        <location filename="../../ui/dialogs/session_dialogs.cpp" line="+17"/>
+        <location filename="../../ui/dialogs/session_dialogs.cpp" line="+18"/>
         <source>Sessions (*.txt *.lvm *.csv *.tsv *.dat);;All files (*)</source>
         <translation>Sessions (*.txt *.lvm *.csv *.tsv *.dat);;Tous les fichiers (*)</translation>
     </message>
@@ -464,7 +464,98 @@
         <translation>Refusée</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+11"/>
+        <source>only %1 usable samples (%2 needed): record a longer, slower tumble</source>
+        <translation>seulement %1 échantillons utilisables (%2 nécessaires) : enregistrez un retournement plus long et plus lent</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>%1 % of the directions seen (%2 % wanted)</source>
+        <translation>%1 % des directions vues (%2 % voulus)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>the norm still varies by %1 % after calibration (%2 % allowed): the data do not fit the sensor model</source>
+        <translation>la norme varie encore de %1 % après étalonnage (%2 % admis) : les données ne suivent pas le modèle du capteur</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>the directions seen do not separate offset from scale (condition number %1): turn through every direction</source>
+        <translation>les directions vues ne séparent pas l’offset de la sensibilité (conditionnement %1) : tournez dans toutes les directions</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>the fit is not determined by the data</source>
+        <translation>l’ajustement n’est pas déterminé par les données</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>%1 % of the samples are off the earth&apos;s field (metal nearby?)</source>
+        <translation>%1 % des échantillons s’écartent du champ terrestre (du métal à proximité ?)</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>%1 % of the samples set aside (moving %2 %, jolts %3 %): hold the sensor gently, turn it slowly</source>
+        <translation>%1 % des échantillons écartés (mouvement %2 %, à-coups %3 %) : tenez le capteur doucement, tournez-le lentement</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>%1 % of the samples set aside as magnetically disturbed</source>
+        <translation>%1 % des échantillons écartés car perturbés magnétiquement</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>the field changed by %1 % while the sensor was still (%2–%3 s; metal nearby?)</source>
+        <translation>le champ a varié de %1 % alors que le capteur était immobile (%2–%3 s ; du métal à proximité ?)</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>gravity and field are %1° apart where the site gives %2°: a wrong site, or metal nearby</source>
+        <translation>la gravité et le champ font %1° entre eux là où le lieu donne %2° : un lieu erroné, ou du métal à proximité</translation>
+    </message>
+    <message>
+        <location line="+24"/>
+        <source>+%1 points up</source>
+        <translation>+%1 pointe vers le haut</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>+%1 points down</source>
+        <translation>+%1 pointe vers le bas</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>turn the sensor so that %1</source>
+        <translation>tournez le capteur pour que %1</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <location line="+14"/>
+        <source> and </source>
+        <translation> et </translation>
+    </message>
+    <message>
+        <location line="-13"/>
+        <source>%1, each 45° from the vertical</source>
+        <translation>%1, chacun à 45° de la verticale</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1, each 55° from the vertical</source>
+        <translation>%1, chacun à 55° de la verticale</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>the direction halfway between %1</source>
+        <translation>la direction à mi-chemin entre %1</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>turn the sensor so that %1 points along the magnetic field (towards magnetic north, dipping like the local field)</source>
+        <translation>tournez le capteur pour que %1 pointe le long du champ magnétique (vers le nord magnétique, incliné comme le champ local)</translation>
+    </message>
+    <message>
+        <location line="+13"/>
         <source>Accelerometer</source>
         <translation>Accéléromètre</translation>
     </message>
@@ -479,22 +570,37 @@
         <translation>%1 (%2) : %3</translation>
     </message>
     <message>
-        <location line="+3"/>
-        <source>  norm residual %1 % before, %2 % after</source>
-        <translation>  résidu de norme %1 % avant, %2 % après</translation>
+        <location line="+10"/>
+        <source>  • %1</source>
+        <translation>  • %1</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+5"/>
+        <source>  → Calibrate away from metal.</source>
+        <translation>  → Étalonnez loin de tout métal.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>  norm error (RMS): %1 % for a plain fit of every sample, %2 % for this calibration on the samples used</source>
+        <translation>  erreur de norme (RMS) : %1 % pour un ajustement simple de tous les échantillons, %2 % pour cet étalonnage sur les échantillons retenus</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>  %1 of %2 samples used</source>
+        <translation>  %1 échantillons retenus sur %2</translation>
+    </message>
+    <message>
+        <location line="+4"/>
         <source>  %1 % of the directions seen, %2 of %3 samples used</source>
         <translation>  %1 % des directions vues, %2 échantillons utilisés sur %3</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+6"/>
         <source>  not seen: %1 — %2</source>
         <translation>  non vues : %1 — %2</translation>
     </message>
     <message>
-        <location line="+183"/>
+        <location line="+187"/>
         <source>The sample calibration was removed: it is the simulated device&apos;s, not the one of %1. Choose this session&apos;s calibration.</source>
         <translation>L’étalonnage d’exemple a été retiré : c’est celui de l’appareil simulé, pas celui de %1. Choisissez l’étalonnage de cette session.</translation>
     </message>
@@ -507,7 +613,7 @@
 <context>
     <name>geste::app::CalibrationLibrary</name>
     <message>
-        <location filename="../../ui/models/calibration_library.cpp" line="+39"/>
+        <location filename="../../ui/models/calibration_library.cpp" line="+40"/>
         <source>Good</source>
         <translation>Bonne</translation>
     </message>
@@ -550,7 +656,7 @@
 <context>
     <name>geste::app::CalibrationPanel</name>
     <message>
-        <location filename="../../ui/views/calibration_panel.cpp" line="+56"/>
+        <location filename="../../ui/views/calibration_panel.cpp" line="+57"/>
         <source>file</source>
         <translation>fichier</translation>
     </message>
@@ -685,7 +791,7 @@
         <translation>Pas encore d’étalonnage dans ce dossier : enregistrez-y un étalonnage calculé, ou choisissez un autre dossier.</translation>
     </message>
     <message>
-        <location line="+63"/>
+        <location line="+70"/>
         <source>In use: %1</source>
         <translation>Utilisé : %1</translation>
     </message>
@@ -1181,6 +1287,14 @@ Corrigez le fichier, ou chargez, calculez ou choisissez un autre étalonnage.</t
         <location line="+1"/>
         <source>CSV files (*.csv)</source>
         <translation>Fichiers CSV (*.csv)</translation>
+    </message>
+</context>
+<context>
+    <name>geste::app::FailureBanner</name>
+    <message>
+        <location filename="../../ui/views/failure_banner.cpp" line="+32"/>
+        <source>Hide this message</source>
+        <translation>Masquer ce message</translation>
     </message>
 </context>
 <context>
@@ -1832,11 +1946,11 @@ Corrigez le fichier, ou chargez, calculez ou choisissez un autre étalonnage.</t
     </message>
     <message>
         <location line="+36"/>
-        <source>No attitude yet: process the session to see the medallion.</source>
-        <translation>Pas encore d’attitude : calculez la session pour voir le médaillon.</translation>
+        <source>No attitude: the medallion turns once the session has a result (a calibration, and no failure above the plots).</source>
+        <translation>Pas d’attitude : le médaillon tourne dès que la session a un résultat (un étalonnage, et aucun échec au-dessus des graphiques).</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <source>Place cursor A to see the attitude at that time.</source>
         <translation>Placez le curseur A pour voir l’attitude à cet instant.</translation>
     </message>
@@ -1872,7 +1986,7 @@ Corrigez le fichier, ou chargez, calculez ou choisissez un autre étalonnage.</t
 <context>
     <name>geste::app::MainWindow</name>
     <message>
-        <location filename="../../ui/views/main_window.cpp" line="+120"/>
+        <location filename="../../ui/views/main_window.cpp" line="+124"/>
         <source>Geste workbench</source>
         <translation>Atelier Geste</translation>
     </message>
@@ -1882,7 +1996,7 @@ Corrigez le fichier, ou chargez, calculez ou choisissez un autre étalonnage.</t
         <translation>Langue : %1</translation>
     </message>
     <message>
-        <location line="+43"/>
+        <location line="+123"/>
         <source>Session, calibration and processing</source>
         <translation>Session, étalonnage et calcul</translation>
     </message>
@@ -2032,7 +2146,7 @@ Corrigez le fichier, ou chargez, calculez ou choisissez un autre étalonnage.</t
         <translation>Afficher toute la session, chaque axe des valeurs ajusté</translation>
     </message>
     <message>
-        <location line="+237"/>
+        <location line="+251"/>
         <source>Unsaved changes</source>
         <translation>Modifications non enregistrées</translation>
     </message>
@@ -2047,12 +2161,62 @@ Corrigez le fichier, ou chargez, calculez ou choisissez un autre étalonnage.</t
         <translation>Sans enregistrement, ils sont perdus.</translation>
     </message>
     <message>
-        <location line="-235"/>
+        <location line="-249"/>
         <source>Place cursor &amp;A</source>
         <translation>Placer le curseur &amp;A</translation>
     </message>
     <message>
+        <location line="-152"/>
+        <source>Use order %1</source>
+        <translation>Utiliser l’ordre %1</translation>
+    </message>
+    <message>
         <location line="+1"/>
+        <source>The longest filter this session allows: order %1 instead of %2</source>
+        <translation>Le filtre le plus long que permet cette session : ordre %1 au lieu de %2</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>Use %1 Hz</source>
+        <translation>Utiliser %1 Hz</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The lowest cut-off whose start-up transients leave some of this session clear</source>
+        <translation>La fréquence de coupure la plus basse dont les transitoires de démarrage laissent une partie de la session intacte</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Turn the low-pass off</source>
+        <translation>Désactiver le passe-bas</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Turn the pre-filter off</source>
+        <translation>Désactiver le préfiltre</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Process the session without this filter</source>
+        <translation>Traiter la session sans ce filtre</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Open the file again with its rate and column roles</source>
+        <translation>Rouvrir le fichier avec sa fréquence et le rôle de ses colonnes</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Show the Processing panel</source>
+        <translation>Afficher le panneau Calcul</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>The settings this message is about</source>
+        <translation>Les réglages dont parle ce message</translation>
+    </message>
+    <message>
+        <location line="+116"/>
         <source>Put cursor A under the pointer, or in the middle of the view</source>
         <translation>Placer le curseur A sous le pointeur, ou au milieu de la vue</translation>
     </message>
@@ -2182,12 +2346,12 @@ Corrigez le fichier, ou chargez, calculez ou choisissez un autre étalonnage.</t
         <translation>Ouverture annulée</translation>
     </message>
     <message>
-        <location line="+15"/>
+        <location line="+14"/>
         <source>Processing failed: %1</source>
         <translation>Le calcul a échoué : %1</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+20"/>
         <source>Calibration: %1</source>
         <translation>Étalonnage : %1</translation>
     </message>
@@ -2332,7 +2496,7 @@ Corrigez le fichier, ou chargez, calculez ou choisissez un autre étalonnage.</t
 <context>
     <name>geste::app::ProcessingPanel</name>
     <message>
-        <location filename="../../ui/views/processing_panel.cpp" line="+51"/>
+        <location filename="../../ui/views/processing_panel.cpp" line="+52"/>
         <source>Automatic (first still period)</source>
         <translation>Automatique (première période immobile)</translation>
     </message>
@@ -2539,9 +2703,14 @@ Corrigez le fichier, ou chargez, calculez ou choisissez un autre étalonnage.</t
         <translation>%1 kg</translation>
     </message>
     <message>
-        <location line="+12"/>
-        <source>Processing failed: %1</source>
-        <translation>Le calcul a échoué : %1</translation>
+        <location line="+16"/>
+        <source>Processing failed (%1): see the message above the plots.</source>
+        <translation>Le calcul a échoué (%1) : voir le message au-dessus des graphiques.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Processing failed: see the message above the plots.</source>
+        <translation>Le calcul a échoué : voir le message au-dessus des graphiques.</translation>
     </message>
 </context>
 <context>
@@ -2933,6 +3102,11 @@ Corrigez le fichier, ou chargez, calculez ou choisissez un autre étalonnage.</t
         <location line="+1"/>
         <source>the gyroscope bias columns (File &gt; Export)</source>
         <translation>les colonnes de biais du gyroscope (Fichier &gt; Exporter)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>the lifted mass</source>
+        <translation>la masse soulevée</translation>
     </message>
     <message>
         <location line="+7"/>
