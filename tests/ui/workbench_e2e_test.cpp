@@ -135,19 +135,16 @@ void WorkbenchE2eTest::coachOpensFiltersReadsExportsAndReopens() {
     }
     QVERIFY(roll_row != nullptr);
     const TimeBase& time = workbench.processingState()->result()->time;
-    double sum = 0.0, lo = 1e300, hi = -1e300;
-    std::size_t n = 0;
+    // Roll is a wrapped angle: its statistics are the circular ones of the same samples.
+    std::vector<double> in_range;
     for (std::size_t i = 0; i < time.size(); ++i) {
-      if (time.at(i) < 10.0 || time.at(i) > 14.0) continue;
-      sum += roll_after[i];
-      lo = std::min(lo, roll_after[i]);
-      hi = std::max(hi, roll_after[i]);
-      ++n;
+      if (time.at(i) >= 10.0 && time.at(i) <= 14.0) in_range.push_back(roll_after[i]);
     }
-    QCOMPARE(roll_row->stats.count, n);
-    QVERIFY(std::abs(roll_row->stats.mean - sum / static_cast<double>(n)) < 1e-9);
-    QCOMPARE(roll_row->stats.min, lo);
-    QCOMPARE(roll_row->stats.max, hi);
+    const analysis::CircularStats expected = analysis::circularStats(in_range);
+    QCOMPARE(roll_row->stats.count, in_range.size());
+    QVERIFY(std::abs(roll_row->stats.mean - expected.mean_deg) < 1e-9);
+    QVERIFY(std::abs(roll_row->stats.min - (expected.mean_deg + expected.min_offset_deg)) < 1e-9);
+    QVERIFY(std::abs(roll_row->stats.max - (expected.mean_deg + expected.max_offset_deg)) < 1e-9);
     tools->addMarker(12.0, QStringLiteral("Hold 3"));
 
     // 4. Export CSV through File > Export Data, whole session: the CLI's file, byte for byte.

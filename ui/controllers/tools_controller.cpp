@@ -73,7 +73,10 @@ const RangeStatsIndex& ToolsController::indexFor(const CurveRef& curve) const {
   const auto key = std::make_pair(curve.values.data(), curve.values.size());
   auto found = indexes_.find(key);
   if (found == indexes_.end()) {
-    auto index = std::make_shared<RangeStatsIndex>(RangeStatsIndex::build(curve.values));
+    // A wrapped angle's mean, σ, min and max are those of the directions (circular): upside
+    // down, 179° and −179° average to 180°, not to 0°.
+    const CurveScale scale = curve.wrapped_deg ? CurveScale::kWrappedAngleDeg : CurveScale::kLinear;
+    auto index = std::make_shared<RangeStatsIndex>(RangeStatsIndex::build(curve.values, scale));
     found = indexes_.emplace(key, CachedIndex{curve.owner, std::move(index)}).first;
   }
   return *found->second.index;

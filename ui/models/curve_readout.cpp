@@ -1,6 +1,8 @@
 #include "ui/models/curve_readout.h"
 
 #include <QLocale>
+#include <algorithm>
+#include <cmath>
 
 #include "ui/plot/decimation.h"
 
@@ -32,7 +34,16 @@ QString unitOfAxisTitle(const QString& title) {
 }
 
 QString formatReading(double value, int digits) {
-  return QLocale().toString(value, 'g', digits);
+  // No thousands separator: "1,234" would read as a decimal in half the locales.
+  QLocale locale;
+  locale.setNumberOptions(locale.numberOptions() | QLocale::OmitGroupSeparator);
+  if (!std::isfinite(value) || value == 0.0) return locale.toString(value, 'g', digits);
+  // Fixed decimals for `digits` significant digits, trailing zeros kept: a column reads
+  // −88.00 above −88.02, not −88 above −88.02, and its points line up. Very large or very
+  // small values keep the exponent form.
+  const int magnitude = static_cast<int>(std::floor(std::log10(std::abs(value))));
+  if (magnitude >= digits || magnitude < -4) return locale.toString(value, 'g', digits);
+  return locale.toString(value, 'f', std::clamp(digits - 1 - magnitude, 0, 12));
 }
 
 QString formatTimeS(double t_s) { return QLocale().toString(t_s, 'f', 3); }

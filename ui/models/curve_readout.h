@@ -30,6 +30,7 @@ struct CurveRef {
   const TimeBase* time = nullptr;  // never null in a valid ref
   std::span<const double> values;  // one per sample of *time
   std::shared_ptr<const void> owner;  // keeps *time and values alive
+  bool wrapped_deg = false;  // an angle in (−180°, 180°]: its range statistics are circular
 
   bool isValid() const { return time != nullptr && values.size() == time->size(); }
 };
@@ -50,8 +51,9 @@ std::pair<std::size_t, std::size_t> samplesIn(const TimeBase& time, TimeRange ra
 QString unitOfAxisTitle(const QString& title);
 
 // How the reading tools write numbers, in the user's locale (files use docs/cli.md's
-// contracts, never this): a value with `digits` significant digits ("2.50123", "-0.000412"),
-// a time in seconds with millisecond digits ("12.345").
+// contracts, never this): a value with `digits` significant digits, trailing zeros kept so a
+// column's points line up ("-88.00" at 4 digits, "2.50123", "-0.000412"; exponent form below
+// 1e-4 and from 10^digits), a time in seconds with millisecond digits ("12.345").
 QString formatReading(double value, int digits = 6);
 QString formatTimeS(double t_s);
 

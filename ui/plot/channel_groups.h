@@ -21,6 +21,9 @@ struct PlotChannel {
   std::size_t index = 0;  // into session.channels
   QString label;          // legend text
   QColor colour;
+  // An angle wrapped to (−180°, 180°] (roll, yaw): drawn broken at the seam instead of with a
+  // vertical line across the chart, and its range statistics circular.
+  bool wrapped_deg = false;
 };
 
 struct ChannelGroup {

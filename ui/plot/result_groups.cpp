@@ -112,10 +112,10 @@ class ChartBuilder {
   }
   // Adds `values` as a curve; returns its channel index, or nullopt when it is empty.
   std::optional<std::size_t> curve(const QString& label, const QColor& colour,
-                                   const std::vector<double>& values) {
+                                   const std::vector<double>& values, bool wrapped_deg = false) {
     if (values.empty() || values.size() != time_.size()) return std::nullopt;
     const std::size_t index = addChannel(values);
-    chart_.channels.channels.push_back(PlotChannel{index, label, colour});
+    chart_.channels.channels.push_back(PlotChannel{index, label, colour, wrapped_deg});
     return index;
   }
   void band(std::optional<std::size_t> of, const std::vector<double>& lower,
@@ -161,9 +161,9 @@ void addCharts(ChartBuilder& b, const pipeline::ProcessingResult& r, const Uncer
     b.begin(PlotGroup::kAngles, "angles", tr("Attitude"), deg,
             still | spanBit(SpanKind::kMoving) | spanBit(SpanKind::kDisturbed) |
                 spanBit(SpanKind::kNoAttitude));
-    b.curve(tr("roll"), kAxisXColour, r.roll_deg);
+    b.curve(tr("roll"), kAxisXColour, r.roll_deg, /*wrapped_deg=*/true);
     b.curve(tr("pitch"), kAxisYColour, r.pitch_deg);
-    b.curve(tr("yaw"), kAxisZColour, r.yaw_deg);
+    b.curve(tr("yaw"), kAxisZColour, r.yaw_deg, /*wrapped_deg=*/true);
   } else {
     b.begin(PlotGroup::kAngles, "angles", tr("Angle about the free axis"), deg,
             still | spanBit(SpanKind::kUnconstrained) | spanBit(SpanKind::kNoAttitude));

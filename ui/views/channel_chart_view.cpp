@@ -7,7 +7,9 @@
 #include <QLegend>
 #include <QLegendMarker>
 #include <QMouseEvent>
+#include <QPainter>
 #include <QPen>
+#include <QPolygonF>
 #include <QWheelEvent>
 #include <algorithm>
 #include <cmath>
@@ -63,7 +65,9 @@ ChannelChartView::ChannelChartView(std::shared_ptr<const PlotCurves> curves, Cha
   for (const PlotChannel& channel : group_.channels) {
     auto* line = new QLineSeries(this);
     line->setName(channel.label);
-    QPen pen(channel.colour);
+    QColor colour = channel.colour;
+    if (channel.wrapped_deg) colour.setAlpha(0);  // drawn by drawForeground, broken at ±180°
+    QPen pen(colour);
     pen.setWidthF(1.0);
     pen.setCosmetic(true);
     line->setPen(pen);
@@ -73,7 +77,12 @@ ChannelChartView::ChannelChartView(std::shared_ptr<const PlotCurves> curves, Cha
     series_.push_back(line);
   }
   buffers_.resize(series_.size());
+  wrapped_runs_.resize(series_.size());
   const QList<QLegendMarker*> markers = c->legend()->markers();
+  for (std::size_t k = 0; k < series_.size() && k < static_cast<std::size_t>(markers.size());
+       ++k) {
+    if (group_.channels[k].wrapped_deg) markers[static_cast<int>(k)]->setBrush(group_.channels[k].colour);
+  }
   for (int i = 0; i < markers.size(); ++i) {
     connect(markers[i], &QLegendMarker::clicked, this, [this, i] { toggleSeries(i); });
   }
@@ -157,7 +166,40 @@ void ChannelChartView::redraw() {
   }
   for (std::size_t k = 0; k < series_.size(); ++k) {
     if (series_[k]->isVisible()) series_[k]->replace(buffers_[k]);
+    wrapped_runs_[k] = {};
+    if (!group_.channels[k].wrapped_deg || !series_[k]->isVisible()) continue;
+    std::vector<PlotPoint> points(static_cast<std::size_t>(buffers_[k].size()));
+    for (qsizetype i = 0; i < buffers_[k].size(); ++i) {
+      points[static_cast<std::size_t>(i)] = {buffers_[k][i].x(), buffers_[k][i].y()};
+    }
+    wrapped_runs_[k] = breakAtWraps(points, AngleSamples::kWrapped);
   }
+  viewport()->update();
+}
+
+void ChannelChartView::drawForeground(QPainter* painter, const QRectF& rect) {
+  QChartView::drawForeground(painter, rect);
+  QChart* c = chart();
+  painter->save();
+  painter->setClipRect(c->mapRectToScene(c->plotArea()));
+  painter->setRenderHint(QPainter::Antialiasing, renderHints().testFlag(QPainter::Antialiasing));
+  QPolygonF line;
+  for (std::size_t k = 0; k < series_.size(); ++k) {
+    const PolylineRuns& runs = wrapped_runs_[k];
+    if (runs.points.empty() || !series_[k]->isVisible()) continue;
+    QPen pen = series_[k]->pen();
+    pen.setColor(group_.channels[k].colour);
+    painter->setPen(pen);
+    for (std::size_t r = 0; r < runs.runCount(); ++r) {
+      line.clear();
+      for (const PlotPoint& p : runs.run(r)) {
+        line << c->mapToScene(c->mapToPosition(QPointF(p.x, p.y), series_[k]));
+      }
+      if (line.size() == 1) line << line.front();  // a lone sample: a dot
+      painter->drawPolyline(line);
+    }
+  }
+  painter->restore();
 }
 
 void ChannelChartView::setTimeRange(double min, double max, double width_px) {

@@ -29,6 +29,7 @@
 
 #include "ui/models/time_window.h"
 #include "ui/plot/channel_groups.h"
+#include "ui/plot/angle_wrap.h"
 #include "ui/plot/plot_curves.h"
 
 namespace geste::app {
@@ -49,6 +50,9 @@ class ChannelChartView : public QChartView {
   QStringList timeLabels() const { return time_axis_->categoriesLabels(); }
   QValueAxis* valueAxis() const { return value_axis_; }
   const std::vector<QLineSeries*>& series() const { return series_; }
+  // The line drawn for series k when it is a wrapped angle, in runs broken at ±180° (empty
+  // runs otherwise).
+  const PolylineRuns& wrappedRuns(std::size_t k) const { return wrapped_runs_[k]; }
 
   // The plot area (where the curves are) in this widget's coordinates.
   QRectF plotRect() const;
@@ -77,6 +81,8 @@ class ChannelChartView : public QChartView {
   void mouseMoveEvent(QMouseEvent* event) override;
   void mouseReleaseEvent(QMouseEvent* event) override;
   void keyPressEvent(QKeyEvent* event) override;
+  // The wrapped angles' lines, broken at ±180° (see wrapped_runs_).
+  void drawForeground(QPainter* painter, const QRectF& rect) override;
 
  private:
   enum class Drag { kNone, kZoom, kPan };
@@ -97,6 +103,11 @@ class ChannelChartView : public QChartView {
   QValueAxis* value_axis_;
   std::vector<QLineSeries*> series_;
   std::vector<QList<QPointF>> buffers_;  // one per series, reused across redraws
+  // Per series: for a wrapped angle (PlotChannel::wrapped_deg), its decimated line cut into
+  // runs at the ±180° seam (ui/plot/angle_wrap.h), painted by drawForeground; its QLineSeries
+  // keeps the points (the legend, the tools, hit tests) with a transparent pen, because a
+  // QLineSeries cannot leave a gap and would cross the chart at every wrap. Empty otherwise.
+  std::vector<PolylineRuns> wrapped_runs_;
   QTimer redraw_timer_;                  // coalesces the redraws a resize asks for
   int columns_ = 0;
   bool applying_ = false;

@@ -41,6 +41,7 @@ std::vector<CurveRef> CursorCharts::visibleCurves() const {
       ref.time = &plotted->time();
       ref.values = plotted->pyramid(channel.index).values();
       ref.owner = plotted;  // keeps the samples alive while the tools hold the reference
+      ref.wrapped_deg = channel.wrapped_deg;
       curves.push_back(std::move(ref));
     }
   }
