@@ -1,5 +1,6 @@
 #include "ui/workbench.h"
 
+#include "ui/controllers/acquisition_controller.h"
 #include "ui/controllers/calibration_controller.h"
 #include "ui/controllers/export_controller.h"
 #include "ui/controllers/import_controller.h"
@@ -33,7 +34,8 @@ Workbench::Workbench(SessionController::Loader loader, QObject* parent)
       calibrations_(new CalibrationController(processing_state_, calibration_library_, this)),
       exports_(new ExportController(sessions_, processing_state_, tools_->cursors(), this)),
       projects_(new ProjectController(sessions_, processing_state_, time_window_,
-                                      tools_->cursors(), tools_->markers(), this)) {
+                                      tools_->cursors(), tools_->markers(), this)),
+      acquisitions_(new AcquisitionController(processing_state_, sessions_, this)) {
   connectParts();
 }
 
@@ -41,6 +43,7 @@ Workbench::Workbench(SessionController::Loader loader, QObject* parent)
 // others go first instead, each draining its workers (its destructor waits) before what it
 // reads is deleted.
 Workbench::~Workbench() {
+  delete acquisitions_;  // ends a recording cleanly, joins its threads
   delete projects_;
   delete exports_;
   delete calibrations_;

@@ -11,8 +11,11 @@
 //   lets the calibration choose the bundled samples' calibration, then starts a processing run;
 // - every processing result gives the 3-D view's attitude source to the tools.
 //
-// A new feature (the live acquisition, the guided calibration, feedback) adds its controller
-// here and its views in MainWindow (docs/architecture.md).
+// - the live acquisition runs its pipeline with the calibration of ProcessingState and opens
+//   a finished recording through the SessionController.
+//
+// A new feature (the guided calibration, feedback) adds its controller here and its views in
+// MainWindow (docs/architecture.md).
 
 #include <QObject>
 
@@ -20,6 +23,7 @@
 
 namespace geste::app {
 
+class AcquisitionController;
 class CalibrationController;
 class CalibrationLibrary;
 class ExportController;
@@ -51,6 +55,8 @@ class Workbench : public QObject {
   CalibrationController* calibrations() const { return calibrations_; }
   ExportController* exports() const { return exports_; }
   ProjectController* projects() const { return projects_; }
+  // The live acquisition (sources, live pipeline, recording) of Acquisition > Live.
+  AcquisitionController* acquisitions() const { return acquisitions_; }
   // The application's language (one per process: it installs the translators).
   LanguageController* languages() const;
 
@@ -67,6 +73,7 @@ class Workbench : public QObject {
   CalibrationController* calibrations_;
   ExportController* exports_;
   ProjectController* projects_;
+  AcquisitionController* acquisitions_;
 };
 
 }  // namespace geste::app

@@ -22,6 +22,7 @@
 #include <QToolBar>
 #include <QUrl>
 
+#include "ui/controllers/acquisition_controller.h"
 #include "ui/controllers/calibration_controller.h"
 #include "ui/controllers/export_controller.h"
 #include "ui/controllers/import_controller.h"
@@ -40,6 +41,7 @@
 #include "ui/views/channel_chart_view.h"
 #include "ui/views/cursor_charts.h"
 #include "ui/views/inspector_panel.h"
+#include "ui/views/live_panel.h"
 #include "ui/views/overview_strip.h"
 #include "ui/views/processing_panel.h"
 #include "ui/views/progress_strip.h"
@@ -127,6 +129,7 @@ void MainWindow::build() {
   connectProcessing();
   connectExports();
   connectProjects();
+  connectLive();
   showCurrentState();
 }
 
@@ -137,6 +140,7 @@ void MainWindow::rebuild() {
   const QByteArray layout = saveState();
   const TimeRange view = workbench_->timeWindow()->visible();
   const bool had_session = workbench_->sessions()->current() != nullptr;
+  const bool live_shown = pages_->currentWidget() == views_.live_panel;
   delete build_;  // the actions, the result charts' owner, the window's own connections
   removeToolBar(toolbar_);
   delete toolbar_;
@@ -151,6 +155,7 @@ void MainWindow::rebuild() {
   build();  // the new central widget replaces (and deletes) the old one
   restoreState(layout);
   if (had_session) workbench_->timeWindow()->setVisible(view);
+  if (live_shown) actions_.live->setChecked(true);
   statusBar()->showMessage(tr("Language: %1").arg(QLocale().nativeLanguageName()),
                            kStatusMessageMs);
 }
@@ -170,6 +175,7 @@ void MainWindow::showSession(const std::shared_ptr<const LoadedSession>& session
   views_.overview->setSession(session);
   views_.work_panel->showSession(*session);
   pages_->setCurrentWidget(views_.plots);
+  actions_.live->setChecked(false);
   views_.summary->setText(sessionSummary(*session->session));
   views_.summary->setToolTip(warningsText(*session->session));
   setWindowTitle(windowTitleFor(*session->session));
@@ -182,6 +188,8 @@ void MainWindow::createViews() {
   views_.plots = new TimePlotsView(workbench_->timeWindow(), pages_);
   pages_->addWidget(views_.start_page);
   pages_->addWidget(views_.plots);
+  views_.live_panel = new LivePanel(workbench_->acquisitions(), pages_);
+  pages_->addWidget(views_.live_panel);
   setCentralWidget(pages_);
   // The cursors' charts listen first: the result plots publish theirs as they are made.
   views_.cursor_charts = new CursorCharts(workbench_->tools(), build_);
@@ -307,6 +315,11 @@ void MainWindow::createActions() {
   a.previous_marker = makeAction(tr("&Previous marker"), QKeySequence(Qt::SHIFT | Qt::Key_N),
                                  tr("Go to the marker before cursor A"), build_,
                                  QStringLiteral("previousMarker"));
+  a.live = makeAction(tr("&Live acquisition"), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_L),
+                      tr("Read a source live (the simulator, a replay, a DAQ): plots, attitude, "
+                         "counters, recording"),
+                      build_, QStringLiteral("liveAcquisition"));
+  a.live->setCheckable(true);
   a.gestures = makeAction(tr("&Keyboard and mouse"), QKeySequence::HelpContents,
                           tr("Every gesture of the plots and every shortcut"), build_,
                           QStringLiteral("showGestures"));
@@ -355,12 +368,13 @@ void MainWindow::createActions() {
         {a.open, a.import, a.open_project, a.save_project, a.save_project_as, a.load_calibration,
          a.export_data, a.export_plots, a.quit, a.zoom_in, a.zoom_out, a.reset_zoom,
          a.place_cursor_a, a.place_cursor_b, a.select_range, a.clear_cursors, a.add_marker,
-         a.next_marker, a.previous_marker, a.gestures},
+         a.next_marker, a.previous_marker, a.live, a.gestures},
         this);
     dialog->setAttribute(Qt::WA_DeleteOnClose);
     dialog->open();
   });
   connect(a.about, &QAction::triggered, build_, [this] { showAboutDialog(this); });
+  connect(a.live, &QAction::toggled, build_, [this](bool live) { showLivePage(live); });
 }
 
 std::vector<QAction*> MainWindow::sessionActions() const {
@@ -407,6 +421,9 @@ void MainWindow::createMenus() {
   cursors->addSeparator();
   cursors->addActions({a.add_marker, a.next_marker, a.previous_marker});
 
+  QMenu* acquisition = menuBar()->addMenu(tr("&Acquisition"));
+  acquisition->addAction(a.live);
+
   QMenu* help = menuBar()->addMenu(tr("&Help"));
   help->addActions({a.gestures, a.about});
 
@@ -414,7 +431,7 @@ void MainWindow::createMenus() {
   toolbar_->setObjectName(QStringLiteral("sessionToolBar"));
   toolbar_->setMovable(false);
   toolbar_->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
-  toolbar_->addActions({a.open, a.load_calibration, a.reset_zoom});
+  toolbar_->addActions({a.open, a.load_calibration, a.reset_zoom, a.live});
 }
 
 void MainWindow::connectSessions() {
@@ -509,6 +526,23 @@ void MainWindow::connectProjects() {
     connect(anyway, &QPushButton::clicked, projects, &ProjectController::openAnyway);
     box->open();
   });
+}
+
+void MainWindow::connectLive() {
+  AcquisitionController* live = workbench_->acquisitions();
+  connect(live, &AcquisitionController::recordingFinished, build_,
+          [this](const QString& path, const QString&) {
+            statusBar()->showMessage(tr("Recorded %1").arg(path), kStatusMessageMs);
+          });
+}
+
+void MainWindow::showLivePage(bool live) {
+  if (live) {
+    pages_->setCurrentWidget(views_.live_panel);
+  } else if (pages_->currentWidget() == views_.live_panel) {
+    pages_->setCurrentWidget(workbench_->sessions()->current() ? static_cast<QWidget*>(views_.plots)
+                                                               : views_.start_page);
+  }
 }
 
 void MainWindow::askToKeepWork(std::function<void()> then) {

@@ -33,6 +33,7 @@ namespace geste::app {
 struct LoadedSession;
 class CursorCharts;
 class InspectorPanel;
+class LivePanel;
 class OverviewStrip;
 class ProgressStrip;
 class ResultPlots;
@@ -54,6 +55,7 @@ class MainWindow : public QMainWindow {
     ResultPlots* result_plots = nullptr;
     CursorCharts* cursor_charts = nullptr;
     WorkPanel* work_panel = nullptr;
+    LivePanel* live_panel = nullptr;  // a page of the centre, Acquisition > Live acquisition
     InspectorPanel* inspector = nullptr;
     OverviewStrip* overview = nullptr;
     ProgressStrip* load_progress = nullptr;
@@ -87,6 +89,7 @@ class MainWindow : public QMainWindow {
     QAction* add_marker = nullptr;
     QAction* next_marker = nullptr;
     QAction* previous_marker = nullptr;
+    QAction* live = nullptr;      // Acquisition > Live acquisition (checked: the live page)
     QAction* gestures = nullptr;  // Help > Keyboard and mouse
     QAction* about = nullptr;
   };
@@ -122,6 +125,9 @@ class MainWindow : public QMainWindow {
   void connectProcessing();
   void connectExports();
   void connectProjects();
+  void connectLive();
+  // The live page when `live`, else the plots (with a session) or the start page.
+  void showLivePage(bool live);
   // The actions that need a session, enabled once one is shown.
   std::vector<QAction*> sessionActions() const;
 
