@@ -344,10 +344,22 @@ void AcquisitionController::connectSource() {
   }
   source_text_ = QString::fromStdString(request.text());
   const std::size_t ring = ring_packets_;
+  const std::string missing_argument =
+      tr("name the device, file or port to read in the box next to the source").toStdString();
   setState(State::kConnecting);
   std::function<Result<std::shared_ptr<Connected>>(const ProgressCallback&)> work =
-      [request, s, ring](const ProgressCallback&) -> Result<std::shared_ptr<Connected>> {
-    auto source = acq::SourceRegistry::builtin().create(request);
+      [request, s, ring, missing_argument](
+          const ProgressCallback&) -> Result<std::shared_ptr<Connected>> {
+    // What this machine lacks first (a driver, a library), then what the user left out: the
+    // registry's own refusal of a missing argument names the command line's syntax.
+    const acq::SourceRegistry& registry = acq::SourceRegistry::builtin();
+    if (const acq::SourceFactory* f = registry.find(request.kind)) {
+      if (f->available) {
+        if (Status ok = f->available(); !ok) return ok.error();
+      }
+      if (f->needs_argument && request.argument.empty()) return Error::usage(missing_argument);
+    }
+    auto source = registry.create(request);
     if (!source) return source.error();
     auto* simulator = dynamic_cast<acq::SimulatorSource*>(source->get());
     acq::AcquisitionOptions options;

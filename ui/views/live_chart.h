@@ -30,12 +30,16 @@ class LiveChart : public QChartView {
   Q_OBJECT
 
  public:
-  // `curves`: indices into the trace's curves shown here (all when empty).
-  LiveChart(const QString& title, std::vector<int> curves = {}, QWidget* parent = nullptr);
+  // `curves`: indices into the trace's curves shown here (all when empty). `wrapped`: the
+  // curves that are angles in (−180°, 180°] (roll, yaw), cut where they cross ±180°
+  // (angle_wrap.h) instead of drawn across the chart.
+  LiveChart(const QString& title, std::vector<int> curves = {}, std::vector<int> wrapped = {},
+            QWidget* parent = nullptr);
 
   // Draws `trace` up to `end_s`, the stream's newest time [s].
   void show(const LiveTrace& trace, double end_s);
   void setSpan(double span_s) { span_s_ = span_s; }
+  void setTimeTitleVisible(bool visible);
   double span() const { return span_s_; }
   const std::vector<QLineSeries*>& series() const { return series_; }
   QValueAxis* timeAxis() const { return time_axis_; }
@@ -48,8 +52,11 @@ class LiveChart : public QChartView {
   std::vector<int> wanted_;
   std::vector<int> shown_;  // trace curve of each series
   QStringList names_;       // the trace's names the series were made for
+  std::vector<int> wrapped_;
   std::vector<QLineSeries*> series_;
   std::vector<QList<QPointF>> buffers_;
+  // Per series, the further runs of a wrapped angle (same pen, no legend entry), reused.
+  std::vector<std::vector<QLineSeries*>> runs_;
   QValueAxis* time_axis_;
   QValueAxis* value_axis_;
   double span_s_ = 10.0;

@@ -132,14 +132,16 @@ LivePanel::LivePanel(AcquisitionController* controller, QWidget* parent)
   note_->setWordWrap(true);
 
   // The plots, stacked.
-  volts_chart_ = new LiveChart(tr("Volts (V)"), {}, this);
-  acc_chart_ = new LiveChart(tr("Acceleration (m/s²)"), {}, this);
-  field_chart_ = new LiveChart(tr("Magnetic field (normalised)"), {}, this);
-  angles_chart_ = new LiveChart(tr("Angles (deg)"), {}, this);
+  volts_chart_ = new LiveChart(tr("Volts (V)"), {}, {}, this);
+  acc_chart_ = new LiveChart(tr("Calibrated acceleration (m/s²)"), {}, {}, this);
+  field_chart_ = new LiveChart(tr("Calibrated magnetic field (normalised)"), {}, {}, this);
+  angles_chart_ = new LiveChart(tr("Angles (deg)"), {}, {0, 2}, this);  // roll, yaw wrap
   auto* plots = new QVBoxLayout;
+  plots->setSpacing(0);
   for (LiveChart* c : {volts_chart_, acc_chart_, field_chart_, angles_chart_}) {
     c->setSpan(controller_->settings().history_s);
-    plots->addWidget(c, 1);
+    c->setTimeTitleVisible(c == angles_chart_);  // one time axis title, under the last
+    plots->addWidget(c, c == volts_chart_ ? 5 : 4);  // room for the volts' seven names
   }
 
   // The right column: the angles, the medallion, the counters.
@@ -166,6 +168,9 @@ LivePanel::LivePanel(AcquisitionController* controller, QWidget* parent)
   counters->addRow(tr("Disk free"), disk_value_);
   auto* attitude = new QGroupBox(tr("Live attitude"), this);
   auto* attitude_layout = new QVBoxLayout(attitude);
+  angles_->setSizePolicy(QSizePolicy::Preferred, QSizePolicy::Fixed);
+  still_->setSizePolicy(QSizePolicy::Preferred, QSizePolicy::Fixed);
+  medallion_->setMinimumHeight(180);
   attitude_layout->addWidget(angles_);
   attitude_layout->addWidget(still_);
   attitude_layout->addWidget(medallion_, 1);
@@ -176,7 +181,7 @@ LivePanel::LivePanel(AcquisitionController* controller, QWidget* parent)
   side->addWidget(counters_box);
   auto* side_widget = new QWidget(this);
   side_widget->setLayout(side);
-  side_widget->setFixedWidth(300);
+  side_widget->setFixedWidth(330);
 
   auto* body = new QHBoxLayout;
   body->addLayout(plots, 1);
@@ -381,7 +386,7 @@ void LivePanel::showFrame() {
                  warnings);
   note_->setVisible(!note_->text().isEmpty());
   if (const auto& s = controller_->lastSample()) {
-    angles_->setText(tr("roll %1°  pitch %2°  yaw %3°")
+    angles_->setText(tr("Roll %1°\nPitch %2°\nYaw %3°")
                          .arg(locale.toString(s->roll_deg, 'f', 1),
                               locale.toString(s->pitch_deg, 'f', 1),
                               locale.toString(s->yaw_deg, 'f', 1)));
@@ -391,7 +396,7 @@ void LivePanel::showFrame() {
       medallion_->setAttitude(std::nullopt);
     }
   } else {
-    angles_->setText(tr("roll —  pitch —  yaw —"));
+    angles_->setText(tr("Roll —\nPitch —\nYaw —"));
     medallion_->setAttitude(std::nullopt);
   }
   const std::optional<bool> still = controller_->still();
@@ -414,10 +419,10 @@ void LivePanel::showFrame() {
                               ? tr("%1 ms").arg(locale.toString(1000.0 * c.latency_p99_s, 'f', 2))
                               : tr("—"));
   if (c.recording) {
-    recording_value_->setText(tr("%1 · %2 · %3").arg(clock(c.recording_s), byteSize(c.recording_bytes),
+    recording_value_->setText(tr("%1 · %2\n%3").arg(clock(c.recording_s), byteSize(c.recording_bytes),
                                                      QFileInfo(c.recording_path).fileName()));
   } else if (!c.recording_path.isEmpty()) {
-    recording_value_->setText(tr("off (last: %1, %2)").arg(QFileInfo(c.recording_path).fileName(),
+    recording_value_->setText(tr("off (last %2)\n%1").arg(QFileInfo(c.recording_path).fileName(),
                                                           byteSize(c.recording_bytes)));
   } else {
     recording_value_->setText(tr("off"));
