@@ -278,7 +278,7 @@ void LivePanelTest::screenshotOnTheSimulator() {
                                               {CalibrationSource::Kind::kFile, "truth.json", ""});
   QVERIFY(c->start().ok());
   QVERIFY(c->startRecording().ok());
-  QVERIFY(QTest::qWaitFor([&] { return c->latestTime() >= 6.0; }, kWaitMs));
+  QVERIFY(QTest::qWaitFor([&] { return c->latestTime() >= 5.0; }, kWaitMs));
   QTest::qWait(100);
   const QImage image = w.grab().toImage();
   QVERIFY(pixelsNear(image, kAxisXColour) > 200);

@@ -224,9 +224,9 @@ class RecorderThread {
 
 // ---------------------------------------------------------------------------------------------
 
-bool LiveSettings::isValid(QString* why) const {
+bool LiveSettings::isValid(std::string* why) const {
   auto fail = [why](const QString& text) {
-    if (why) *why = text;
+    if (why) *why = text.toStdString();
     return false;
   };
   if (kind.isEmpty()) return fail(AcquisitionController::tr("choose a source"));
@@ -299,8 +299,8 @@ AcquisitionController::~AcquisitionController() {
 }
 
 Status AcquisitionController::setSettings(const LiveSettings& settings) {
-  QString why;
-  if (!settings.isValid(&why)) return Error::usage(why.toStdString());
+  std::string why;
+  if (!settings.isValid(&why)) return Error::usage(why);
   if (state_ != State::kDisconnected) {
     return Error::usage(tr("disconnect the source to change its settings").toStdString());
   }

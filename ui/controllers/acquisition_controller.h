@@ -73,7 +73,7 @@ struct LiveSettings {
   QString folder;                  // where recordings go ("" = the default folder)
   double history_s = 10.0;         // seconds of every curve kept for the scrolling plots [s]
 
-  bool isValid(QString* why) const;
+  bool isValid(std::string* why) const;
 };
 
 // The counters of the live panel (docs/workbench.md: always visible, a loss turns red).

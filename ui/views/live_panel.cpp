@@ -90,6 +90,13 @@ LivePanel::LivePanel(AcquisitionController* controller, QWidget* parent)
   block_->setSuffix(tr(" ms"));
   block_->setToolTip(tr("Block period: how long a sample may wait in the device before it is "
                         "read (shorter: less latency, more overhead)"));
+  speed_ = new QDoubleSpinBox(this);
+  speed_->setObjectName(QStringLiteral("liveSpeed"));
+  speed_->setRange(0.0, 100.0);
+  speed_->setDecimals(1);
+  speed_->setSuffix(tr(" ×"));
+  speed_->setSpecialValueText(tr("as fast as possible"));
+  speed_->setToolTip(tr("The simulator and a replay: times real time (0: as fast as possible)"));
   auto* settings = new QHBoxLayout;
   settings->addWidget(new QLabel(tr("Source"), this));
   settings->addWidget(source_, 1);
@@ -99,6 +106,9 @@ LivePanel::LivePanel(AcquisitionController* controller, QWidget* parent)
   settings->addWidget(rate_);
   settings->addWidget(new QLabel(tr("Block"), this));
   settings->addWidget(block_);
+  speed_label_ = new QLabel(tr("Speed"), this);
+  settings->addWidget(speed_label_);
+  settings->addWidget(speed_);
 
   connect_ = new QPushButton(tr("Connect"), this);
   connect_->setObjectName(QStringLiteral("liveConnect"));
@@ -201,6 +211,7 @@ LivePanel::LivePanel(AcquisitionController* controller, QWidget* parent)
   fillArgument();
   rate_->setValue(s.rate_hz);
   block_->setValue(1000.0 * s.block_period_s);
+  speed_->setValue(s.speed);
   filling_ = false;
   showFolder();
 
@@ -212,6 +223,7 @@ LivePanel::LivePanel(AcquisitionController* controller, QWidget* parent)
   connect(argument_, &QComboBox::currentTextChanged, this, [this] { applySettings(); });
   connect(rate_, &QDoubleSpinBox::valueChanged, this, [this] { applySettings(); });
   connect(block_, &QDoubleSpinBox::valueChanged, this, [this] { applySettings(); });
+  connect(speed_, &QDoubleSpinBox::valueChanged, this, [this] { applySettings(); });
   connect(browse_, &QPushButton::clicked, this, &LivePanel::showReplayDialog);
   connect(folder_button_, &QPushButton::clicked, this, &LivePanel::showFolderDialog);
   connect(connect_, &QPushButton::clicked, this, [this] {
@@ -265,6 +277,10 @@ void LivePanel::fillArgument() {
   argument_->clear();
   argument_->setEditable(kind != "simulator");
   browse_->setVisible(kind == "replay");
+  // Only the paced sources have a speed: a device samples at its own clock.
+  const bool paced = kind == "simulator" || kind == "replay";
+  speed_->setVisible(paced);
+  speed_label_->setVisible(paced);
   showMessage(QString(), false);
   const acq::SourceFactory* f = acq::SourceRegistry::builtin().find(kind);
   if (kind == "simulator") {
@@ -311,6 +327,7 @@ void LivePanel::applySettings() {
   s.argument = argument_->currentText();
   s.rate_hz = rate_->value();
   s.block_period_s = block_->value() / 1000.0;
+  s.speed = speed_->value();
   if (Status ok = controller_->setSettings(s); !ok) showError(ok.error());
 }
 
@@ -350,7 +367,7 @@ void LivePanel::showState() {
   const bool running = state == State::kRunning;
   const bool recording = controller_->isRecording();
   for (QWidget* w : std::initializer_list<QWidget*>{source_, argument_, browse_, rate_, block_,
-                                                    folder_button_}) {
+                                                    speed_, folder_button_}) {
     w->setEnabled(disconnected);
   }
   connect_->setText(disconnected || state == State::kConnecting ? tr("Connect") : tr("Disconnect"));

@@ -31,6 +31,7 @@ class LivePanel : public QWidget {
   QPushButton* browseButton() const { return browse_; }
   QDoubleSpinBox* rateBox() const { return rate_; }
   QDoubleSpinBox* blockBox() const { return block_; }
+  QDoubleSpinBox* speedBox() const { return speed_; }
   QPushButton* connectButton() const { return connect_; }
   QPushButton* startButton() const { return start_; }
   QPushButton* stopButton() const { return stop_; }
@@ -73,6 +74,8 @@ class LivePanel : public QWidget {
   QPushButton* browse_;
   QDoubleSpinBox* rate_;
   QDoubleSpinBox* block_;
+  QDoubleSpinBox* speed_;
+  QLabel* speed_label_;
   QPushButton* connect_;
   QPushButton* start_;
   QPushButton* stop_;
