@@ -101,7 +101,12 @@ void LivePanelTest::liveActionShowsThePanelAndGivesTheCentreBack() {
   QVERIFY(currentPage(w) == w.views().start_page);
   w.actions().live->trigger();
   QVERIFY(w.actions().live->isChecked());
-  QVERIFY(currentPage(w) == w.views().live_panel);
+  QVERIFY(currentPage(w) == w.views().live_page);
+  // The panel never widens the window beyond its size, side panels open (it scrolls).
+  w.resize(1400, 900);
+  w.show();
+  QVERIFY(QTest::qWaitForWindowExposed(&w));
+  QCOMPARE(w.width(), 1400);
   w.actions().live->trigger();
   QVERIFY(currentPage(w) == w.views().start_page);
 }
@@ -169,7 +174,7 @@ void LivePanelTest::runRecordAndOpenTheRecording() {
   LanguageController::instance()->choose(LanguageController::Choice::kFrench);
   QVERIFY(QTest::qWaitFor([&] { return w.views().live_panel != panel; }, kWaitMs));
   panel = w.views().live_panel;
-  QVERIFY(currentPage(w) == panel);
+  QVERIFY(currentPage(w) == w.views().live_page);
   QVERIFY(panel->stopButton()->isEnabled());
   QVERIFY(!panel->startButton()->isEnabled());
   QTest::qWait(100);

@@ -126,6 +126,9 @@ LivePanel::LivePanel(AcquisitionController* controller, QWidget* parent)
   folder_ = new QLabel(this);
   folder_->setObjectName(QStringLiteral("liveFolder"));
   folder_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  // A long path is cut rather than widening the panel (the tooltip says it whole).
+  folder_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
+  folder_->setMinimumWidth(120);
   folder_button_ = new QPushButton(tr("Folder…"), this);
   folder_button_->setToolTip(tr("Choose where recordings go"));
   auto* buttons = new QHBoxLayout;
@@ -136,6 +139,7 @@ LivePanel::LivePanel(AcquisitionController* controller, QWidget* parent)
   buttons->addWidget(folder_button_);
 
   device_ = valueLabel(QStringLiteral("liveDevice"), this);
+  device_->setWordWrap(true);
   message_ = valueLabel(QStringLiteral("liveMessage"), this);
   message_->setWordWrap(true);
   note_ = valueLabel(QStringLiteral("liveNote"), this);
@@ -358,7 +362,10 @@ void LivePanel::showFolderDialog() {
   dialog->open();
 }
 
-void LivePanel::showFolder() { folder_->setText(controller_->recordingFolder()); }
+void LivePanel::showFolder() {
+  folder_->setText(controller_->recordingFolder());
+  folder_->setToolTip(controller_->recordingFolder());
+}
 
 void LivePanel::showState() {
   using State = AcquisitionController::State;

@@ -140,7 +140,7 @@ void MainWindow::rebuild() {
   const QByteArray layout = saveState();
   const TimeRange view = workbench_->timeWindow()->visible();
   const bool had_session = workbench_->sessions()->current() != nullptr;
-  const bool live_shown = pages_->currentWidget() == views_.live_panel;
+  const bool live_shown = pages_->currentWidget() == views_.live_page;
   delete build_;  // the actions, the result charts' owner, the window's own connections
   removeToolBar(toolbar_);
   delete toolbar_;
@@ -188,8 +188,15 @@ void MainWindow::createViews() {
   views_.plots = new TimePlotsView(workbench_->timeWindow(), pages_);
   pages_->addWidget(views_.start_page);
   pages_->addWidget(views_.plots);
-  views_.live_panel = new LivePanel(workbench_->acquisitions(), pages_);
-  pages_->addWidget(views_.live_panel);
+  // In a scroll area: the panel's row of settings and buttons would otherwise widen the whole
+  // window beyond its size when the side panels are open.
+  auto* live_page = new QScrollArea(pages_);
+  views_.live_panel = new LivePanel(workbench_->acquisitions());
+  live_page->setWidget(views_.live_panel);
+  live_page->setWidgetResizable(true);
+  live_page->setFrameShape(QFrame::NoFrame);
+  views_.live_page = live_page;
+  pages_->addWidget(live_page);
   setCentralWidget(pages_);
   // The cursors' charts listen first: the result plots publish theirs as they are made.
   views_.cursor_charts = new CursorCharts(workbench_->tools(), build_);
@@ -538,8 +545,8 @@ void MainWindow::connectLive() {
 
 void MainWindow::showLivePage(bool live) {
   if (live) {
-    pages_->setCurrentWidget(views_.live_panel);
-  } else if (pages_->currentWidget() == views_.live_panel) {
+    pages_->setCurrentWidget(views_.live_page);
+  } else if (pages_->currentWidget() == views_.live_page) {
     pages_->setCurrentWidget(workbench_->sessions()->current() ? static_cast<QWidget*>(views_.plots)
                                                                : views_.start_page);
   }

@@ -55,7 +55,8 @@ class MainWindow : public QMainWindow {
     ResultPlots* result_plots = nullptr;
     CursorCharts* cursor_charts = nullptr;
     WorkPanel* work_panel = nullptr;
-    LivePanel* live_panel = nullptr;  // a page of the centre, Acquisition > Live acquisition
+    LivePanel* live_panel = nullptr;  // Acquisition > Live acquisition
+    QWidget* live_page = nullptr;     // the centre's page that holds it (scrolls when narrow)
     InspectorPanel* inspector = nullptr;
     OverviewStrip* overview = nullptr;
     ProgressStrip* load_progress = nullptr;
