@@ -99,6 +99,7 @@ class AcquisitionControllerTest : public QObject {
   void replayEndsByItselfWithEveryRow();
   void unavailableDeviceSourceSaysWhatIsMissing();
   void settingsAreRefusedWhileConnected();
+  void recordingWhereNoFolderCanBeMadeSaysSo();
 
  private:
   QTemporaryDir dir_;
@@ -326,6 +327,30 @@ void AcquisitionControllerTest::settingsAreRefusedWhileConnected() {
   QVERIFY(!c.setSettings(simulatorSettings(dir_.path())).ok());
   c.disconnectSource();
   QVERIFY(c.setSettings(simulatorSettings(dir_.path())).ok());
+}
+
+void AcquisitionControllerTest::recordingWhereNoFolderCanBeMadeSaysSo() {
+  // The folder would be inside a regular file: refused with the folder's name, the run goes on.
+  const QString file = dir_.filePath(QStringLiteral("not-a-folder"));
+  QFile f(file);
+  QVERIFY(f.open(QIODevice::WriteOnly));
+  f.close();
+  ProcessingState state;
+  SessionController sessions(test::failingLoader(Error::io("x", "unused")));
+  AcquisitionController c(&state, &sessions);
+  QVERIFY(c.setSettings(simulatorSettings(file + QStringLiteral("/recordings"))).ok());
+  QVERIFY(connectAndWait(c));
+  QSignalSpy failed(&c, &AcquisitionController::recordingFailed);
+  QVERIFY(!c.startRecording().ok());  // not running yet
+  QVERIFY(c.start().ok());
+  auto recorded = c.startRecording();
+  QVERIFY(!recorded.ok());
+  QVERIFY(recorded.error().file.find("not-a-folder") != std::string::npos);
+  QCOMPARE(failed.count(), 2);
+  QVERIFY(!c.isRecording());
+  QCOMPARE(c.state(), State::kRunning);
+  c.stop();
+  QVERIFY(c.lastRecording().isEmpty());
 }
 
 QTEST_MAIN(AcquisitionControllerTest)

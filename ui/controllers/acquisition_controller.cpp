@@ -656,7 +656,10 @@ void AcquisitionController::pollRecorder() {
   for (RecordOutcome& o : recorder_->takeOutcomes()) {
     if (o.error) {
       emit recordingFailed(*o.error);
-      if (!o.created) continue;
+      if (!o.created) {  // nothing was written: no file to show or open
+        counters_.recording_path.clear();
+        continue;
+      }
     }
     last_recording_ = o.path;
     emit recordingFinished(o.path, QString::fromStdString(std::string(acq::endReasonName(o.reason))));
