@@ -25,6 +25,7 @@
 
 #include "core/dsp/lowpass_fit.h"
 
+#include "ui/controllers/acquisition_controller.h"
 #include "ui/controllers/calibration_controller.h"
 #include "ui/controllers/export_controller.h"
 #include "ui/controllers/import_controller.h"
@@ -44,6 +45,7 @@
 #include "ui/views/cursor_charts.h"
 #include "ui/views/failure_banner.h"
 #include "ui/views/inspector_panel.h"
+#include "ui/views/live_panel.h"
 #include "ui/views/overview_strip.h"
 #include "ui/views/processing_panel.h"
 #include "ui/views/progress_strip.h"
@@ -131,6 +133,7 @@ void MainWindow::build() {
   connectProcessing();
   connectExports();
   connectProjects();
+  connectLive();
   showCurrentState();
 }
 
@@ -141,6 +144,7 @@ void MainWindow::rebuild() {
   const QByteArray layout = saveState();
   const TimeRange view = workbench_->timeWindow()->visible();
   const bool had_session = workbench_->sessions()->current() != nullptr;
+  const bool live_shown = pages_->currentWidget() == views_.live_page;
   delete build_;  // the actions, the result charts' owner, the window's own connections
   removeToolBar(toolbar_);
   delete toolbar_;
@@ -155,6 +159,7 @@ void MainWindow::rebuild() {
   build();  // the new central widget replaces (and deletes) the old one
   restoreState(layout);
   if (had_session) workbench_->timeWindow()->setVisible(view);
+  if (live_shown) actions_.live->setChecked(true);
   statusBar()->showMessage(tr("Language: %1").arg(QLocale().nativeLanguageName()),
                            kStatusMessageMs);
 }
@@ -174,6 +179,7 @@ void MainWindow::showSession(const std::shared_ptr<const LoadedSession>& session
   views_.overview->setSession(session);
   views_.work_panel->showSession(*session);
   pages_->setCurrentWidget(views_.plots);
+  actions_.live->setChecked(false);
   views_.summary->setText(sessionSummary(*session->session));
   views_.summary->setToolTip(warningsText(*session->session));
   setWindowTitle(windowTitleFor(*session->session));
@@ -266,6 +272,15 @@ void MainWindow::createViews() {
   views_.plots->setBanner(views_.failure_banner);
   pages_->addWidget(views_.start_page);
   pages_->addWidget(views_.plots);
+  // In a scroll area: the panel's row of settings and buttons would otherwise widen the whole
+  // window beyond its size when the side panels are open.
+  auto* live_page = new QScrollArea(pages_);
+  views_.live_panel = new LivePanel(workbench_->acquisitions());
+  live_page->setWidget(views_.live_panel);
+  live_page->setWidgetResizable(true);
+  live_page->setFrameShape(QFrame::NoFrame);
+  views_.live_page = live_page;
+  pages_->addWidget(live_page);
   setCentralWidget(pages_);
   // The cursors' charts listen first: the result plots publish theirs as they are made.
   views_.cursor_charts = new CursorCharts(workbench_->tools(), build_);
@@ -391,6 +406,11 @@ void MainWindow::createActions() {
   a.previous_marker = makeAction(tr("&Previous marker"), QKeySequence(Qt::SHIFT | Qt::Key_N),
                                  tr("Go to the marker before cursor A"), build_,
                                  QStringLiteral("previousMarker"));
+  a.live = makeAction(tr("&Live acquisition"), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_L),
+                      tr("Read a source live (the simulator, a replay, a DAQ): plots, attitude, "
+                         "counters, recording"),
+                      build_, QStringLiteral("liveAcquisition"));
+  a.live->setCheckable(true);
   a.gestures = makeAction(tr("&Keyboard and mouse"), QKeySequence::HelpContents,
                           tr("Every gesture of the plots and every shortcut"), build_,
                           QStringLiteral("showGestures"));
@@ -439,12 +459,13 @@ void MainWindow::createActions() {
         {a.open, a.import, a.open_project, a.save_project, a.save_project_as, a.load_calibration,
          a.export_data, a.export_plots, a.quit, a.zoom_in, a.zoom_out, a.reset_zoom,
          a.place_cursor_a, a.place_cursor_b, a.select_range, a.clear_cursors, a.add_marker,
-         a.next_marker, a.previous_marker, a.gestures},
+         a.next_marker, a.previous_marker, a.live, a.gestures},
         this);
     dialog->setAttribute(Qt::WA_DeleteOnClose);
     dialog->open();
   });
   connect(a.about, &QAction::triggered, build_, [this] { showAboutDialog(this); });
+  connect(a.live, &QAction::toggled, build_, [this](bool live) { showLivePage(live); });
 }
 
 std::vector<QAction*> MainWindow::sessionActions() const {
@@ -491,6 +512,9 @@ void MainWindow::createMenus() {
   cursors->addSeparator();
   cursors->addActions({a.add_marker, a.next_marker, a.previous_marker});
 
+  QMenu* acquisition = menuBar()->addMenu(tr("&Acquisition"));
+  acquisition->addAction(a.live);
+
   QMenu* help = menuBar()->addMenu(tr("&Help"));
   help->addActions({a.gestures, a.about});
 
@@ -498,7 +522,7 @@ void MainWindow::createMenus() {
   toolbar_->setObjectName(QStringLiteral("sessionToolBar"));
   toolbar_->setMovable(false);
   toolbar_->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
-  toolbar_->addActions({a.open, a.load_calibration, a.reset_zoom});
+  toolbar_->addActions({a.open, a.load_calibration, a.reset_zoom, a.live});
 }
 
 void MainWindow::connectSessions() {
@@ -607,6 +631,23 @@ void MainWindow::connectProjects() {
     connect(anyway, &QPushButton::clicked, projects, &ProjectController::openAnyway);
     box->open();
   });
+}
+
+void MainWindow::connectLive() {
+  AcquisitionController* live = workbench_->acquisitions();
+  connect(live, &AcquisitionController::recordingFinished, build_,
+          [this](const QString& path, const QString&) {
+            statusBar()->showMessage(tr("Recorded %1").arg(path), kStatusMessageMs);
+          });
+}
+
+void MainWindow::showLivePage(bool live) {
+  if (live) {
+    pages_->setCurrentWidget(views_.live_page);
+  } else if (pages_->currentWidget() == views_.live_page) {
+    pages_->setCurrentWidget(workbench_->sessions()->current() ? static_cast<QWidget*>(views_.plots)
+                                                               : views_.start_page);
+  }
 }
 
 void MainWindow::askToKeepWork(std::function<void()> then) {

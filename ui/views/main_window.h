@@ -37,6 +37,7 @@ struct LoadedSession;
 class CursorCharts;
 class FailureBanner;
 class InspectorPanel;
+class LivePanel;
 class OverviewStrip;
 class ProgressStrip;
 class ResultPlots;
@@ -58,6 +59,8 @@ class MainWindow : public QMainWindow {
     ResultPlots* result_plots = nullptr;
     CursorCharts* cursor_charts = nullptr;
     WorkPanel* work_panel = nullptr;
+    LivePanel* live_panel = nullptr;  // Acquisition > Live acquisition
+    QWidget* live_page = nullptr;     // the centre's page that holds it (scrolls when narrow)
     InspectorPanel* inspector = nullptr;
     OverviewStrip* overview = nullptr;
     ProgressStrip* load_progress = nullptr;
@@ -92,6 +95,7 @@ class MainWindow : public QMainWindow {
     QAction* add_marker = nullptr;
     QAction* next_marker = nullptr;
     QAction* previous_marker = nullptr;
+    QAction* live = nullptr;      // Acquisition > Live acquisition (checked: the live page)
     QAction* gestures = nullptr;  // Help > Keyboard and mouse
     QAction* about = nullptr;
   };
@@ -130,6 +134,9 @@ class MainWindow : public QMainWindow {
   QList<QAction*> fixesFor(std::optional<Option> option);
   void connectExports();
   void connectProjects();
+  void connectLive();
+  // The live page when `live`, else the plots (with a session) or the start page.
+  void showLivePage(bool live);
   // The actions that need a session, enabled once one is shown.
   std::vector<QAction*> sessionActions() const;
 
