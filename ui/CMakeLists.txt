@@ -2,7 +2,7 @@
 # models, controllers, views, dialogs and exports), so the Qt Test suites and the benchmark
 # drive exactly the code geste-workbench runs; geste-workbench itself is main.cpp only.
 # Qt stays out of geste_core (src/core/CMakeLists.txt refuses it).
-find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets Charts Concurrent Svg LinguistTools)
+find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets Charts Concurrent Svg Multimedia LinguistTools)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)
 
@@ -16,10 +16,13 @@ set_target_properties(geste_app PROPERTIES AUTOMOC ON)
 target_include_directories(geste_app PUBLIC "${PROJECT_SOURCE_DIR}" "${PROJECT_SOURCE_DIR}/src")
 # The pipeline (and through it every core module), the calibration fits, the Eq. 9
 # uncertainty; nlohmann-json for the calibration files' extra keys; MATLAB .mat through
-# Debian's matio; SVG of the plots (QSvgGenerator), PDF (QPdfWriter, in Qt6::Gui).
+# Debian's matio; SVG of the plots (QSvgGenerator), PDF (QPdfWriter, in Qt6::Gui); the coach's
+# protocols, their report and the feedback rules; the rules' tones through Qt Multimedia's
+# QAudioSink.
 target_link_libraries(geste_app PUBLIC
-  geste_io geste_pipeline geste_calibration geste_analysis nlohmann_json::nlohmann_json
-  PkgConfig::MATIO Qt6::Widgets Qt6::Charts Qt6::Concurrent Qt6::Svg)
+  geste_io geste_pipeline geste_calibration geste_analysis geste_protocols geste_feedback
+  geste_report nlohmann_json::nlohmann_json
+  PkgConfig::MATIO Qt6::Widgets Qt6::Charts Qt6::Concurrent Qt6::Svg Qt6::Multimedia)
 # French and English, built into the app as :/i18n/geste_<lang>.qm (LanguageController).
 # `ninja geste_app_lupdate` refreshes the .ts files from the sources.
 qt_add_translations(geste_app

@@ -2,10 +2,12 @@
 
 #include "ui/controllers/calibration_controller.h"
 #include "ui/controllers/export_controller.h"
+#include "ui/controllers/feedback_controller.h"
 #include "ui/controllers/import_controller.h"
 #include "ui/controllers/language_controller.h"
 #include "ui/controllers/processing_controller.h"
 #include "ui/controllers/project_controller.h"
+#include "ui/controllers/protocol_controller.h"
 #include "ui/controllers/tools_controller.h"
 #include "ui/models/attitude_source.h"
 #include "ui/models/calibration_library.h"
@@ -33,7 +35,9 @@ Workbench::Workbench(SessionController::Loader loader, QObject* parent)
       calibrations_(new CalibrationController(processing_state_, calibration_library_, this)),
       exports_(new ExportController(sessions_, processing_state_, tools_->cursors(), this)),
       projects_(new ProjectController(sessions_, processing_state_, time_window_,
-                                      tools_->cursors(), tools_->markers(), this)) {
+                                      tools_->cursors(), tools_->markers(), this)),
+      protocols_(new ProtocolController(sessions_, processing_state_, tools_, this)),
+      feedback_(new FeedbackController(sessions_, processing_state_, tools_, this)) {
   connectParts();
 }
 
@@ -41,6 +45,8 @@ Workbench::Workbench(SessionController::Loader loader, QObject* parent)
 // others go first instead, each draining its workers (its destructor waits) before what it
 // reads is deleted.
 Workbench::~Workbench() {
+  delete feedback_;
+  delete protocols_;
   delete projects_;
   delete exports_;
   delete calibrations_;

@@ -23,11 +23,13 @@ namespace geste::app {
 class CalibrationController;
 class CalibrationLibrary;
 class ExportController;
+class FeedbackController;
 class ImportController;
 class LanguageController;
 class ProcessingController;
 class ProcessingState;
 class ProjectController;
+class ProtocolController;
 class TimeWindow;
 class ToolsController;
 
@@ -51,6 +53,9 @@ class Workbench : public QObject {
   CalibrationController* calibrations() const { return calibrations_; }
   ExportController* exports() const { return exports_; }
   ProjectController* projects() const { return projects_; }
+  // The coach's protocols over the opened session, and the feedback rules run over it.
+  ProtocolController* protocols() const { return protocols_; }
+  FeedbackController* feedback() const { return feedback_; }
   // The application's language (one per process: it installs the translators).
   LanguageController* languages() const;
 
@@ -67,6 +72,8 @@ class Workbench : public QObject {
   CalibrationController* calibrations_;
   ExportController* exports_;
   ProjectController* projects_;
+  ProtocolController* protocols_;
+  FeedbackController* feedback_;
 };
 
 }  // namespace geste::app

@@ -39,10 +39,12 @@
 #include "ui/views/calibration_panel.h"
 #include "ui/views/channel_chart_view.h"
 #include "ui/views/cursor_charts.h"
+#include "ui/views/feedback_view.h"
 #include "ui/views/inspector_panel.h"
 #include "ui/views/overview_strip.h"
 #include "ui/views/processing_panel.h"
 #include "ui/views/progress_strip.h"
+#include "ui/views/protocol_panel.h"
 #include "ui/views/result_plots.h"
 #include "ui/views/start_page.h"
 #include "ui/views/time_plots_view.h"
@@ -140,7 +142,8 @@ void MainWindow::rebuild() {
   delete build_;  // the actions, the result charts' owner, the window's own connections
   removeToolBar(toolbar_);
   delete toolbar_;
-  for (QDockWidget* dock : {views_.work_dock, views_.inspector_dock, views_.overview_dock}) {
+  for (QDockWidget* dock : {views_.work_dock, views_.inspector_dock, views_.overview_dock,
+                            views_.protocol_dock, views_.feedback_dock}) {
     removeDockWidget(dock);
     delete dock;
   }
@@ -208,6 +211,24 @@ void MainWindow::createDocks() {
   views_.inspector_dock = makeDock(tr("Inspector"), QStringLiteral("inspectorDock"), scroll, this);
   addDockWidget(Qt::RightDockWidgetArea, views_.inspector_dock);
   resizeDocks({views_.inspector_dock}, {kInspectorWidthPx}, Qt::Horizontal);
+
+  // The coach's protocols and the feedback rules: tabs beside the inspector, which stays in
+  // front (the values under the cursors are what a session is first opened for).
+  views_.protocol_panel = new ProtocolPanel(workbench_->protocols());
+  views_.protocol_dock =
+      makeDock(tr("Protocol"), QStringLiteral("protocolDock"), views_.protocol_panel, this);
+  addDockWidget(Qt::RightDockWidgetArea, views_.protocol_dock);
+  tabifyDockWidget(views_.inspector_dock, views_.protocol_dock);
+  views_.feedback_view = new FeedbackView(workbench_->feedback());
+  views_.feedback_dock =
+      makeDock(tr("Feedback"), QStringLiteral("feedbackDock"), views_.feedback_view, this);
+  addDockWidget(Qt::RightDockWidgetArea, views_.feedback_dock);
+  tabifyDockWidget(views_.protocol_dock, views_.feedback_dock);
+  views_.inspector_dock->raise();
+  connect(views_.protocol_panel, &ProtocolPanel::message, this,
+          [this](const QString& text) { statusBar()->showMessage(text, kStatusMessageMs); });
+  connect(views_.feedback_view, &FeedbackView::message, this,
+          [this](const QString& text) { statusBar()->showMessage(text, kStatusMessageMs); });
 
   // The overview strip under the plots only: the side panels keep the bottom corners.
   views_.overview = new OverviewStrip(workbench_->timeWindow(), workbench_->tools());
@@ -398,7 +419,13 @@ void MainWindow::createMenus() {
   QAction* show_inspector = views_.inspector_dock->toggleViewAction();
   show_inspector->setText(tr("&Inspector panel"));
   show_inspector->setObjectName(QStringLiteral("showInspector"));
-  view->addActions({show_work, show_inspector});
+  QAction* show_protocol = views_.protocol_dock->toggleViewAction();
+  show_protocol->setText(tr("P&rotocol panel"));
+  show_protocol->setObjectName(QStringLiteral("showProtocol"));
+  QAction* show_feedback = views_.feedback_dock->toggleViewAction();
+  show_feedback->setText(tr("&Feedback panel"));
+  show_feedback->setObjectName(QStringLiteral("showFeedback"));
+  view->addActions({show_work, show_inspector, show_protocol, show_feedback});
   view->addSeparator();
   view->addMenu(workbench_->languages()->createMenu(view));
 

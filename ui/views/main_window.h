@@ -1,7 +1,8 @@
 #pragma once
 // The workbench window: it lays out the views over the Workbench's models and controllers —
 // the start page and the time plots in the middle, the work panel (session, calibration,
-// processing) on the left, the inspector on the right, the overview strip under the plots,
+// processing) on the left, the inspector on the right with the Protocol and Feedback panels
+// as tabs beside it, the overview strip under the plots,
 // menus, toolbar and status bar — and connects them. It owns no data and runs no work: every
 // slot here is one call to a controller or a view. Menus are built in one place, from actions
 // made in one place, so nothing looks another part up by its title or name.
@@ -32,9 +33,11 @@ namespace geste::app {
 
 struct LoadedSession;
 class CursorCharts;
+class FeedbackView;
 class InspectorPanel;
 class OverviewStrip;
 class ProgressStrip;
+class ProtocolPanel;
 class ResultPlots;
 class StartPage;
 class TimePlotsView;
@@ -55,6 +58,8 @@ class MainWindow : public QMainWindow {
     CursorCharts* cursor_charts = nullptr;
     WorkPanel* work_panel = nullptr;
     InspectorPanel* inspector = nullptr;
+    ProtocolPanel* protocol_panel = nullptr;  // the coach's protocols
+    FeedbackView* feedback_view = nullptr;    // the feedback rules, run over the session
     OverviewStrip* overview = nullptr;
     ProgressStrip* load_progress = nullptr;
     ProgressStrip* processing_progress = nullptr;
@@ -65,6 +70,8 @@ class MainWindow : public QMainWindow {
     QDockWidget* work_dock = nullptr;
     QDockWidget* inspector_dock = nullptr;
     QDockWidget* overview_dock = nullptr;
+    QDockWidget* protocol_dock = nullptr;  // tabbed with the inspector
+    QDockWidget* feedback_dock = nullptr;
   };
   struct Actions {
     QAction* open = nullptr;
