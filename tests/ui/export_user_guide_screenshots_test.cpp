@@ -16,6 +16,9 @@
 #include "ui/controllers/export_controller.h"
 #include "ui/controllers/language_controller.h"
 #include "ui/controllers/processing_controller.h"
+#include "ui/controllers/protocol_controller.h"
+#include "ui/controllers/feedback_controller.h"
+#include "ui/views/feedback_view.h"
 #include "ui/controllers/tools_controller.h"
 #include "ui/dialogs/export_dialog.h"
 #include "ui/models/time_window.h"
@@ -25,6 +28,10 @@
 #include "ui/views/work_panel.h"
 #include "ui/workbench.h"
 #include "ui/views/processing_panel.h"
+#include "ui/views/protocol_panel.h"
+#include <QDockWidget>
+#include <QPushButton>
+#include <QTableWidget>
 #include "ui/views/result_plots.h"
 #include <QComboBox>
 #include <QDoubleSpinBox>
@@ -82,6 +89,8 @@ class UserGuideScreenshotsTest : public QObject {
   void coachArcheryDraw();
   void operatorCalibration();
   void researcherDynamicExport();
+  void coachProtocolPanel();
+  void coachFeedbackView();
   void frenchWindow();
 
  private:
@@ -194,6 +203,53 @@ void UserGuideScreenshotsTest::researcherDynamicExport() {
   dialog->reject();
   w.views().result_plots->setGroupShown(PlotGroup::kAcceleration, true);  // remembered: put back
   w.views().result_plots->setGroupShown(PlotGroup::kField, true);
+}
+
+void UserGuideScreenshotsTest::coachProtocolPanel() {
+  Workbench workbench;
+  MainWindow w(&workbench);
+  w.resize(1500, 950);
+  w.show();
+  QVERIFY(openAndSettle(w, sampleFile("guided-lift.txt")));
+  // As the coach does it: the Protocol tab, weight training with the bar's 40 kg
+  // (data/guided-lift.truth.json), Run, then the third rep clicked.
+  w.views().protocol_dock->raise();
+  w.resizeDocks({w.views().protocol_dock}, {640}, Qt::Horizontal);
+  ProtocolPanel* panel = w.views().protocol_panel;
+  panel->protocolBox()->setCurrentIndex(
+      panel->protocolBox()->findData(static_cast<int>(protocols::Protocol::kLifting)));
+  panel->massBox()->setValue(40.0);
+  QSignalSpy finished(workbench.protocols(), &ProtocolController::finished);
+  panel->runButton()->click();
+  QVERIFY(finished.wait(kFixtureWaitMs));
+  QCOMPARE(panel->table()->rowCount(), 5);
+  panel->table()->selectRow(2);
+  QTest::qWait(600);
+  QVERIFY(saveWidgetImage(&w, shot("protocol-panel.png")));
+  QImage image(shot("protocol-panel.png"));
+  QVERIFY(pixelsNear(image, channelColour("az")) > 200);  // the curves are drawn
+}
+
+void UserGuideScreenshotsTest::coachFeedbackView() {
+  Workbench workbench;
+  MainWindow w(&workbench);
+  w.resize(1500, 950);
+  w.show();
+  QVERIFY(openAndSettle(w, sampleFile("guided-lift.txt")));
+  // The velocity-loss preset run over the set: its rep markers on the plots, the list, the
+  // latency counters.
+  w.views().feedback_dock->raise();
+  w.resizeDocks({w.views().feedback_dock}, {560}, Qt::Horizontal);
+  FeedbackView* view = w.views().feedback_view;
+  view->presetBox()->setCurrentIndex(
+      view->presetBox()->findData(QStringLiteral("lifting-velocity-loss")));
+  QSignalSpy finished(workbench.feedback(), &FeedbackController::finished);
+  view->runButton()->click();
+  QVERIFY(finished.wait(kFixtureWaitMs));
+  QVERIFY(view->decisions()->rowCount() > 0);
+  QTest::qWait(600);
+  QVERIFY(saveWidgetImage(&w, shot("feedback-view.png")));
+  QVERIFY(pixelsNear(QImage(shot("feedback-view.png")), channelColour("az")) > 200);
 }
 
 void UserGuideScreenshotsTest::frenchWindow() {

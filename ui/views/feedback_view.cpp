@@ -116,7 +116,7 @@ FeedbackView::FeedbackView(FeedbackController* controller, QWidget* parent)
 
   auto* layout = new QVBoxLayout(this);
   layout->addLayout(preset_row);
-  layout->addWidget(editor_, 2);
+  layout->addWidget(editor_, 1);
   layout->addWidget(validation_);
   layout->addLayout(run_row);
   layout->addWidget(error_);
