@@ -91,6 +91,7 @@ class ProtocolControllerTest : public QObject {
   void liftingRepsAreTheTruths();
   void archeryShotIsTheTruths_data();
   void archeryShotIsTheTruths();
+  void archeryPairIsAlignedOnTheRelease();
   void showRowZoomsAndPlacesTheCursors();
   void csvIsTheCoreWritersAndReportIsOnePage();
   void aNewSessionDropsTheTable();
@@ -164,6 +165,49 @@ void ProtocolControllerTest::archeryShotIsTheTruths() {
   const auto core =
       coreRun(file.c_str(), *wb.processingState()->calibration(), p->options());
   QVERIFY(sameTable(out.table, core.table));
+}
+
+void ProtocolControllerTest::archeryPairIsAlignedOnTheRelease() {
+  Workbench wb;
+  QVERIFY(open(wb, "archery-draw.txt"));
+  ProtocolController* p = wb.protocols();
+  p->setProtocol(protocols::Protocol::kArchery);
+  p->setBowPath(sample("archery-bow.txt"));
+  p->setBowCalibrationPath(sample("archery-bow.truth-calibration.json"));
+  QVERIFY(runAndWait(p));
+  QVERIFY2(p->outcome() != nullptr, p->lastError() ? p->lastError()->toString().c_str() : "");
+  const protocols::ProtocolOutcome& out = *p->outcome();
+  // The bow's clock leads by the truth's 0.37 s (data/archery-bow.truth.json).
+  const double lead = truth("archery-bow")["clock_lead_s"].get<double>();
+  QVERIFY(out.json.contains("bow") && out.json["bow"].is_object());
+  QVERIFY(std::abs(out.json["bow"]["clock_offset_s"].get<double>() - lead) < 1e-3);
+  // The same as the core's pair, each sensor with its own calibration.
+  auto wrist_session = io::readSession(sample("archery-draw.txt").toStdString());
+  auto bow_session = io::readSession(sample("archery-bow.txt").toStdString());
+  auto bow_calibration =
+      readCalibrationFile(sample("archery-bow.truth-calibration.json").toStdString());
+  QVERIFY(wrist_session.ok() && bow_session.ok() && bow_calibration.ok());
+  auto wrist = protocols::prepareSession(*wrist_session, *wb.processingState()->calibration(),
+                                         SensorProfile::medallion());
+  auto bow = protocols::prepareSession(*bow_session, *bow_calibration, SensorProfile::medallion());
+  QVERIFY(wrist.ok() && bow.ok());
+  protocols::ProtocolRunOptions o = p->options();
+  o.bow = &*bow;
+  auto core = protocols::runProtocol(*wrist, o);
+  QVERIFY(core.ok());
+  QVERIFY(sameTable(out.table, core->table));
+  int differential = -1;
+  for (std::size_t c = 0; c < out.table.columns.size(); ++c) {
+    if (out.table.columns[c].key == "differential_draw_rms_mps2") differential = static_cast<int>(c);
+  }
+  QVERIFY(differential >= 0);
+  QVERIFY(std::isfinite(out.table.rows[0][static_cast<std::size_t>(differential)]));
+
+  // A bow file that cannot be read is the run's failure, naming it.
+  p->setBowPath(sample("no-such-bow.txt"));
+  QVERIFY(runAndWait(p));
+  QVERIFY(p->lastError().has_value());
+  QVERIFY(QString::fromStdString(p->lastError()->toString()).contains(QStringLiteral("no-such-bow")));
 }
 
 void ProtocolControllerTest::showRowZoomsAndPlacesTheCursors() {

@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "core/io/session_reader.h"
+#include "core/model/calibration_json.h"
 #include "report/report.h"
 #include "ui/controllers/session_controller.h"
 #include "ui/controllers/tools_controller.h"
@@ -146,6 +147,12 @@ void ProtocolController::setBowPath(const QString& path) {
   emit optionsChanged();
 }
 
+void ProtocolController::setBowCalibrationPath(const QString& path) {
+  if (bow_calibration_path_ == path) return;
+  bow_calibration_path_ = path;
+  emit optionsChanged();
+}
+
 QString ProtocolController::blocker() const {
   if (!sessions_->current()) return tr("Open a session first.");
   const pipeline::ProcessingOptions& p = processing_->options();
@@ -179,10 +186,11 @@ bool ProtocolController::run() {
   const SensorProfile profile = p.profile;
   const protocols::ProtocolRunOptions options = options_;
   const std::string bow_path = bow_path_.toStdString();
+  const std::string bow_calibration_path = bow_calibration_path_.toStdString();
   const std::string file = session->session->source_path;
 
   job_.start<std::shared_ptr<const protocols::ProtocolOutcome>>(
-      [session, session_options, calibration, profile, options, bow_path,
+      [session, session_options, calibration, profile, options, bow_path, bow_calibration_path,
        file](const ProgressCallback& progress)
           -> Result<std::shared_ptr<const protocols::ProtocolOutcome>> {
         const auto named = [](Error e, const std::string& name) {
@@ -196,9 +204,16 @@ bool ProtocolController::run() {
         protocols::ProtocolRunOptions run_options = options;
         std::optional<protocols::ProtocolSession> bow;
         if (!bow_path.empty() && options.protocol == protocols::Protocol::kArchery) {
+          std::optional<Calibration> bow_calibration = calibration;
+          if (!bow_calibration_path.empty()) {
+            auto c = readCalibrationFile(bow_calibration_path);
+            if (!c) return c.error();
+            bow_calibration = std::move(*c);
+          }
           auto bow_session = io::readSession(bow_path);
           if (!bow_session) return bow_session.error();
-          auto b = protocols::prepareSession(*bow_session, calibration, profile, session_options);
+          auto b =
+              protocols::prepareSession(*bow_session, bow_calibration, profile, session_options);
           if (!b) return named(b.error(), bow_path);
           bow = std::move(*b);
           run_options.bow = &*bow;

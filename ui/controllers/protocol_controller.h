@@ -57,11 +57,13 @@ class ProtocolController : public QObject {
   const protocols::ProtocolRunOptions& options() const { return options_; }
   void setOptions(const protocols::ProtocolRunOptions& options);
   void setProtocol(protocols::Protocol protocol);
-  // Archery with a second medallion on the bow: its session file ("" = none). Calibrated
-  // with the processing's calibration, as `geste protocol --bow` does without
-  // --bow-calibration.
+  // Archery with a second medallion on the bow: its session file ("" = none).
   const QString& bowPath() const { return bow_path_; }
   void setBowPath(const QString& path);
+  // The bow medallion's own calibration file ("" = the processing's calibration), as
+  // `geste protocol --bow-calibration`: the two sensors are two devices.
+  const QString& bowCalibrationPath() const { return bow_calibration_path_; }
+  void setBowCalibrationPath(const QString& path);
 
   // Why no run can start now, in the user's words ("" when one can).
   QString blocker() const;
@@ -105,6 +107,7 @@ class ProtocolController : public QObject {
   ToolsController* tools_;
   protocols::ProtocolRunOptions options_;
   QString bow_path_;
+  QString bow_calibration_path_;
   std::shared_ptr<const protocols::ProtocolOutcome> outcome_;
   std::shared_ptr<const LoadedSession> outcome_session_;  // the session outcome_ is of
   std::optional<Error> last_error_;

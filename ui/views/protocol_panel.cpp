@@ -57,6 +57,7 @@ ProtocolPanel::ProtocolPanel(ProtocolController* controller, QWidget* parent)
       max_jerk_(spinBox(0.1, 10000.0, 1, 1.0, tr(" m/s³"), this)),
       start_marker_(spinBox(kNoStartMarker, 1e6, 3, 0.1, tr(" s"), this)),
       bow_(new QPushButton(this)),
+      bow_calibration_(new QPushButton(this)),
       run_(new QPushButton(tr("&Run"), this)),
       progress_(new ProgressStrip({tr("Stop this protocol run; the table shown stays"), 0, 120},
                                   this)),
@@ -84,6 +85,8 @@ ProtocolPanel::ProtocolPanel(ProtocolController* controller, QWidget* parent)
   min_hold_->setToolTip(tr("A hold counts when it lasts at least this long"));
   max_jerk_->setToolTip(tr("A draw is smooth when the jerk RMS of its last second stays "
                            "below this (lower is smoother)"));
+  bow_calibration_->setToolTip(tr("The bow medallion's own calibration; without one, the "
+                                  "processing's calibration is used for both"));
   start_marker_->setSpecialValueText(tr("none"));
   start_marker_->setToolTip(tr("The time of the start signal, in session time: adds the "
                                "reaction time"));
@@ -96,6 +99,7 @@ ProtocolPanel::ProtocolPanel(ProtocolController* controller, QWidget* parent)
   form_->addRow(tr("Minimum hold"), min_hold_);
   form_->addRow(tr("Smooth draw up to"), max_jerk_);
   form_->addRow(tr("Bow sensor"), bow_);
+  form_->addRow(tr("Bow calibration"), bow_calibration_);
   form_->addRow(tr("Start signal"), start_marker_);
 
   run_->setObjectName(QStringLiteral("runProtocol"));
@@ -151,6 +155,7 @@ ProtocolPanel::ProtocolPanel(ProtocolController* controller, QWidget* parent)
     connect(box, &QDoubleSpinBox::valueChanged, this, [this] { applyOptions(); });
   }
   connect(bow_, &QPushButton::clicked, this, &ProtocolPanel::chooseBow);
+  connect(bow_calibration_, &QPushButton::clicked, this, &ProtocolPanel::chooseBowCalibration);
   connect(run_, &QPushButton::clicked, controller_, [this] {
     if (!controller_->run()) {
       error_->setText(controller_->blocker());
@@ -192,6 +197,9 @@ void ProtocolPanel::showOptions() {
   start_marker_->setValue(o.cyclic.start_marker_s.value_or(kNoStartMarker));
   const QString bow = QFileInfo(controller_->bowPath()).fileName();
   bow_->setText(bow.isEmpty() ? tr("None: choose a session…") : bow);
+  const QString bow_calibration = QFileInfo(controller_->bowCalibrationPath()).fileName();
+  bow_calibration_->setText(bow_calibration.isEmpty() ? tr("The processing's: choose a file…")
+                                                      : bow_calibration);
   const bool lifting = o.protocol == protocols::Protocol::kLifting;
   const bool archery = o.protocol == protocols::Protocol::kArchery;
   form_->setRowVisible(mass_, lifting);
@@ -199,6 +207,7 @@ void ProtocolPanel::showOptions() {
   form_->setRowVisible(min_hold_, o.protocol == protocols::Protocol::kHolds);
   form_->setRowVisible(max_jerk_, archery);
   form_->setRowVisible(bow_, archery);
+  form_->setRowVisible(bow_calibration_, archery && !controller_->bowPath().isEmpty());
   form_->setRowVisible(start_marker_, o.protocol == protocols::Protocol::kCyclic);
   showing_ = false;
 }
@@ -277,6 +286,14 @@ void ProtocolPanel::chooseBow() {
       tr("Sessions (*.txt *.lvm *.csv);;All files (*)"));
   // Cancel clears it: the pair is optional and a button is the only way to drop it.
   controller_->setBowPath(path);
+}
+
+void ProtocolPanel::chooseBowCalibration() {
+  const QString path = QFileDialog::getOpenFileName(
+      this, tr("The bow medallion's calibration"), QFileInfo(controller_->bowPath()).path(),
+      tr("Calibrations (*.json);;All files (*)"));
+  // Cancel goes back to the processing's calibration.
+  controller_->setBowCalibrationPath(path);
 }
 
 void ProtocolPanel::exportTable() {

@@ -39,6 +39,7 @@ class ProtocolPanel : public QWidget {
   QDoubleSpinBox* maxJerkBox() const { return max_jerk_; }
   QDoubleSpinBox* startMarkerBox() const { return start_marker_; }
   QPushButton* bowButton() const { return bow_; }
+  QPushButton* bowCalibrationButton() const { return bow_calibration_; }
   QPushButton* runButton() const { return run_; }
   QTableWidget* table() const { return table_; }
   QLabel* summaryLabel() const { return summary_; }
@@ -61,6 +62,7 @@ class ProtocolPanel : public QWidget {
   void showOutcome();
   void applyOptions();
   void chooseBow();
+  void chooseBowCalibration();
   void exportTable();
   void writeReport();
 
@@ -73,6 +75,7 @@ class ProtocolPanel : public QWidget {
   QDoubleSpinBox* max_jerk_;
   QDoubleSpinBox* start_marker_;
   QPushButton* bow_;
+  QPushButton* bow_calibration_;
   QPushButton* run_;
   ProgressStrip* progress_;
   QLabel* error_;
