@@ -207,6 +207,7 @@ void ProtocolControllerTest::archeryPairIsAlignedOnTheRelease() {
   p->setBowPath(sample("no-such-bow.txt"));
   QVERIFY(runAndWait(p));
   QVERIFY(p->lastError().has_value());
+  QVERIFY(p->outcome() == nullptr);  // the pair's table is not shown beside the error
   QVERIFY(QString::fromStdString(p->lastError()->toString()).contains(QStringLiteral("no-such-bow")));
 }
 

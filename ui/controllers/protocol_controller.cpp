@@ -118,6 +118,9 @@ ProtocolController::ProtocolController(SessionController* sessions, ProcessingSt
   connect(sessions_, &SessionController::loaded, this, &ProtocolController::sessionLoaded);
   connect(&job_, &BackgroundJob::started, this, &ProtocolController::started);
   connect(&job_, &BackgroundJob::failed, this, [this](const Error& error) {
+    // The old table was of other choices: showing it beside the error would mislead.
+    outcome_.reset();
+    outcome_session_.reset();
     last_error_ = error;
     emit failed(error);
     emit outcomeChanged();

@@ -94,7 +94,7 @@ ProtocolPanel::ProtocolPanel(ProtocolController* controller, QWidget* parent)
                       "the hand − bow differential"));
 
   form_->addRow(tr("Protocol"), protocol_);
-  form_->addRow(tr("Load"), mass_);
+  form_->addRow(tr("Load mass"), mass_);
   form_->addRow(tr("Guide"), axis_);
   form_->addRow(tr("Minimum hold"), min_hold_);
   form_->addRow(tr("Smooth draw up to"), max_jerk_);
