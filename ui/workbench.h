@@ -27,11 +27,13 @@ class AcquisitionController;
 class CalibrationController;
 class CalibrationLibrary;
 class ExportController;
+class FeedbackController;
 class ImportController;
 class LanguageController;
 class ProcessingController;
 class ProcessingState;
 class ProjectController;
+class ProtocolController;
 class TimeWindow;
 class ToolsController;
 
@@ -57,6 +59,9 @@ class Workbench : public QObject {
   ProjectController* projects() const { return projects_; }
   // The live acquisition (sources, live pipeline, recording) of Acquisition > Live.
   AcquisitionController* acquisitions() const { return acquisitions_; }
+  // The coach's protocols over the opened session, and the feedback rules run over it.
+  ProtocolController* protocols() const { return protocols_; }
+  FeedbackController* feedback() const { return feedback_; }
   // The application's language (one per process: it installs the translators).
   LanguageController* languages() const;
 
@@ -74,6 +79,8 @@ class Workbench : public QObject {
   ExportController* exports_;
   ProjectController* projects_;
   AcquisitionController* acquisitions_;
+  ProtocolController* protocols_;
+  FeedbackController* feedback_;
 };
 
 }  // namespace geste::app
