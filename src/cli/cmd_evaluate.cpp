@@ -18,6 +18,7 @@
 #include "core/fusion/evaluation.h"
 #include "core/fusion/orientation_filter.h"
 #include "core/io/hdf5/broad_reader.h"
+#include "core/pipeline/fusion_evaluation.h"
 #include "core/pipeline/process.h"
 
 namespace geste::cli {
@@ -52,16 +53,8 @@ int runEvaluate(const EvaluateCommandOptions& o) {
   processing.contents.calibrated = false;
   auto result = pipeline::process(io::sessionFromBroadTrial(*trial), processing);
   if (!result) return reportError(result.error());
-  if (result->size() != trial->opt_quat_enu.size()) {
-    return reportError(Error::processing("the estimate has " + std::to_string(result->size()) +
-                                         " samples, the trial " +
-                                         std::to_string(trial->opt_quat_enu.size())));
-  }
-  std::vector<fusion::Quaternion> enu(result->size());
-  for (std::size_t i = 0; i < enu.size(); ++i) {
-    enu[i] = fusion::nwuToEnu({result->q_w[i], result->q_x[i], result->q_y[i], result->q_z[i]});
-  }
-  auto errors = fusion::scoreOrientation(enu, trial->opt_quat_enu, trial->movement);
+  auto errors =
+      pipeline::scoreAgainstReference(*result, trial->opt_quat_enu, trial->movement);
   if (!errors) {
     Error e = errors.error();
     e.file = o.file;
