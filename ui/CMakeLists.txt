@@ -16,9 +16,10 @@ set_target_properties(geste_app PROPERTIES AUTOMOC ON)
 target_include_directories(geste_app PUBLIC "${PROJECT_SOURCE_DIR}" "${PROJECT_SOURCE_DIR}/src")
 # The pipeline (and through it every core module), the calibration fits, the Eq. 9
 # uncertainty; nlohmann-json for the calibration files' extra keys; MATLAB .mat through
-# Debian's matio; SVG of the plots (QSvgGenerator), PDF (QPdfWriter, in Qt6::Gui).
+# Debian's matio; SVG of the plots (QSvgGenerator), PDF (QPdfWriter, in Qt6::Gui); BROAD
+# trials (HDF5) through geste_io_hdf5, the one target that links libhdf5.
 target_link_libraries(geste_app PUBLIC
-  geste_io geste_pipeline geste_calibration geste_analysis nlohmann_json::nlohmann_json
+  geste_io geste_io_hdf5 geste_pipeline geste_calibration geste_analysis nlohmann_json::nlohmann_json
   PkgConfig::MATIO Qt6::Widgets Qt6::Charts Qt6::Concurrent Qt6::Svg)
 # French and English, built into the app as :/i18n/geste_<lang>.qm (LanguageController).
 # `ninja geste_app_lupdate` refreshes the .ts files from the sources.

@@ -9,7 +9,12 @@
 // Wiring done here (the order matters only where said):
 // - a loaded session resets the cursors and markers (they meant the old session's times),
 //   lets the calibration choose the bundled samples' calibration, then starts a processing run;
-// - every processing result gives the 3-D view's attitude source to the tools.
+// - a session of a digital 9-axis IMU (gyroscope channels, readings in physical units: a BROAD
+//   trial, a phone's CSV) switches to the generic profile and the 9-axis fusion; a session
+//   without a gyroscope leaves the fusion (it cannot run) and, when the profile was switched
+//   for an IMU, returns to the medallion's;
+// - every processing result gives the 3-D view's attitude source to the tools, and a fusion
+//   result is scored against the session's orientation reference (EvaluationController).
 //
 // A new feature (the live acquisition, the guided calibration, feedback) adds its controller
 // here and its views in MainWindow (docs/architecture.md).
@@ -22,6 +27,7 @@ namespace geste::app {
 
 class CalibrationController;
 class CalibrationLibrary;
+class EvaluationController;
 class ExportController;
 class ImportController;
 class LanguageController;
@@ -35,10 +41,11 @@ class Workbench : public QObject {
   Q_OBJECT
 
  public:
-  // Reads sessions with io::readSession.
+  // Reads sessions with readSessionFile (io::readSession; an HDF5 file is a BROAD trial).
   explicit Workbench(QObject* parent = nullptr);
   // Reads sessions with `loader` (tests: instant, slow, failing or by path).
   explicit Workbench(SessionController::Loader loader, QObject* parent = nullptr);
+  explicit Workbench(SessionController::FileLoader loader, QObject* parent = nullptr);
   ~Workbench() override;
 
   SessionController* sessions() const { return sessions_; }
@@ -47,6 +54,7 @@ class Workbench : public QObject {
   ImportController* imports() const { return imports_; }
   ProcessingState* processingState() const { return processing_state_; }
   ProcessingController* processing() const { return processing_; }
+  EvaluationController* evaluations() const { return evaluations_; }
   CalibrationLibrary* calibrationLibrary() const { return calibration_library_; }
   CalibrationController* calibrations() const { return calibrations_; }
   ExportController* exports() const { return exports_; }
@@ -56,6 +64,7 @@ class Workbench : public QObject {
 
  private:
   void connectParts();
+  void adaptOptionsToSession(const Session& session);
 
   SessionController* sessions_;
   TimeWindow* time_window_;
@@ -63,10 +72,12 @@ class Workbench : public QObject {
   ImportController* imports_;
   ProcessingState* processing_state_;
   ProcessingController* processing_;
+  EvaluationController* evaluations_;
   CalibrationLibrary* calibration_library_;
   CalibrationController* calibrations_;
   ExportController* exports_;
   ProjectController* projects_;
+  bool profile_set_for_imu_ = false;  // the generic profile was chosen for an IMU session
 };
 
 }  // namespace geste::app

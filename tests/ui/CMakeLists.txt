@@ -44,7 +44,7 @@ endforeach()
 # Export tests compare the workbench's files with the CLI's byte for byte: they
 # run the geste binary built here, so it is built first and its path compiled in.
 if(TARGET geste)
-  foreach(suite geste_app_export_csv_test geste_app_workbench_e2e_test)
+  foreach(suite geste_app_export_csv_test geste_app_workbench_e2e_test geste_app_fusion_mode_test)
     if(TARGET ${suite})
       target_compile_definitions(${suite} PRIVATE GESTE_CLI="$<TARGET_FILE:geste>")
       add_dependencies(${suite} geste)

@@ -7,7 +7,9 @@
 
 #include "ui/controllers/session_controller.h"
 #include "ui/dialogs/import_dialog.h"
+#include "ui/dialogs/session_dialogs.h"
 #include "ui/models/recent_files.h"
+#include "core/io/hdf5/broad_reader.h"
 
 namespace geste::app {
 
@@ -28,11 +30,17 @@ bool ImportController::needsRate(const Error& error) {
 
 void ImportController::chooseAndImport() {
   auto* files = new QFileDialog(window_, tr("Import a session"), QString(),
-                                tr("Sessions (*.txt *.lvm *.csv *.tsv *.dat);;All files (*)"));
+                                sessionFileFilter());
   files->setAttribute(Qt::WA_DeleteOnClose);
   files->setFileMode(QFileDialog::ExistingFile);
-  connect(files, &QFileDialog::fileSelected, this,
-          [this](const QString& p) { showImportDialog(p); });
+  connect(files, &QFileDialog::fileSelected, this, [this](const QString& p) {
+    // An HDF5 trial has no columns to map: its datasets say what each is.
+    if (io::looksLikeHdf5(p.toStdString())) {
+      sessions_->open(p);
+    } else {
+      showImportDialog(p);
+    }
+  });
   files->open();
 }
 

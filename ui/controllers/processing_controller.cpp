@@ -81,6 +81,7 @@ void ProcessingController::setSession(std::shared_ptr<const LoadedSession> sessi
   session_ = std::move(session);
   last_error_.reset();
   state_->clearRun();  // the old result belongs to the old session's time axis
+  emit sessionChanged();
   schedule();
 }
 
@@ -89,6 +90,7 @@ void ProcessingController::clearSession() {
   session_.reset();
   last_error_.reset();
   state_->clearRun();
+  emit sessionChanged();
 }
 
 void ProcessingController::schedule() { debounce_.start(); }

@@ -79,6 +79,8 @@ class ProcessingController : public QObject {
   void failed(const geste::Error& error);
   void cancelled();
   void blocked(const QString& reason);
+  // setSession / clearSession: what the panel offers may change (the fusion needs a gyroscope).
+  void sessionChanged();
 
  private:
   void onBandsWanted(bool wanted);

@@ -1,5 +1,7 @@
 #include "ui/controllers/session_controller.h"
 
+#include "core/io/hdf5/broad_reader.h"
+
 namespace geste::app {
 
 namespace {
@@ -7,14 +9,38 @@ namespace {
 constexpr double kReadShare = 0.95;
 }  // namespace
 
+Result<SessionFile> readSessionFile(const std::string& path, const io::ReadOptions& options) {
+  if (io::looksLikeHdf5(path)) {
+    auto trial = io::readBroadTrial(path);
+    if (!trial) return trial.error();
+    if (!reportProgress(options.progress, 1.0)) return Error::cancelled();
+    SessionFile file{io::sessionFromBroadTrial(*trial), nullptr};
+    auto reference = std::make_shared<OrientationReference>();
+    reference->quat_enu = std::move(trial->opt_quat_enu);
+    reference->scored = std::move(trial->movement);
+    file.reference = std::move(reference);
+    return file;
+  }
+  auto session = io::readSession(path, options);
+  if (!session) return session.error();
+  return SessionFile{std::move(*session), nullptr};
+}
+
 SessionController::SessionController(QObject* parent)
-    : SessionController(
-          [](const std::string& path, const io::ReadOptions& options) {
-            return io::readSession(path, options);
-          },
-          parent) {}
+    : SessionController(FileLoader(&readSessionFile), parent) {}
 
 SessionController::SessionController(Loader loader, QObject* parent)
+    : SessionController(
+          FileLoader([loader = std::move(loader)](
+                         const std::string& path,
+                         const io::ReadOptions& options) -> Result<SessionFile> {
+            auto session = loader(path, options);
+            if (!session) return session.error();
+            return SessionFile{std::move(*session), nullptr};
+          }),
+          parent) {}
+
+SessionController::SessionController(FileLoader loader, QObject* parent)
     : QObject(parent), loader_(std::move(loader)) {
   qRegisterMetaType<std::shared_ptr<const LoadedSession>>();
   connect(&job_, &BackgroundJob::progress, this, &SessionController::progress);
@@ -53,10 +79,11 @@ void SessionController::start(const QString& path, io::ReadOptions options) {
       [loader = loader_, file, options = std::move(options)](
           const ProgressCallback& progress) mutable -> Result<std::shared_ptr<const LoadedSession>> {
         options.progress = subProgress(progress, 0.0, kReadShare);
-        Result<Session> read = loader(file, options);
+        Result<SessionFile> read = loader(file, options);
         if (!read) return read.error();
-        auto session = std::make_shared<const Session>(std::move(read).value());
-        return prepareForPlotting(std::move(session), subProgress(progress, kReadShare, 1.0));
+        auto session = std::make_shared<const Session>(std::move(read->session));
+        return prepareForPlotting(std::move(session), subProgress(progress, kReadShare, 1.0),
+                                  std::move(read->reference));
       },
       [this, kept = std::move(kept)](std::shared_ptr<const LoadedSession> session) {
         current_ = std::move(session);

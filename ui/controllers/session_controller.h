@@ -1,7 +1,8 @@
 #pragma once
 // SessionController owns the loading of sessions: it reads the file on a worker thread
-// (io::readSession, or an injected loader in tests), builds the plot pyramids there too, and
-// reports progress, the loaded session, a failure or a cancellation back on the GUI thread.
+// (readSessionFile: io::readSession, or the BROAD reader for an HDF5 trial with its optical
+// truth; or an injected loader in tests), builds the plot pyramids there too, and reports
+// progress, the loaded session, a failure or a cancellation back on the GUI thread.
 //
 // The work runs as a BackgroundJob (one at a time, a newer open() supersedes an older one,
 // progress throttled, no exception leaves the worker); the destructor waits for it.
@@ -29,9 +30,13 @@ class SessionController : public QObject {
   // returns false once the load is cancelled. Must be safe to call from any thread.
   using Loader =
       std::function<Result<Session>(const std::string& path, const io::ReadOptions& options)>;
+  // The same, with what the file brings beside the session (an orientation reference).
+  using FileLoader =
+      std::function<Result<SessionFile>(const std::string& path, const io::ReadOptions& options)>;
 
-  explicit SessionController(QObject* parent = nullptr);  // reads with io::readSession
+  explicit SessionController(QObject* parent = nullptr);  // reads with readSessionFile
   explicit SessionController(Loader loader, QObject* parent = nullptr);
+  explicit SessionController(FileLoader loader, QObject* parent = nullptr);
   ~SessionController() override;
 
   bool isLoading() const { return job_.isRunning(); }
@@ -70,11 +75,16 @@ class SessionController : public QObject {
  private:
   void start(const QString& path, io::ReadOptions options);
 
-  Loader loader_;
+  FileLoader loader_;
   OpenGuard guard_;
   std::shared_ptr<const LoadedSession> current_;
   io::ReadOptions current_options_;  // of current_
   BackgroundJob job_;
 };
+
+// The workbench's reader, the CLI's choice of reader: an HDF5 file is a BROAD trial (its IMU as
+// a session, its optical orientation and `movement` as the reference; the read options do not
+// apply), anything else io::readSession with `options`.
+Result<SessionFile> readSessionFile(const std::string& path, const io::ReadOptions& options);
 
 }  // namespace geste::app

@@ -21,7 +21,8 @@ namespace geste::app {
 
 namespace {
 
-const char* const kCanonicalRoles[] = {"time", "ax", "ay", "az", "hx", "hy", "hz", "vcc", "-"};
+const char* const kCanonicalRoles[] = {"time", "ax", "ay", "az", "gx", "gy", "gz",
+                                       "hx", "hy", "hz", "vcc", "-"};
 
 QString formatName(const std::string& format) {
   if (format == "ni-text") return ImportDialog::tr("NI text");

@@ -14,7 +14,8 @@ QString tr(const char* text) { return QCoreApplication::translate("SessionDialog
 }  // namespace
 
 QString sessionFileFilter() {
-  return tr("Sessions (*.txt *.lvm *.csv *.tsv *.dat);;All files (*)");
+  return tr("Sessions (*.txt *.lvm *.csv *.tsv *.dat *.hdf5 *.h5);;BROAD trials (*.hdf5 *.h5);;"
+            "All files (*)");
 }
 
 void showOpenSessionDialog(QWidget* parent, SessionController* sessions) {
@@ -34,7 +35,7 @@ QString adviceFor(const Error& error) {
     case ErrorKind::kInput:
       return tr(
           "Geste reads NI text (.txt), LabVIEW .lvm and CSV sessions with one column per "
-          "channel. Open the file in a text editor at the line and column shown to see "
+          "channel, and BROAD trials (HDF5: imu_acc, imu_gyr, imu_mag, opt_quat, movement). Open the file in a text editor at the line and column shown to see "
           "what is wrong; the geste command line's --rate and --columns options read files "
           "without a time column or channel names.");
     case ErrorKind::kProcessing:

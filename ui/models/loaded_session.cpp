@@ -2,6 +2,8 @@
 
 #include <string>
 
+#include "core/fusion/imu_from_session.h"
+
 namespace geste::app {
 
 Status checkPlottable(const Session& session) {
@@ -26,10 +28,18 @@ Status checkPlottable(const Session& session) {
 }
 
 Result<std::shared_ptr<const LoadedSession>> prepareForPlotting(
-    std::shared_ptr<const Session> session, const ProgressCallback& progress) {
+    std::shared_ptr<const Session> session, const ProgressCallback& progress,
+    std::shared_ptr<const OrientationReference> reference) {
   if (Status plottable = checkPlottable(*session); !plottable) return plottable.error();
+  if (reference && (reference->quat_enu.size() != session->rows() ||
+                    reference->scored.size() != session->rows())) {
+    return Error::processing("the orientation reference has " +
+                             std::to_string(reference->quat_enu.size()) + " samples for " +
+                             std::to_string(session->rows()) + " IMU samples");
+  }
   auto loaded = std::make_shared<LoadedSession>();
   loaded->session = session;
+  loaded->reference = std::move(reference);
   const std::size_t count = session->channels.size();
   loaded->pyramids.reserve(count);
   for (std::size_t i = 0; i < count; ++i) {
@@ -41,6 +51,16 @@ Result<std::shared_ptr<const LoadedSession>> prepareForPlotting(
   }
   if (!reportProgress(progress, 1.0)) return Error::cancelled();
   return std::shared_ptr<const LoadedSession>(std::move(loaded));
+}
+
+bool hasGyroscope(const Session& session) {
+  return session.find("gx") != nullptr && session.find("gy") != nullptr &&
+         session.find("gz") != nullptr;
+}
+
+bool readsPhysicalUnits(const Session& session) {
+  const Channel* ax = session.find("ax");
+  return ax != nullptr && !ax->unit.empty() && fusion::accelerationScale(ax->unit).ok();
 }
 
 }  // namespace geste::app

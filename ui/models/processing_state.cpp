@@ -24,6 +24,16 @@ bool sameFilter(const pipeline::FilterOptions& a, const pipeline::FilterOptions&
          a.order == b.order && a.zero_phase == b.zero_phase;
 }
 
+// The fusion choices the workbench edits; the filters' fine parameters are the defaults the
+// CLI has too, or a project's.
+bool sameFusion(const pipeline::FusionModeOptions& a, const pipeline::FusionModeOptions& b) {
+  return a.filter.filter == b.filter.filter &&
+         a.filter.use_magnetometer == b.filter.use_magnetometer &&
+         a.gyro_calibration == b.gyro_calibration && a.units.acc_unit == b.units.acc_unit &&
+         a.units.gyr_unit == b.units.gyr_unit && a.units.mag_unit == b.units.mag_unit &&
+         a.kinematics == b.kinematics && a.zero_velocity_updates == b.zero_velocity_updates;
+}
+
 // A string value of the calibration's extra keys (raw JSON text), "" when absent or not a
 // string.
 QString extraText(const ExtraJson& extra, const char* key) {
@@ -89,6 +99,18 @@ void ProcessingState::setFilter(const pipeline::FilterOptions& filter) {
 void ProcessingState::setMass(std::optional<double> mass_kg) {
   if (options_.mass_kg == mass_kg) return;
   options_.mass_kg = mass_kg;
+  emit optionsChanged();
+}
+
+void ProcessingState::setProfile(const SensorProfile& profile) {
+  if (options_.profile.name == profile.name) return;
+  options_.profile = profile;
+  emit optionsChanged();
+}
+
+void ProcessingState::setFusion(const pipeline::FusionModeOptions& fusion) {
+  if (sameFusion(options_.fusion, fusion)) return;
+  options_.fusion = fusion;
   emit optionsChanged();
 }
 

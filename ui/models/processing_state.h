@@ -73,6 +73,10 @@ class ProcessingState : public QObject {
   void setNorth(earth::NorthReference north);
   void setFilter(const pipeline::FilterOptions& filter);
   void setMass(std::optional<double> mass_kg);
+  // The sensor profile: the medallion's voltages, or a digital IMU's physical readings.
+  void setProfile(const SensorProfile& profile);
+  // The 9-axis fusion's choices (filter, 6D, gyro calibration and unit, velocity and position).
+  void setFusion(const pipeline::FusionModeOptions& fusion);
 
   const std::optional<Calibration>& calibration() const { return options_.calibration; }
   const CalibrationSource& calibrationSource() const { return source_; }

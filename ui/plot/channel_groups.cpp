@@ -16,8 +16,10 @@ struct MedallionGroup {
   std::array<std::string_view, 3> names;
 };
 
-constexpr std::array<MedallionGroup, 3> kMedallionGroups = {{
+// The medallion's sensors, and the gyroscope of a 9-axis IMU (or of a medallion with one).
+constexpr std::array<MedallionGroup, 4> kMedallionGroups = {{
     {QT_TRANSLATE_NOOP("ChannelGroups", "Accelerometer"), {"ax", "ay", "az"}},
+    {QT_TRANSLATE_NOOP("ChannelGroups", "Gyroscope"), {"gx", "gy", "gz"}},
     {QT_TRANSLATE_NOOP("ChannelGroups", "Magnetometer"), {"hx", "hy", "hz"}},
     {QT_TRANSLATE_NOOP("ChannelGroups", "Supply"), {"vcc", "", ""}},
 }};
@@ -50,9 +52,9 @@ QString groupAxisTitle(const Session& session, const std::vector<PlotChannel>& c
 }  // namespace
 
 QColor channelColour(const std::string& name) {
-  // "ax".."hz" and names ending in a separated component ("gyro_x", "Acc X").
+  // "ax".."hz", "gx".."gz" and names ending in a separated component ("gyro_x", "Acc X").
   char axis = 0;
-  if (name.size() == 2 && isMedallionName(name)) {
+  if (name.size() == 2 && (isMedallionName(name) || name[0] == 'g')) {
     axis = name[1];
   } else if (name.size() >= 2) {
     const char sep = name[name.size() - 2];
@@ -90,6 +92,10 @@ QString valueAxisTitle(const QString& unit) {
     quantity = tr("Magnetic field");
   } else if (unit == QLatin1String("deg") || unit == QLatin1String("°")) {
     quantity = tr("Angle");
+  } else if (unit == QLatin1String("rad/s") || unit == QLatin1String("deg/s") ||
+             unit == QLatin1String("°/s") || unit == QLatin1String("dps") ||
+             unit == QLatin1String("rps")) {
+    quantity = tr("Angular rate");
   }
   return QStringLiteral("%1 (%2)").arg(quantity, shown);
 }

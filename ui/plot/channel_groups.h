@@ -1,6 +1,7 @@
 #pragma once
 // Which channels share a chart and how they look: the medallion's accelerometer (ax ay az),
-// magnetometer (hx hy hz) and supply (vcc) each get one chart, any other channel its own.
+// magnetometer (hx hy hz) and supply (vcc), and an IMU's gyroscope (gx gy gz) each get one
+// chart, any other channel its own.
 // Colours follow docs/workbench.md everywhere: x red, y green, z blue, scalars and norms dark grey.
 
 #include <QColor>
@@ -36,7 +37,8 @@ std::vector<ChannelGroup> groupChannels(const Session& session);
 // axis colour, anything else dark grey.
 QColor channelColour(const std::string& name);
 
-// "Voltage (V)", "Acceleration (m/s²)", "Magnetic field (µT)", "Value (unit)", "Value".
+// "Voltage (V)", "Acceleration (m/s²)", "Angular rate (rad/s)", "Magnetic field (µT)",
+// "Value (unit)", "Value".
 QString valueAxisTitle(const QString& unit);
 
 }  // namespace geste::app

@@ -29,6 +29,8 @@ QString plotGroupName(PlotGroup group) {
       return tr("Velocity and position");
     case PlotGroup::kForcePower:
       return tr("Force and power");
+    case PlotGroup::kAngularRate:
+      return tr("Angular rate and gyro bias");
   }
   return QString();
 }
@@ -49,6 +51,8 @@ QString plotGroupSettingsKey(PlotGroup group) {
       return QStringLiteral("kinematics");
     case PlotGroup::kForcePower:
       return QStringLiteral("force_power");
+    case PlotGroup::kAngularRate:
+      return QStringLiteral("angular_rate");
   }
   return QString();
 }
@@ -153,6 +157,7 @@ QString number(double value, int decimals) { return QLocale().toString(value, 'f
 
 void addCharts(ChartBuilder& b, const pipeline::ProcessingResult& r, const UncertaintyBounds& u) {
   const bool is_static = r.mode == pipeline::Mode::kStatic;
+  const bool is_fusion = r.mode == pipeline::Mode::kFusion;
   const unsigned still = spanBit(SpanKind::kStill);
   const QString deg = tr("Angle (deg)");
   const QString mps2 = tr("Acceleration (m/s²)");
@@ -161,6 +166,13 @@ void addCharts(ChartBuilder& b, const pipeline::ProcessingResult& r, const Uncer
     b.begin(PlotGroup::kAngles, "angles", tr("Attitude"), deg,
             still | spanBit(SpanKind::kMoving) | spanBit(SpanKind::kDisturbed) |
                 spanBit(SpanKind::kNoAttitude));
+    b.curve(tr("roll"), kAxisXColour, r.roll_deg);
+    b.curve(tr("pitch"), kAxisYColour, r.pitch_deg);
+    b.curve(tr("yaw"), kAxisZColour, r.yaw_deg);
+  } else if (is_fusion) {
+    // Z-Y-X angles of the fused quaternion; yaw from magnetic north (9D) or the start (6D).
+    b.begin(PlotGroup::kAngles, "angles", tr("Orientation (fused)"), deg,
+            still | spanBit(SpanKind::kDisturbed));
     b.curve(tr("roll"), kAxisXColour, r.roll_deg);
     b.curve(tr("pitch"), kAxisYColour, r.pitch_deg);
     b.curve(tr("yaw"), kAxisZColour, r.yaw_deg);
@@ -224,6 +236,19 @@ void addCharts(ChartBuilder& b, const pipeline::ProcessingResult& r, const Uncer
     const double reference = r.attitude_references.field_earth_unit.norm();
     b.reference(reference, tr("reference |H| = %1").arg(number(reference, 2)));
   }
+  b.finish();
+
+  // Fusion: the calibrated rate the filter integrated and the filter's running bias estimate.
+  const std::vector<double>* rate[3] = {&r.gyr_x_rps, &r.gyr_y_rps, &r.gyr_z_rps};
+  b.begin(PlotGroup::kAngularRate, "angular_rate", tr("Angular rate (sensor frame)"),
+          tr("Angular rate (rad/s)"), still);
+  for (int k = 0; k < 3; ++k) b.curve(axis_labels[k], kAxisColours[k], *rate[k]);
+  b.finish();
+  const std::vector<double>* bias[3] = {&r.gyro_bias_x_rps, &r.gyro_bias_y_rps,
+                                        &r.gyro_bias_z_rps};
+  b.begin(PlotGroup::kAngularRate, "gyro_bias", tr("Gyroscope bias estimate"),
+          tr("Angular rate (rad/s)"), still);
+  for (int k = 0; k < 3; ++k) b.curve(axis_labels[k], kAxisColours[k], *bias[k]);
   b.finish();
 }
 

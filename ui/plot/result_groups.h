@@ -1,8 +1,8 @@
 #pragma once
-// Which charts show a processing result and how they look (docs/workbench.md): attitude (roll, pitch, yaw,
-// or θ about the free axis), the calibrated acceleration with |G| against g and the field with
+// Which charts show a processing result and how they look (docs/workbench.md): attitude (roll, pitch, yaw
+// — static or fused —, or θ about the free axis), the calibrated acceleration with |G| against g and the field with
 // |H| against its reference (references dashed), the earth-frame acceleration, velocity and
-// position, force and power. x red, y green, z blue; norms dark grey.
+// position, force and power, the fusion's angular rate and gyro bias. x red, y green, z blue; norms dark grey.
 //
 // ResultPlotData is everything the charts of one result need, built once on the worker thread:
 // a min/max pyramid per curve (as the channel charts have), the shaded spans, and the Eq. 9
@@ -40,11 +40,12 @@ enum class PlotGroup : int {
   kEarthAcceleration,  // dynamic: earth-frame acceleration, gravity removed
   kKinematics,         // dynamic: velocity and position
   kForcePower,         // dynamic with a mass: force and power
+  kAngularRate,        // fusion: calibrated angular rate and the filter's gyro bias
 };
 inline constexpr PlotGroup kAllPlotGroups[] = {
     PlotGroup::kAngles,      PlotGroup::kEarthAcceleration, PlotGroup::kKinematics,
-    PlotGroup::kForcePower,  PlotGroup::kAcceleration,      PlotGroup::kField,
-    PlotGroup::kRawVoltages,
+    PlotGroup::kForcePower,  PlotGroup::kAngularRate,       PlotGroup::kAcceleration,
+    PlotGroup::kField,       PlotGroup::kRawVoltages,
 };
 QString plotGroupName(PlotGroup group);       // the View menu's words: "Attitude angles"
 QString plotGroupSettingsKey(PlotGroup group);  // "angles", "raw", ... (QSettings, project)

@@ -35,6 +35,10 @@ std::vector<SpanSet> resultSpans(const pipeline::ProcessingResult& result) {
   std::vector<SpanSet> sets;
   if (!result.static_periods.empty()) {
     sets.push_back({SpanKind::kStill, stillSpans(result.static_periods)});
+  } else if (result.mode == pipeline::Mode::kFusion) {
+    // The fusion's still periods are the filter's rest detection.
+    std::vector<TimeRange> rest = flagSpans(result.flags, pipeline::kFlagRest, result.time);
+    if (!rest.empty()) sets.push_back({SpanKind::kStill, std::move(rest)});
   }
   const std::pair<SpanKind, std::uint8_t> flagged[] = {
       {SpanKind::kMoving, pipeline::kFlagMoving},

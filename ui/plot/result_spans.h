@@ -17,7 +17,7 @@ namespace geste::app {
 
 // What a shaded span means. Bits, so a chart can say which kinds it shows.
 enum class SpanKind : std::uint8_t {
-  kStill = 1 << 0,          // a still period (static_periods): the sensor held still
+  kStill = 1 << 0,          // a still period (static_periods; fusion: kFlagRest)
   kMoving = 1 << 1,         // kFlagMoving: |G| off g, the static angles are not valid there
   kDisturbed = 1 << 2,      // kFlagDisturbed: the field is off (metal nearby)
   kUnconstrained = 1 << 3,  // kFlagUnconstrained: the motion left the free axis

@@ -251,7 +251,7 @@ void MainWindow::createStatusBar() {
 void MainWindow::createActions() {
   Actions& a = actions_;
   a.open = makeAction(tr("&Open…"), QKeySequence::Open,
-                      tr("Open a recorded session (NI text, LabVIEW .lvm, CSV)"), build_);
+                      tr("Open a recorded session (NI text, LabVIEW .lvm, CSV, BROAD HDF5)"), build_);
   a.open->setIcon(style()->standardIcon(QStyle::SP_DialogOpenButton));
   a.import = makeAction(
       tr("&Import…"), QKeySequence(Qt::CTRL | Qt::Key_I),

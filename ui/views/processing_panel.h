@@ -1,10 +1,13 @@
 #pragma once
-// The Processing section of the left panel: the mode (static with TRIAD or Wahba, or dynamic
-// with its free axis and static interval), the site (SiteEditor), the Butterworth low-pass of
+// The Processing section of the left panel: the mode (static with TRIAD or Wahba, dynamic
+// with its free axis and static interval, or — for a session with gyroscope channels — the
+// 9-axis fusion with its filter, 6D/9D, gyro calibration and unit), the site (SiteEditor), the Butterworth low-pass of
 // the results and/or of the readings (cut-off, order, zero phase) and the mass moved. Every
 // edit goes straight into ProcessingState (the ProcessingController re-runs); the section's
 // one-line summary and its message line (why nothing runs, or what failed) follow the state
-// and the controller. Numbers are in the user's locale, units as suffixes.
+// and the controller. Numbers are in the user's locale, units as suffixes. With an
+// EvaluationController, a fusion run of a session with an orientation reference (a BROAD
+// trial) shows its error table: total / heading / inclination RMSE and the samples scored.
 //
 // Filter types: the pipeline filters by low-pass only (pipeline::FilterOptions); `geste
 // filter` has high-, band-pass and band-stop for raw channels, which are not results.
@@ -12,6 +15,7 @@
 #include <QWidget>
 
 #include "core/common/error.h"
+#include "core/pipeline/processing_options.h"
 
 class QCheckBox;
 class QComboBox;
@@ -19,9 +23,11 @@ class QDoubleSpinBox;
 class QLabel;
 class QRadioButton;
 class QSpinBox;
+class QTableWidget;
 
 namespace geste::app {
 
+class EvaluationController;
 class ProcessingController;
 class ProcessingState;
 class SiteEditor;
@@ -31,7 +37,7 @@ class ProcessingPanel : public QWidget {
 
  public:
   ProcessingPanel(ProcessingState* state, ProcessingController* controller,
-                  QWidget* parent = nullptr);
+                  EvaluationController* evaluations = nullptr, QWidget* parent = nullptr);
 
   // The widgets show the state's options (after setOptions: a project reopened).
   void refresh();
@@ -51,12 +57,25 @@ class ProcessingPanel : public QWidget {
   QCheckBox* zeroPhaseBox() const { return zero_phase_; }
   QDoubleSpinBox* massBox() const { return mass_; }
   QLabel* messageLabel() const { return message_; }
+  // The 9-axis fusion's widgets and the error table.
+  QComboBox* fusionFilterBox() const { return fusion_filter_; }
+  QCheckBox* magnetometerBox() const { return use_magnetometer_; }
+  QComboBox* gyroCalibrationBox() const { return gyro_calibration_; }
+  QComboBox* gyroUnitBox() const { return gyro_unit_; }
+  QCheckBox* kinematicsBox() const { return kinematics_; }
+  QTableWidget* errorTable() const { return error_table_; }
+  QLabel* errorNote() const { return error_note_; }
+  QWidget* errorGroup() const { return error_group_; }
+  // The mode the combo box shows.
+  pipeline::Mode shownMode() const;
 
  signals:
   void summaryChanged(const QString& summary);
 
  private:
   void apply();  // widgets -> state
+  void fillModes();  // the modes the session allows (fusion: gx gy gz)
+  void refreshErrors();
   void enableForMode();
   void showMessage(const QString& text, bool is_error);
   void showFailure(const Error& error);
@@ -64,6 +83,7 @@ class ProcessingPanel : public QWidget {
 
   ProcessingState* state_;
   ProcessingController* controller_;
+  EvaluationController* evaluations_;
   QComboBox* mode_;
   QComboBox* method_;
   QComboBox* axis_;
@@ -78,6 +98,16 @@ class ProcessingPanel : public QWidget {
   QDoubleSpinBox* mass_;
   QLabel* message_;
   QWidget* dynamic_rows_;
+  QWidget* method_row_;
+  QWidget* fusion_rows_;
+  QComboBox* fusion_filter_;
+  QCheckBox* use_magnetometer_;
+  QComboBox* gyro_calibration_;
+  QComboBox* gyro_unit_;
+  QCheckBox* kinematics_;
+  QWidget* error_group_;
+  QTableWidget* error_table_;
+  QLabel* error_note_;
 };
 
 }  // namespace geste::app

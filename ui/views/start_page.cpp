@@ -67,8 +67,8 @@ StartPage::StartPage(QWidget* parent, const QString& sample_dir)
   title_font.setPointSizeF(title_font.pointSizeF() * 1.8);
   title->setFont(title_font);
   auto* hint =
-      new QLabel(tr("Open a recorded session (NI text .txt, LabVIEW .lvm or CSV) with File > Open "
-                    "(Ctrl+O), or drop the file anywhere on this window."),
+      new QLabel(tr("Open a recorded session (NI text .txt, LabVIEW .lvm, CSV or a BROAD .hdf5 "
+                    "trial) with File > Open (Ctrl+O), or drop the file anywhere on this window."),
                  this);
   hint->setWordWrap(true);
   hint->setAlignment(Qt::AlignCenter);

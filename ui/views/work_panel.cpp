@@ -33,7 +33,8 @@ WorkPanel::WorkPanel(Workbench* workbench, QWidget* parent)
     : QScrollArea(parent),
       session_label_(new QLabel(tr("No session: open one (File > Open)."))),
       calibration_panel_(new CalibrationPanel(workbench->calibrations())),
-      processing_panel_(new ProcessingPanel(workbench->processingState(), workbench->processing())),
+      processing_panel_(new ProcessingPanel(workbench->processingState(), workbench->processing(),
+                                            workbench->evaluations())),
       session_section_(new PanelSection(tr("Session"), session_label_)),
       calibration_section_(new PanelSection(tr("Calibration"), calibration_panel_)),
       processing_section_(new PanelSection(tr("Processing"), processing_panel_)) {
