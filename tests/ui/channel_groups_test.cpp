@@ -18,6 +18,7 @@ class ChannelGroupsTest : public QObject {
   void initTestCase() { QLocale::setDefault(QLocale(QLocale::English, QLocale::UnitedStates)); }
   void medallionGetsThreeChartsInAxisColours();
   void otherChannelsGetOneChartEach();
+  void gyroscopeGetsItsChartBetweenTheSensors();
   void everyChannelIsPlottedExactlyOnce();
   void axisTitlesCarryTheUnit();
   void summaryReadsLikeUx();
@@ -55,7 +56,31 @@ void ChannelGroupsTest::otherChannelsGetOneChartEach() {
   QCOMPARE(groups[0].title, QStringLiteral("ch1"));
   QCOMPARE(groups[0].value_axis_title, QStringLiteral("Value"));
   QCOMPARE(groups[1].channels[0].colour, kAxisYColour);
-  QCOMPARE(groups[1].value_axis_title, QStringLiteral("Value (deg/s)"));
+  QCOMPARE(groups[1].value_axis_title, QStringLiteral("Angular rate (deg/s)"));
+}
+
+void ChannelGroupsTest::gyroscopeGetsItsChartBetweenTheSensors() {
+  // A 9-axis IMU in the order a logger writes it: gyro first, then acc and field.
+  Session s = test::genericSession(10, 9, 100.0);
+  const char* names[] = {"gx", "gy", "gz", "ax", "ay", "az", "hx", "hy", "hz"};
+  const char* units[] = {"rad/s", "rad/s", "rad/s", "m/s^2", "m/s^2", "m/s^2", "uT", "uT", "uT"};
+  for (int i = 0; i < 9; ++i) {
+    s.channels[static_cast<std::size_t>(i)].name = names[i];
+    s.channels[static_cast<std::size_t>(i)].unit = units[i];
+  }
+  const std::vector<ChannelGroup> groups = groupChannels(s);
+  QCOMPARE(groups.size(), std::size_t{3});
+  QCOMPARE(groups[0].title, QStringLiteral("Accelerometer"));
+  QCOMPARE(groups[1].title, QStringLiteral("Gyroscope"));
+  QCOMPARE(groups[2].title, QStringLiteral("Magnetometer"));
+  QCOMPARE(groups[0].value_axis_title, QStringLiteral("Acceleration (m/s²)"));
+  QCOMPARE(groups[1].value_axis_title, QStringLiteral("Angular rate (rad/s)"));
+  QCOMPARE(groups[2].value_axis_title, QStringLiteral("Magnetic field (µT)"));
+  QCOMPARE(groups[1].channels.size(), std::size_t{3});
+  QCOMPARE(groups[1].channels[0].index, std::size_t{0});  // gx
+  QCOMPARE(groups[1].channels[0].colour, kAxisXColour);
+  QCOMPARE(groups[1].channels[1].colour, kAxisYColour);
+  QCOMPARE(groups[1].channels[2].colour, kAxisZColour);
 }
 
 void ChannelGroupsTest::everyChannelIsPlottedExactlyOnce() {

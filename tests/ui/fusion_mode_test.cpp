@@ -14,6 +14,7 @@
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDir>
+#include <QDockWidget>
 #include <QFile>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -29,6 +30,7 @@
 #include "ui/controllers/processing_controller.h"
 #include "ui/controllers/session_controller.h"
 #include "ui/controllers/tools_controller.h"
+#include "ui/models/cursors.h"
 #include "ui/models/processing_state.h"
 #include "ui/screenshot.h"
 #include "ui/views/channel_chart_view.h"
@@ -156,10 +158,13 @@ void FusionModeTest::broadTrialOpensIntoTheFusion() {
   QVERIFY(o.mode == pipeline::Mode::kFusion);
   QVERIFY(offersFusion(b.panel()->modeBox()));
   QVERIFY(b.panel()->shownMode() == pipeline::Mode::kFusion);
+  QCOMPARE(b.panel()->profileBox()->currentIndex(), 1);  // physical units
   QVERIFY(b.panel()->fusionFilterBox()->isVisible());
   QCOMPARE(b.panel()->fusionFilterBox()->currentText(), QStringLiteral("VQF"));
   QVERIFY(b.panel()->magnetometerBox()->isChecked());
   QVERIFY(b.workbench.processing()->blocker().isEmpty());  // no calibration needed
+  QCOMPARE(b.window.views().calibration_status->text(),
+           QStringLiteral("Calibration: None needed: the readings are in physical units"));
 
   // The result's charts: the fused orientation and the earth-frame acceleration.
   const auto run = b.workbench.processingState()->run();
@@ -188,6 +193,9 @@ void FusionModeTest::broadTrialOpensIntoTheFusion() {
   // docs/screenshots/fusion-mode.png when GESTE_SCREENSHOT_DIR is set.
   const QString dir = qEnvironmentVariable("GESTE_SCREENSHOT_DIR");
   if (!dir.isEmpty()) {
+    b.workbench.tools()->cursors()->setCursorA(100.0);  // the 3-D view at 100 s
+    b.window.resize(1500, 1000);
+    b.window.resizeDocks({b.window.views().work_dock}, {400}, Qt::Horizontal);
     QTest::qWait(600);  // layouts, deferred redraws
     QVERIFY(saveWidgetImage(&b.window, QDir(dir).filePath(QStringLiteral("fusion-mode.png"))));
   }
@@ -281,6 +289,7 @@ void FusionModeTest::medallionSessionIsNotOfferedTheFusion() {
   QCOMPARE(QString::fromStdString(o.profile.name), QStringLiteral("medallion"));
   QVERIFY(!offersFusion(b.panel()->modeBox()));
   QVERIFY(b.panel()->shownMode() == pipeline::Mode::kStatic);
+  QCOMPARE(b.panel()->profileBox()->currentIndex(), 0);  // medallion voltages
   QVERIFY(!b.workbench.evaluations()->hasReference());
   QVERIFY(!b.panel()->errorGroup()->isVisible());
 }

@@ -71,6 +71,7 @@ class ProjectTest : public QObject {
  private slots:
   void initTestCase() { QLocale::setDefault(QLocale(QLocale::English, QLocale::UnitedStates)); }
   void documentRoundTripsEveryField();
+  void fusionOptionsRoundTrip();
   void badFilesAreRefusedNamingTheKey();
   void sourceSameMovedChangedMissing();
   void saveAndReopenGivesTheSameView();
@@ -132,6 +133,35 @@ void ProjectTest::documentRoundTripsEveryField() {
   QVERIFY(minimal->markers.empty());
 }
 
+void ProjectTest::fusionOptionsRoundTrip() {
+  ProjectDocument d = richDocument();
+  d.options.profile = SensorProfile::generic();
+  d.options.mode = pipeline::Mode::kFusion;
+  d.options.fusion.filter.filter = fusion::FilterKind::kMahony;
+  d.options.fusion.filter.use_magnetometer = false;
+  d.options.fusion.gyro_calibration = pipeline::GyroCalibrationMode::kFull;
+  d.options.fusion.units.gyr_unit = "deg/s";
+  d.options.fusion.kinematics = true;
+  auto back = parseProjectJson(projectToJson(d, "/data/projects/p.geste"), "p.geste");
+  QVERIFY2(back.ok(), back.ok() ? "" : back.error().toString().c_str());
+  const pipeline::ProcessingOptions& o = back->options;
+  QCOMPARE(o.profile.name, std::string("generic"));
+  QCOMPARE(o.mode, pipeline::Mode::kFusion);
+  QCOMPARE(o.fusion.filter.filter, fusion::FilterKind::kMahony);
+  QCOMPARE(o.fusion.filter.use_magnetometer, false);
+  QCOMPARE(o.fusion.gyro_calibration, pipeline::GyroCalibrationMode::kFull);
+  QCOMPARE(o.fusion.units.gyr_unit, std::string("deg/s"));
+  QCOMPARE(o.fusion.kinematics, true);
+  auto bad = parseProjectJson(
+      R"({"format":"geste-project","version":1,"source":{"path":"/a.txt","sha256":")" +
+          std::string(64, '0') + R"("},"processing":{"fusion":{"filter":"kalman"}}})",
+      "p.geste");
+  QVERIFY(!bad.ok());
+  QCOMPARE(QString::fromStdString(bad.error().message),
+           QStringLiteral("p.geste: processing.fusion.filter: expected \"vqf\", "
+                          "\"vqf-offline\", \"madgwick\" or \"mahony\", found \"kalman\""));
+}
+
 void ProjectTest::badFilesAreRefusedNamingTheKey() {
   const std::string sha(64, 'a');
   const std::vector<std::pair<std::string, std::string>> cases = {
@@ -143,7 +173,8 @@ void ProjectTest::badFilesAreRefusedNamingTheKey() {
        "p.geste: source.sha256: expected 64 hex digits, found \"12\""},
       {R"({"format":"geste-project","version":1,"source":{"path":"/a","sha256":")" + sha +
            R"("},"processing":{"mode":"sideways"}})",
-       "p.geste: processing.mode: expected \"static\" or \"dynamic\", found \"sideways\""},
+       "p.geste: processing.mode: expected \"static\", \"dynamic\" or \"fusion\", found "
+       "\"sideways\""},
       {R"({"format":"geste-project","version":1,"source":{"path":"/a","sha256":")" + sha +
            R"("},"processing":{"filter":{"order":40}}})",
        "p.geste: processing: "},

@@ -65,6 +65,13 @@ json processingJson(const ProjectDocument& d) {
                  {"zero_phase", o.filter.zero_phase}};
   j["mass_kg"] = optionalNumber(o.mass_kg);
   j["uncertainty_bands"] = d.bands_wanted;
+  // The 9-axis fusion's choices, in the words of geste orientation's flags.
+  j["fusion"] = {{"filter", std::string(fusion::filterName(o.fusion.filter.filter))},
+                 {"magnetometer", o.fusion.filter.use_magnetometer},
+                 {"gyro_calibration",
+                  std::string(pipeline::gyroCalibrationModeName(o.fusion.gyro_calibration))},
+                 {"gyr_unit", o.fusion.units.gyr_unit},
+                 {"kinematics", o.fusion.kinematics}};
   return j;
 }
 
@@ -147,8 +154,10 @@ Status readProcessing(const Reader& rd, const json& j, ProjectDocument& d) {
     o.mode = pipeline::Mode::kStatic;
   } else if (mode == "dynamic") {
     o.mode = pipeline::Mode::kDynamic;
+  } else if (mode == "fusion") {
+    o.mode = pipeline::Mode::kFusion;
   } else {
-    return rd.bad("processing.mode", "\"static\" or \"dynamic\"", json(mode));
+    return rd.bad("processing.mode", "\"static\", \"dynamic\" or \"fusion\"", json(mode));
   }
   GESTE_TRY(method, rd.string(j, "method", "processing.method", "triad"));
   auto m = attitude::parseStaticMethod(method);
@@ -203,11 +212,40 @@ Status readProcessing(const Reader& rd, const json& j, ProjectDocument& d) {
   o.mass_kg = mass;
   GESTE_TRY(bands, rd.boolean(j, "uncertainty_bands", "processing.uncertainty_bands", false));
   d.bands_wanted = bands;
+  GESTE_TRY(fused, rd.object(j, "fusion", "processing.fusion", true));
+  if (fused != nullptr) {
+    GESTE_TRY(kind, rd.string(*fused, "filter", "processing.fusion.filter", "vqf"));
+    auto parsed = fusion::parseFilterKind(kind);
+    if (!parsed) {
+      return rd.bad("processing.fusion.filter",
+                    "\"vqf\", \"vqf-offline\", \"madgwick\" or \"mahony\"", json(kind));
+    }
+    o.fusion.filter.filter = *parsed;
+    GESTE_TRY(mag, rd.boolean(*fused, "magnetometer", "processing.fusion.magnetometer", true));
+    o.fusion.filter.use_magnetometer = mag;
+    GESTE_TRY(gyro, rd.string(*fused, "gyro_calibration", "processing.fusion.gyro_calibration",
+                              "none"));
+    if (gyro == "none") {
+      o.fusion.gyro_calibration = pipeline::GyroCalibrationMode::kNone;
+    } else if (gyro == "bias") {
+      o.fusion.gyro_calibration = pipeline::GyroCalibrationMode::kBias;
+    } else if (gyro == "full") {
+      o.fusion.gyro_calibration = pipeline::GyroCalibrationMode::kFull;
+    } else {
+      return rd.bad("processing.fusion.gyro_calibration", "\"none\", \"bias\" or \"full\"",
+                    json(gyro));
+    }
+    GESTE_TRY(unit, rd.string(*fused, "gyr_unit", "processing.fusion.gyr_unit", ""));
+    o.fusion.units.gyr_unit = unit;
+    GESTE_TRY(fused_kin, rd.boolean(*fused, "kinematics", "processing.fusion.kinematics", false));
+    o.fusion.kinematics = fused_kin;
+  }
   o.calibration.reset();
   std::string why;
   if (pipeline::ProcessingOptions check = o; !check.filter.isValid(&why) ||
                                              !check.dynamic.isValid(&why) ||
-                                             !check.earth.isValid(&why)) {
+                                             !check.earth.isValid(&why) ||
+                                             !check.fusion.isValid(&why)) {
     return Error::input(rd.source() + ": processing: " + why);
   }
   return {};

@@ -69,6 +69,10 @@ QString calibrationSummary(const CalibrationController& controller) {
   const ProcessingState& state = *controller.state();
   const CalibrationSource& source = state.calibrationSource();
   if (!state.calibration() || source.kind == CalibrationSource::Kind::kNone) {
+    // A digital IMU's readings are physical: a calibration file is optional there.
+    if (!state.options().profile.ratiometric) {
+      return CalibrationPanel::tr("None needed: the readings are in physical units");
+    }
     return CalibrationPanel::tr("None: load, compute or choose one");
   }
   QString name = QFileInfo(source.path).fileName();
@@ -218,6 +222,11 @@ CalibrationPanel::CalibrationPanel(CalibrationController* controller, QWidget* p
 
   ProcessingState* state = controller_->state();
   connect(state, &ProcessingState::calibrationChanged, this, &CalibrationPanel::showCurrent);
+  // The profile decides whether "none" is a problem (an IMU session switches it).
+  connect(state, &ProcessingState::optionsChanged, this, [this] {
+    current_->setText(tr("In use: %1").arg(summary()));
+    emit summaryChanged(summary());
+  });
   connect(controller_, &CalibrationController::noteChanged, note_, [this](const QString& note) {
     note_->setText(note);
     note_->setVisible(!note.isEmpty());

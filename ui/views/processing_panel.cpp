@@ -71,6 +71,7 @@ ProcessingPanel::ProcessingPanel(ProcessingState* state, ProcessingController* c
       controller_(controller),
       evaluations_(evaluations),
       mode_(new QComboBox(this)),
+      profile_(new QComboBox(this)),
       method_(new QComboBox(this)),
       axis_(new QComboBox(this)),
       interval_auto_(new QRadioButton(tr("Automatic (first still period)"), this)),
@@ -90,7 +91,7 @@ ProcessingPanel::ProcessingPanel(ProcessingState* state, ProcessingController* c
       use_magnetometer_(new QCheckBox(tr("Magnetometer heading (9D)"), this)),
       gyro_calibration_(new QComboBox(this)),
       gyro_unit_(new QComboBox(this)),
-      kinematics_(new QCheckBox(tr("Velocity and position (zero-velocity updates)"), this)),
+      kinematics_(new QCheckBox(tr("Velocity and position"), this)),
       error_group_(nullptr),
       error_table_(new QTableWidget(4, 2, this)),
       error_note_(new QLabel(this)) {
@@ -100,6 +101,11 @@ ProcessingPanel::ProcessingPanel(ProcessingState* state, ProcessingController* c
                        "acceleration, velocity and position are computed. 9-axis fusion "
                        "(sessions with a gyroscope): free 3-D motion, the gyroscope integrated "
                        "and corrected by the accelerometer and the magnetometer."));
+  profile_->addItem(tr("Medallion voltages"));
+  profile_->addItem(tr("Physical units (IMU)"));
+  profile_->setToolTip(tr("Medallion voltages: ratiometric readings turned into physical ones by "
+                          "a calibration. Physical units: a digital IMU's readings (m/s², rad/s "
+                          "or deg/s, µT), used as they are (the CLI's --profile generic)"));
   fusion_filter_->addItem(tr("VQF"));
   fusion_filter_->addItem(tr("VQF offline (forward and backward)"));
   fusion_filter_->addItem(tr("Madgwick"));
@@ -110,18 +116,21 @@ ProcessingPanel::ProcessingPanel(ProcessingState* state, ProcessingController* c
   use_magnetometer_->setToolTip(tr("On: the heading follows magnetic north (9D). Off: gyroscope "
                                    "and accelerometer only (6D), roll and pitch absolute, the "
                                    "yaw relative to the start"));
-  gyro_calibration_->addItem(tr("None (the rates as read)"));
+  gyro_calibration_->addItem(tr("None"));
   gyro_calibration_->addItem(tr("Bias at rest"));
-  gyro_calibration_->addItem(tr("Bias, scale and misalignment (6 poses)"));
+  gyro_calibration_->addItem(tr("Bias, scale, misalignment"));
   gyro_calibration_->setToolTip(tr("Gyroscope calibration from this recording's still periods "
-                                   "before the filter (VQF and Mahony estimate the bias anyway)"));
+                                   "before the filter: none (the rates as read; VQF and Mahony "
+                                   "estimate the bias anyway), the bias at rest, or the bias, "
+                                   "scale and misalignment from six poses or more"));
   gyro_unit_->addItem(tr("From the file"));
   gyro_unit_->addItem(tr("rad/s"));
   gyro_unit_->addItem(tr("deg/s"));
   gyro_unit_->setToolTip(tr("The gyroscope channels' unit when the file does not say it, or "
                             "says it wrong"));
-  kinematics_->setToolTip(tr("Integrate the earth-frame acceleration, reset at the still "
-                             "periods: drifts between stops"));
+  kinematics_->setToolTip(tr("Integrate the earth-frame acceleration into velocity and "
+                             "position, with zero-velocity updates at the still periods: drifts "
+                             "between stops"));
   method_->addItem(tr("TRIAD"));
   method_->addItem(tr("Wahba (least squares)"));
   method_->setToolTip(tr("How gravity and the field give the attitude (in dynamic mode: of the "
@@ -155,6 +164,7 @@ ProcessingPanel::ProcessingPanel(ProcessingState* state, ProcessingController* c
 
   auto* mode_form = new QFormLayout;
   mode_form->addRow(tr("Mode"), mode_);
+  mode_form->addRow(tr("Sensor"), profile_);
   auto* method_form = new QFormLayout(method_row_);
   method_form->setContentsMargins(0, 0, 0, 0);
   method_form->addRow(tr("Method"), method_);
@@ -187,8 +197,8 @@ ProcessingPanel::ProcessingPanel(ProcessingState* state, ProcessingController* c
   error_table_->verticalHeader()->hide();
   error_table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
   error_table_->setSelectionMode(QAbstractItemView::ContiguousSelection);
-  error_table_->horizontalHeader()->setSectionResizeMode(0, QHeaderView::Stretch);
-  error_table_->horizontalHeader()->setSectionResizeMode(1, QHeaderView::ResizeToContents);
+  error_table_->horizontalHeader()->setSectionResizeMode(0, QHeaderView::ResizeToContents);
+  error_table_->horizontalHeader()->setSectionResizeMode(1, QHeaderView::Stretch);
   error_table_->setVerticalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
   error_table_->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
   const QString row_names[4] = {tr("Total"), tr("Heading"), tr("Inclination"),
@@ -230,13 +240,15 @@ ProcessingPanel::ProcessingPanel(ProcessingState* state, ProcessingController* c
   error_group_ = group(tr("Error against the optical truth"), error_layout, this);
   error_group_->setObjectName(QStringLiteral("orientationErrorGroup"));
   layout->addWidget(error_group_);
-  layout->addWidget(group(tr("Site"), site_layout, this));
+  site_group_ = group(tr("Site"), site_layout, this);
+  layout->addWidget(site_group_);
   layout->addWidget(group(tr("Filter (Butterworth low-pass)"), filter_form, this));
   layout->addWidget(group(tr("Load"), mass_form, this));
 
   refresh();
   connect(mode_, &QComboBox::currentIndexChanged, this, &ProcessingPanel::apply);
   connect(method_, &QComboBox::currentIndexChanged, this, &ProcessingPanel::apply);
+  connect(profile_, &QComboBox::currentIndexChanged, this, &ProcessingPanel::apply);
   connect(axis_, &QComboBox::currentIndexChanged, this, &ProcessingPanel::apply);
   connect(interval_auto_, &QRadioButton::toggled, this, &ProcessingPanel::apply);
   for (QDoubleSpinBox* box : {until_s_, lowpass_, prefilter_, mass_}) {
@@ -325,7 +337,8 @@ void ProcessingPanel::refresh() {
       QSignalBlocker(lowpass_), QSignalBlocker(prefilter_), QSignalBlocker(order_),
       QSignalBlocker(zero_phase_), QSignalBlocker(mass_), QSignalBlocker(fusion_filter_),
       QSignalBlocker(use_magnetometer_), QSignalBlocker(gyro_calibration_),
-      QSignalBlocker(gyro_unit_), QSignalBlocker(kinematics_)};
+      QSignalBlocker(gyro_unit_), QSignalBlocker(kinematics_), QSignalBlocker(profile_)};
+  profile_->setCurrentIndex(o.profile.ratiometric ? 0 : 1);
   fillModes();
   fusion_filter_->setCurrentIndex(indexOf(kFilters, o.fusion.filter.filter));
   use_magnetometer_->setChecked(o.fusion.filter.use_magnetometer);
@@ -356,6 +369,8 @@ void ProcessingPanel::refresh() {
 void ProcessingPanel::apply() {
   enableForMode();
   state_->setMode(shownMode());
+  state_->setProfile(profile_->currentIndex() == 1 ? SensorProfile::generic()
+                                                   : SensorProfile::medallion());
   pipeline::FusionModeOptions fusion = state_->options().fusion;
   fusion.filter.filter = kFilters[std::max(0, fusion_filter_->currentIndex())];
   fusion.filter.use_magnetometer = use_magnetometer_->isChecked();
@@ -384,6 +399,8 @@ void ProcessingPanel::enableForMode() {
   fusion_rows_->setVisible(fusion);
   method_row_->setVisible(!fusion);
   lowpass_->setEnabled(!fusion);  // the fusion's outputs are the filter's own
+  // The fusion needs no Earth references: the filter finds gravity and north in the data.
+  site_group_->setVisible(!fusion);
   until_s_->setEnabled(interval_until_->isChecked());
   mass_->setEnabled(dynamic);
   const bool filtered = lowpass_->value() > 0.0 || prefilter_->value() > 0.0;

@@ -45,6 +45,8 @@ class ProcessingPanel : public QWidget {
   QString summary() const;
 
   QComboBox* modeBox() const { return mode_; }
+  // The sensor profile: the medallion's voltages (through a calibration) or physical readings.
+  QComboBox* profileBox() const { return profile_; }
   QComboBox* methodBox() const { return method_; }
   QComboBox* axisBox() const { return axis_; }
   QRadioButton* automaticIntervalButton() const { return interval_auto_; }
@@ -85,6 +87,7 @@ class ProcessingPanel : public QWidget {
   ProcessingController* controller_;
   EvaluationController* evaluations_;
   QComboBox* mode_;
+  QComboBox* profile_;
   QComboBox* method_;
   QComboBox* axis_;
   QRadioButton* interval_auto_;
@@ -105,6 +108,7 @@ class ProcessingPanel : public QWidget {
   QComboBox* gyro_calibration_;
   QComboBox* gyro_unit_;
   QCheckBox* kinematics_;
+  QWidget* site_group_ = nullptr;
   QWidget* error_group_;
   QTableWidget* error_table_;
   QLabel* error_note_;
