@@ -95,7 +95,8 @@ struct Bench {
     window.show();
   }
   ProcessingPanel* panel() const { return window.views().work_panel->processingPanel(); }
-  // Opens `path` and waits until its run is finished and, when it can be, scored.
+  // Opens `path` and waits until its run is finished (or cannot start) and, when it can be,
+  // scored.
   bool open(const QString& path) {
     QSignalSpy loaded(workbench.sessions(), &SessionController::loaded);
     workbench.sessions()->open(path);
@@ -107,6 +108,8 @@ struct Bench {
     clock.start();
     while (clock.elapsed() < kWaitMs) {
       QTest::qWait(20);
+      ProcessingController* p = workbench.processing();
+      if (!p->isBusy() && (!p->blocker().isEmpty() || p->lastError())) return true;  // no run
       const auto& run = workbench.processingState()->run();
       EvaluationController* e = workbench.evaluations();
       if (run && run->session == workbench.processing()->session() &&
@@ -124,6 +127,50 @@ struct Bench {
     return titles;
   }
 };
+
+// The motion: R(t) = Rz(ω t) · Rx(φ), sensor → NWU. Body rate R^T·(0, 0, ω) = (0, ω sin φ,
+// ω cos φ), constant; gravity and the field are the earth's vectors seen in the sensor frame.
+constexpr double kRateHz = 100.0, kSeconds = 20.0;
+constexpr double kOmegaDps = 30.0, kRollDeg = 20.0;
+
+// Writes the turning sensor as a CSV (rates in deg/s), with units in the header or without;
+// "" when it cannot be written.
+QString writeTurningSensor(const QString& path, bool units) {
+  constexpr double kFieldUt = 47.0, kDipDeg = 64.0, kG = 9.81;
+  const double phi = kRollDeg / kDegPerRad;
+  QFile file(path);
+  if (!file.open(QIODevice::WriteOnly | QIODevice::Text)) return QString();
+  QTextStream out(&file);
+  out.setRealNumberPrecision(10);
+  out << (units ? "time (s),ax (m/s^2),ay (m/s^2),az (m/s^2),gx (deg/s),gy (deg/s),gz (deg/s),"
+                  "hx (uT),hy (uT),hz (uT)\n"
+                : "time,ax,ay,az,gx,gy,gz,hx,hy,hz\n");
+  const Vec3 b_earth(kFieldUt * std::cos(kDipDeg / kDegPerRad), 0.0,
+                     -kFieldUt * std::sin(kDipDeg / kDegPerRad));
+  for (int i = 0; i < static_cast<int>(kRateHz * kSeconds); ++i) {
+    const double t = i / kRateHz;
+    const Mat3 r = (Eigen::AngleAxisd(kOmegaDps * t / kDegPerRad, Vec3::UnitZ()) *
+                    Eigen::AngleAxisd(phi, Vec3::UnitX()))
+                       .toRotationMatrix();
+    const Vec3 a = r.transpose() * Vec3(0.0, 0.0, kG);
+    const Vec3 h = r.transpose() * b_earth;
+    out << t << ',' << a.x() << ',' << a.y() << ',' << a.z() << ',' << 0.0 << ','
+        << kOmegaDps * std::sin(phi) << ',' << kOmegaDps * std::cos(phi) << ',' << h.x() << ','
+        << h.y() << ',' << h.z() << '\n';
+  }
+  return path;
+}
+
+// The largest roll / pitch / yaw error [deg] of a run against the turning sensor's motion.
+double worstTurnErrorDeg(const pipeline::ProcessingResult& r) {
+  double worst_deg = 0.0;
+  for (std::size_t i = 0; i < r.size(); ++i) {
+    const double yaw = std::remainder(kOmegaDps * r.time.at(i), 360.0);
+    worst_deg = std::max({worst_deg, std::abs(r.roll_deg[i] - kRollDeg), std::abs(r.pitch_deg[i]),
+                          std::abs(std::remainder(r.yaw_deg[i] - yaw, 360.0))});
+  }
+  return worst_deg;
+}
 
 bool offersFusion(const QComboBox* modes) {
   return modes->findData(static_cast<int>(pipeline::Mode::kFusion)) >= 0;
@@ -143,6 +190,7 @@ class FusionModeTest : public QObject {
   void sixDIsJudgedOnInclination();
   void medallionSessionIsNotOfferedTheFusion();
   void nineAxisCsvOpensAndFuses();
+  void unitlessCsvFusesWithTheUnitsChosen();
 };
 
 void FusionModeTest::broadTrialOpensIntoTheFusion() {
@@ -295,35 +343,9 @@ void FusionModeTest::medallionSessionIsNotOfferedTheFusion() {
 }
 
 void FusionModeTest::nineAxisCsvOpensAndFuses() {
-  // The motion: R(t) = Rz(ω t) · Rx(φ), sensor → NWU. Body rate R^T·(0, 0, ω) = (0, ω sin φ,
-  // ω cos φ), constant; gravity and the field are the earth's vectors seen in the sensor frame.
-  constexpr double kRateHz = 100.0, kSeconds = 20.0;
-  constexpr double kOmegaDps = 30.0, kRollDeg = 20.0;
-  constexpr double kFieldUt = 47.0, kDipDeg = 64.0, kG = 9.81;
-  const double phi = kRollDeg / kDegPerRad;
   QTemporaryDir dir;
-  const QString path = dir.filePath(QStringLiteral("phone-9axis.csv"));
-  {
-    QFile file(path);
-    QVERIFY(file.open(QIODevice::WriteOnly | QIODevice::Text));
-    QTextStream out(&file);
-    out.setRealNumberPrecision(10);
-    out << "time (s),ax (m/s^2),ay (m/s^2),az (m/s^2),gx (deg/s),gy (deg/s),gz (deg/s),"
-           "hx (uT),hy (uT),hz (uT)\n";
-    const Vec3 b_earth(kFieldUt * std::cos(kDipDeg / kDegPerRad), 0.0,
-                       -kFieldUt * std::sin(kDipDeg / kDegPerRad));
-    for (int i = 0; i < static_cast<int>(kRateHz * kSeconds); ++i) {
-      const double t = i / kRateHz;
-      const Mat3 r = (Eigen::AngleAxisd(kOmegaDps * t / kDegPerRad, Vec3::UnitZ()) *
-                      Eigen::AngleAxisd(phi, Vec3::UnitX()))
-                         .toRotationMatrix();
-      const Vec3 a = r.transpose() * Vec3(0.0, 0.0, kG);
-      const Vec3 h = r.transpose() * b_earth;
-      out << t << ',' << a.x() << ',' << a.y() << ',' << a.z() << ',' << 0.0 << ','
-          << kOmegaDps * std::sin(phi) << ',' << kOmegaDps * std::cos(phi) << ',' << h.x() << ','
-          << h.y() << ',' << h.z() << '\n';
-    }
-  }
+  const QString path = writeTurningSensor(dir.filePath(QStringLiteral("phone-9axis.csv")), true);
+  QVERIFY(!path.isEmpty());
   Bench b;
   QVERIFY(b.open(path));
   QCOMPARE(b.chartTitles(),
@@ -336,13 +358,7 @@ void FusionModeTest::nineAxisCsvOpensAndFuses() {
   QVERIFY2(run, qPrintable(b.panel()->messageLabel()->text()));
   const pipeline::ProcessingResult& r = *run->result;
   QCOMPARE(r.size(), std::size_t{2000});
-  double worst_deg = 0.0;
-  for (std::size_t i = 0; i < r.size(); ++i) {
-    const double t = r.time.at(i);
-    const double yaw = std::remainder(kOmegaDps * t, 360.0);
-    worst_deg = std::max({worst_deg, std::abs(r.roll_deg[i] - kRollDeg), std::abs(r.pitch_deg[i]),
-                          std::abs(std::remainder(r.yaw_deg[i] - yaw, 360.0))});
-  }
+  const double worst_deg = worstTurnErrorDeg(r);
   QVERIFY2(worst_deg < 0.1, qPrintable(QString::number(worst_deg)));
   // Read as rad/s (the wrong unit chosen in the panel), the same rates turn 57× too fast.
   b.panel()->gyroUnitBox()->setCurrentIndex(1);
@@ -358,6 +374,33 @@ void FusionModeTest::nineAxisCsvOpensAndFuses() {
                                std::abs(std::remainder(wrong->result->yaw_deg[i] - yaw, 360.0)));
   }
   QVERIFY2(wrong_worst_deg > 10.0, qPrintable(QString::number(wrong_worst_deg)));
+}
+
+void FusionModeTest::unitlessCsvFusesWithTheUnitsChosen() {
+  QTemporaryDir dir;
+  const QString path = writeTurningSensor(dir.filePath(QStringLiteral("logger.csv")), false);
+  QVERIFY(!path.isEmpty());
+  Bench b;
+  QVERIFY(b.open(path));
+  // No unit says what the readings are: the medallion's voltages stay the guess, the fusion is
+  // offered (gx gy gz) but not chosen.
+  QVERIFY(b.workbench.processingState()->options().mode == pipeline::Mode::kStatic);
+  QVERIFY(offersFusion(b.panel()->modeBox()));
+  QCOMPARE(b.panel()->gyroUnitBox()->currentText(), QStringLiteral("From the file (none: rad/s)"));
+  // The user says: physical units, the fusion, rates in deg/s.
+  b.panel()->profileBox()->setCurrentIndex(1);
+  b.panel()->modeBox()->setCurrentIndex(
+      b.panel()->modeBox()->findData(static_cast<int>(pipeline::Mode::kFusion)));
+  b.panel()->gyroUnitBox()->setCurrentIndex(2);
+  const pipeline::ProcessingOptions& o = b.workbench.processingState()->options();
+  QCOMPARE(QString::fromStdString(o.profile.name), QStringLiteral("generic"));
+  QCOMPARE(QString::fromStdString(o.fusion.units.gyr_unit), QStringLiteral("deg/s"));
+  QVERIFY(b.settle());
+  const auto run = b.workbench.processingState()->run();
+  QVERIFY2(run && run->result->mode == pipeline::Mode::kFusion,
+           qPrintable(b.panel()->messageLabel()->text()));
+  const double worst_deg = worstTurnErrorDeg(*run->result);
+  QVERIFY2(worst_deg < 0.1, qPrintable(QString::number(worst_deg)));
 }
 
 QTEST_MAIN(FusionModeTest)
