@@ -92,10 +92,14 @@ void ProcessingWindowTest::archeryDrawShowsResultsAboveTheRawChannels() {
   QVERIFY(angles != nullptr);
   QVERIFY(angles->isVisible());
   QCOMPARE(angles->valueAxis()->titleText(), QStringLiteral("Angle (deg)"));
-  // x red, y green, z blue.
-  QCOMPARE(angles->series()[0]->color(), QColor(kAxisXColour));
+  // x red, y green, z blue. Roll and yaw are wrapped angles: their series keep the hue with
+  // a clear pen, and the chart paints their lines broken at ±180° in that colour.
+  QCOMPARE(angles->series()[0]->color().rgb(), QColor(kAxisXColour).rgb());
+  QCOMPARE(angles->series()[0]->color().alpha(), 0);
   QCOMPARE(angles->series()[1]->color(), QColor(kAxisYColour));
-  QCOMPARE(angles->series()[2]->color(), QColor(kAxisZColour));
+  QCOMPARE(angles->series()[2]->color().rgb(), QColor(kAxisZColour).rgb());
+  QVERIFY(!angles->wrappedRuns(0).points.empty());
+  QVERIFY(angles->wrappedRuns(1).points.empty());
   // |G| against g, dashed.
   ResultChartView* acc = window.views().result_plots->chart(QStringLiteral("acceleration"));
   QVERIFY(acc != nullptr && acc->referenceSeries() != nullptr);
