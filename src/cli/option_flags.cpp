@@ -18,6 +18,7 @@ std::string_view optionFlag(Option option) {
     case Option::kAcceleration: return "--with-acceleration";
     case Option::kGyroBias: return "--with-bias";
     case Option::kMass: return "--mass";
+    case Option::kSkipBadRows: return "--skip-bad-rows";
   }
   return "";
 }

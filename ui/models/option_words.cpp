@@ -19,6 +19,7 @@ QString WorkbenchWords::name(Option option) {
     case Option::kAcceleration: return tr("the earth-frame acceleration columns (File > Export)");
     case Option::kGyroBias: return tr("the gyroscope bias columns (File > Export)");
     case Option::kMass: return tr("the lifted mass");
+    case Option::kSkipBadRows: return tr("“Skip damaged rows” (File > Open)");
   }
   return {};
 }

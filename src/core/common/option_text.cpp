@@ -14,7 +14,8 @@ constexpr EnumWord<Option> kOptionKeys[] = {
     {Option::kLowpass, "lowpass_hz"},      {Option::kPrefilter, "prefilter_hz"},
     {Option::kStaticUntil, "static_until_s"}, {Option::kSensors, "sensors"},
     {Option::kGyrUnit, "gyr_unit"},        {Option::kAcceleration, "acceleration"},
-    {Option::kGyroBias, "gyro_bias"},      {Option::kMass, "mass_kg"}};
+    {Option::kGyroBias, "gyro_bias"},      {Option::kMass, "mass_kg"},
+    {Option::kSkipBadRows, "skip_bad_rows"}};
 
 // The placeholder starting at text[open] ('{'): its mention and its length, or nullopt when
 // the brace opens no known option's field.
@@ -88,6 +89,7 @@ std::string neutralOptionWords(const OptionMention& mention) {
     case Option::kAcceleration: name = "the earth-frame acceleration columns"; break;
     case Option::kGyroBias: name = "the gyroscope bias columns"; break;
     case Option::kMass: name = "the lifted mass"; break;
+    case Option::kSkipBadRows: name = "the option to skip damaged rows"; break;
   }
   if (mention.value.empty()) return std::string(name);
   return std::string(name) + " (" + std::string(mention.value) + ")";

@@ -40,16 +40,17 @@ enum class Option : std::uint8_t {
   kAcceleration,    // pipeline::ExportOptions::acceleration
   kGyroBias,        // pipeline::ExportOptions::gyro_bias
   kMass,            // protocols::LiftingOptions::mass_kg
+  kSkipBadRows,     // io::ReadOptions::skip_bad_rows
 };
 inline constexpr Option kAllOptions[] = {
     Option::kRateHz,      Option::kColumns, Option::kSite,      Option::kGravity,
     Option::kInclination, Option::kCalibration, Option::kLowpass, Option::kPrefilter,
     Option::kStaticUntil, Option::kSensors, Option::kGyrUnit, Option::kAcceleration,
-    Option::kGyroBias, Option::kMass};
+    Option::kGyroBias, Option::kMass, Option::kSkipBadRows};
 
 // The field's name as a placeholder writes it: "rate_hz", "columns", "site", "gravity_mps2",
 // "inclination_deg", "calibration", "lowpass_hz", "prefilter_hz", "static_until_s", "sensors",
-// "gyr_unit", "acceleration", "gyro_bias", "mass_kg".
+// "gyr_unit", "acceleration", "gyro_bias", "mass_kg", "skip_bad_rows".
 std::string_view optionKey(Option option);
 std::optional<Option> optionFromKey(std::string_view key);
 

@@ -118,6 +118,8 @@ Result<Session> readDelimitedText(const std::string& path, const ReadOptions& op
   if (!plan) return plan.error();
 
   RowStreamer streamer(path, *layout, *plan);
+  BadRowLog bad_rows;
+  if (options.skip_bad_rows) streamer.setBadRowLog(&bad_rows);
   if (Status s = streamer.run(options.progress, tuning.lines,
                               ParallelReadOptions{options.threads, tuning.parallel_min_bytes});
       !s) {
@@ -141,6 +143,8 @@ Result<Session> readDelimitedText(const std::string& path, const ReadOptions& op
   session.channels = std::move(plan->channels);
   session.warnings.insert(session.warnings.end(), streamer.warnings().begin(),
                           streamer.warnings().end());
+  session.skipped_rows = bad_rows.count();
+  bad_rows.appendWarnings(session.warnings, session.time_column);
   return session;
 }
 

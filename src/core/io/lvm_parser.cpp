@@ -200,9 +200,40 @@ Status Parser::namesRow(std::string_view line, std::size_t n) {
 }
 
 Status Parser::dataRow(std::string_view line, std::size_t n, bool unterminated) {
+  Status checked = checkDataRow(line, n, unterminated);
+  if (!checked) {
+    // A damaged row, left out when asked: checkDataRow stored nothing of it.
+    if (!options_.skip_bad_rows || checked.error().kind != ErrorKind::kInput) return checked;
+    bad_rows_.add(checked.error());
+    return {};
+  }
+  const std::size_t segment = segments_.size() - 1;
+  for (std::size_t c = 0; c < columns_.size(); ++c) {
+    DataColumn& col = columns_[c];
+    if (!col.parse) continue;
+    if (!row_present_[c]) {
+      if (!col.first_empty) col.first_empty = CellPos{n, charColumn(line, cells_[c].offset)};
+      continue;
+    }
+    if (col.time_candidate) {
+      col.last_segment = segment;
+      col.quantum_s =
+          std::max(col.quantum_s, printedQuantum(trimBlanks(cells_[c].text), decimal_));
+    }
+    col.has_value = true;
+    col.values.push_back(row_values_[c]);
+  }
+  ++segments_.back().rows;
+  ++total_rows_;
+  return {};
+}
+
+Status Parser::checkDataRow(std::string_view line, std::size_t n, bool unterminated) {
   assert(!columns_.empty());
   const std::size_t count = columns_.size();
   const std::size_t segment = segments_.size() - 1;
+  row_values_.assign(count, 0.0);
+  row_present_.assign(count, 0);
   if (cells_.size() < count) {
     std::string found = std::to_string(cells_.size());
     if (unterminated) found += " (the last line has no line ending: the file looks truncated)";
@@ -213,7 +244,7 @@ Status Parser::dataRow(std::string_view line, std::size_t n, bool unterminated) 
                    found);
   }
   for (std::size_t c = 0; c < count; ++c) {
-    DataColumn& col = columns_[c];
+    const DataColumn& col = columns_[c];
     const Cell& cell = cells_[c];
     if (!col.parse) {
       if (col.role.empty() && !x_ignored_warned_ && !trimBlanks(cell.text).empty()) {
@@ -231,7 +262,6 @@ Status Parser::dataRow(std::string_view line, std::size_t n, bool unterminated) 
                        "a value in " + columnName(c) + " (it has values in the rows above)",
                        "an empty cell");
       }
-      if (!col.first_empty) col.first_empty = CellPos{n, charColumn(line, cell.offset)};
       continue;
     }
     if (col.first_empty) {
@@ -242,20 +272,15 @@ Status Parser::dataRow(std::string_view line, std::size_t n, bool unterminated) 
     }
     double v = 0.0;
     if (Status s = numberCell(line, n, cell, v); !s) return s;
-    if (col.time_candidate) {
-      if (col.last_segment == segment && !(v > col.values.back())) {
-        char buf[48];
-        std::snprintf(buf, sizeof buf, "%.9g", col.values.back());
-        return errorAt(
-            line, n, cell.offset,
-            "a time after the previous row's " + std::string(buf) + " in " + columnName(c),
-            quoteFound(text));
-      }
-      col.last_segment = segment;
-      col.quantum_s = std::max(col.quantum_s, printedQuantum(text, decimal_));
+    if (col.time_candidate && col.last_segment == segment && !(v > col.values.back())) {
+      char buf[48];
+      std::snprintf(buf, sizeof buf, "%.9g", col.values.back());
+      return errorAt(line, n, cell.offset,
+                     "a time after the previous row's " + std::string(buf) + " in " + columnName(c),
+                     quoteFound(text));
     }
-    col.has_value = true;
-    col.values.push_back(v);
+    row_values_[c] = v;
+    row_present_[c] = 1;
   }
   for (std::size_t j = count; j < cells_.size(); ++j) {
     if (j == count && comment_column_) continue;  // the Comment cell: free text, ignored
@@ -276,8 +301,6 @@ Status Parser::dataRow(std::string_view line, std::size_t n, bool unterminated) 
                    "truncated)",
                    "the end of the file after " + quoteFound(trimBlanks(last.text)));
   }
-  ++segments_.back().rows;
-  ++total_rows_;
   return {};
 }
 

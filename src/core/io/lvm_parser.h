@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "core/common/result.h"
+#include "core/io/bad_rows.h"
 #include "core/io/line_reader.h"
 #include "core/io/lvm_text.h"
 #include "core/io/session_reader.h"
@@ -108,6 +109,9 @@ class Parser {
   Status endSegmentHeader(std::string_view line, std::size_t n);
   Status namesRow(std::string_view line, std::size_t n);
   Status dataRow(std::string_view line, std::size_t n, bool unterminated);
+  // The row's values into row_values_ / row_present_, or why it is damaged; stores nothing
+  // in the columns, so a damaged row can be left out (ReadOptions::skip_bad_rows).
+  Status checkDataRow(std::string_view line, std::size_t n, bool unterminated);
   Status numberCell(std::string_view line, std::size_t n, const Cell& cell, double& value);
   Status setUpColumns(std::size_t n);
 
@@ -150,6 +154,10 @@ class Parser {
   std::size_t total_rows_ = 0;
 
   std::vector<Cell> cells_;  // reused for every line
+  std::vector<double> row_values_;         // the row checkDataRow read, by data column
+  std::vector<unsigned char> row_present_;  // 1 where that row has a value
+  bool time_per_row_ = false;  // the time is a column of the rows, not X0 and Delta_X
+  BadRowLog bad_rows_;
   Session session_;          // metadata and warnings gathered while reading
 };
 

@@ -125,6 +125,8 @@ Result<Session> Parser::buildSession(std::size_t lines_read) {
     }
   }
   samplesWarnings(session, kept);
+  session.skipped_rows = bad_rows_.count();
+  bad_rows_.appendWarnings(session.warnings, time_per_row_);
   return session;
 }
 
@@ -201,6 +203,7 @@ Status Parser::chooseTime(Session& session, const std::vector<std::size_t>& kept
   }
   session.time = std::move(*time);
   session.time_column = true;
+  time_per_row_ = true;
   return {};
 }
 

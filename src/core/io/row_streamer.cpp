@@ -122,7 +122,10 @@ Status RowStreamer::run(const ProgressCallback& progress, const LineReaderOption
     RowOutcome outcome = RowOutcome::kRow;
     if (blank_line_ != 0 || !parseFast(line)) {
       auto slow = parseSlow(line, unterminated);
-      if (!slow) return slow.error();
+      if (!slow) {
+        if (leaveOut(slow.error())) continue;
+        return slow.error();
+      }
       outcome = *slow;
     } else if (unterminated && looksCutShort(row_last_fraction_)) {
       noteTruncated(line, last_cell_offset_,
@@ -140,7 +143,10 @@ Status RowStreamer::run(const ProgressCallback& progress, const LineReaderOption
                           std::to_string(rows_) + " complete rows before it are");
       break;
     }
-    if (Status s = commit(line); !s) return s;
+    if (Status s = commit(line); !s) {
+      if (leaveOut(s.error())) continue;
+      return s;
+    }
     prev_fraction_[1] = prev_fraction_[0];
     prev_fraction_[0] = row_last_fraction_;
   }
@@ -242,10 +248,13 @@ Result<RowStreamer::RowOutcome> RowStreamer::parseSlow(std::string_view line, bo
     return RowOutcome::kBlank;
   }
   if (blank_line_ != 0) {
-    return Error::at(
+    Error blank = Error::at(
         path_, blank_line_, 1,
         "a row of " + std::to_string(n_) + " numbers (or the end of the file)",
         "an empty line (the data goes on at line " + std::to_string(line_number_) + ")");
+    // Left out, the empty stretch is one damaged row and this line is read as any other.
+    if (!leaveOut(blank)) return blank;
+    blank_line_ = 0;
   }
   const std::vector<TextCell> cells = splitTextCells(line, delimiter_);
   const std::string count_text =
@@ -310,39 +319,46 @@ Result<RowStreamer::RowOutcome> RowStreamer::parseSlow(std::string_view line, bo
 }
 
 Status RowStreamer::commit(std::string_view line) {
+  // Every check before the first value is stored, so that a refused row leaves the channels
+  // and the time as they were: a damaged row can then be left out (skip_bad_rows).
   for (std::size_t c = 0; c < n_; ++c) {
-    if (std::vector<double>* sink = sinks_[c]) {
-      sink->push_back(row_[c]);
-      continue;
+    if (sinks_[c] != nullptr || plan_.roles[c] != ColumnRole::kPairTime) continue;
+    const double t = row_[time_column_];
+    if (std::abs(row_[c] - t) > std::max(row_quantum_, 1e-9 * std::max(1.0, std::abs(t)))) {
+      const std::vector<TextCell> cells = splitTextCells(line, delimiter_);
+      return cellError(line, c < cells.size() ? cells[c].offset : 0,
+                       "the time of column " + std::to_string(time_column_ + 1) + " (" +
+                           shortNumber(t) + "), as in a graph export with one time per channel",
+                       shortNumber(row_[c]));
     }
-    const ColumnRole role = plan_.roles[c];
-    if (role == ColumnRole::kTime) {
-      const double t = row_[c] * time_unit_s_;
-      if (tracker_.add(t, row_quantum_ * time_unit_s_) != TimeTracker::Verdict::kOk) {
-        std::string expected =
-            "a time after the previous row's (" + shortNumber(tracker_.last()) + " s)";
-        if (!plan_.time_named) {
-          expected += "; column " + std::to_string(c + 1) +
-                      " was read as time because it rose steadily in the first rows "
-                      "({columns} can say otherwise)";
-        }
-        return cellError(line, time_offset_, expected,
-                         quoteFound(cellText(line.data() + time_offset_, line.data() + line.size(),
-                                             delimiter_)));
+  }
+  for (std::size_t c = 0; c < n_; ++c) {
+    if (sinks_[c] != nullptr || plan_.roles[c] != ColumnRole::kTime) continue;
+    const double t = row_[c] * time_unit_s_;
+    if (tracker_.add(t, row_quantum_ * time_unit_s_) != TimeTracker::Verdict::kOk) {
+      std::string expected =
+          "a time after the previous row's (" + shortNumber(tracker_.last()) + " s)";
+      if (!plan_.time_named) {
+        expected += "; column " + std::to_string(c + 1) +
+                    " was read as time because it rose steadily in the first rows "
+                    "({columns} can say otherwise)";
       }
-    } else if (role == ColumnRole::kPairTime) {
-      const double t = row_[time_column_];
-      if (std::abs(row_[c] - t) > std::max(row_quantum_, 1e-9 * std::max(1.0, std::abs(t)))) {
-        const std::vector<TextCell> cells = splitTextCells(line, delimiter_);
-        return cellError(line, c < cells.size() ? cells[c].offset : 0,
-                         "the time of column " + std::to_string(time_column_ + 1) + " (" +
-                             shortNumber(t) + "), as in a graph export with one time per channel",
-                         shortNumber(row_[c]));
-      }
+      return cellError(line, time_offset_, expected,
+                       quoteFound(cellText(line.data() + time_offset_, line.data() + line.size(),
+                                           delimiter_)));
     }
+  }
+  for (std::size_t c = 0; c < n_; ++c) {
+    if (std::vector<double>* sink = sinks_[c]) sink->push_back(row_[c]);
   }
   ++rows_;
   return {};
+}
+
+bool RowStreamer::leaveOut(const Error& why) {
+  if (bad_rows_ == nullptr || why.kind != ErrorKind::kInput) return false;
+  bad_rows_->add(why);
+  return true;
 }
 
 Error RowStreamer::cellError(std::string_view line, std::size_t offset, std::string_view expected,

@@ -16,6 +16,7 @@
 
 #include "core/common/progress.h"
 #include "core/common/result.h"
+#include "core/io/bad_rows.h"
 #include "core/io/column_plan.h"
 #include "core/io/datetime_parse.h"
 #include "core/io/line_reader.h"
@@ -39,6 +40,10 @@ struct ParallelReadOptions {
 class RowStreamer {
  public:
   RowStreamer(std::string path, const TextLayout& layout, ColumnPlan& plan);
+
+  // Rows that do not parse are left out and logged there instead of failing the read
+  // (ReadOptions::skip_bad_rows); nullptr (the default) refuses the file at the first one.
+  void setBadRowLog(BadRowLog* log) { bad_rows_ = log; }
 
   // Reads every data row. The plan's channels receive the values; the tracker the times.
   Status run(const ProgressCallback& progress, const LineReaderOptions& line_options = {},
@@ -76,6 +81,8 @@ class RowStreamer {
   Result<RowOutcome> parseSlow(std::string_view line, bool unterminated);
   bool parseDateTimeCell(const char* p, const char* end, const char*& q);
   Status commit(std::string_view line);
+  // True when `why` is a damaged row's error and a log takes it (the row is then skipped).
+  bool leaveOut(const Error& why);
   Error cellError(std::string_view line, std::size_t offset, std::string_view expected,
                   std::string_view found) const;
   int lastCellFractionDigits(const char* b, const char* e) const;
@@ -117,6 +124,7 @@ class RowStreamer {
   TimeTracker tracker_;
   std::optional<Error> truncation_;  // the last line, cut short by the end of the file
   std::vector<std::string> warnings_;
+  BadRowLog* bad_rows_ = nullptr;
 };
 
 }  // namespace geste::io

@@ -26,6 +26,13 @@ struct ReadOptions {
   // Threads reading a large delimited text file [count]: 0 = one per core, 1 = a single pass.
   // The session does not depend on it (row_streamer.h, ParallelReadOptions).
   int threads = 0;
+  // Leave out a data row that does not parse (a wrong number of cells, a cell that is not a
+  // number, a time that does not increase) instead of refusing the file: each is counted in
+  // Session::skipped_rows and the first ones listed in the warnings with FILE:LINE:COLUMN and
+  // what was expected (bad_rows.h). Off by default, so that damage is never passed over
+  // unless asked for. Header, layout and column-name problems still refuse the file: no row
+  // can be trusted when those are wrong.
+  bool skip_bad_rows = false;
 
   // False (with the reason in *why) for a rate that is not a positive finite number, a
   // negative thread count or a format no reader makes.

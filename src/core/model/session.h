@@ -69,6 +69,9 @@ struct Session {
   std::vector<Channel> channels;
   std::vector<std::pair<std::string, std::string>> metadata;  // header block key/value, in order
   std::vector<std::string> warnings;
+  // Damaged data rows the reader left out (io::ReadOptions::skip_bad_rows) [rows]; they are
+  // listed in `warnings`.
+  std::size_t skipped_rows = 0;
 
   std::size_t rows() const { return time.size(); }
   const Channel* find(std::string_view name) const;

@@ -1,0 +1,45 @@
+#include "core/io/bad_rows.h"
+
+namespace geste::io {
+namespace {
+
+// The placeholder as it was written: a warning is a core text, rendered by each door later.
+std::string keepPlaceholder(const OptionMention& m) {
+  std::string out = "{" + std::string(optionKey(m.option));
+  if (!m.value.empty()) out += "=" + std::string(m.value);
+  else if (!m.syntax.empty()) out += " " + std::string(m.syntax);
+  return out + "}";
+}
+
+}  // namespace
+
+void BadRowLog::add(const Error& why) {
+  if (count_ == 0) first_line_ = why.line;
+  ++count_;
+  if (listed_.size() < kListedBadRows) listed_.push_back(why);
+}
+
+void BadRowLog::appendWarnings(std::vector<std::string>& warnings,
+                               bool rows_carry_times) const {
+  if (count_ == 0) return;
+  for (const Error& e : listed_) {
+    Error located = e;
+    located.message = "skipped a damaged row: " + e.message;
+    warnings.push_back(located.toString(keepPlaceholder));
+  }
+  std::string summary = std::to_string(count_) + (count_ == 1 ? " damaged row" : " damaged rows") +
+                        " left out ({skip_bad_rows})";
+  if (count_ > listed_.size()) {
+    summary += "; the first " + std::to_string(listed_.size()) + " are listed above";
+  }
+  warnings.push_back(summary);
+  if (!rows_carry_times) {
+    warnings.push_back(
+        "the times come from a sample rate, not from each row: the rows after a damaged one "
+        "take its time, so from line " +
+        std::to_string(first_line_) +
+        " on they are early by one sample period per row left out before them");
+  }
+}
+
+}  // namespace geste::io
