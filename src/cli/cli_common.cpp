@@ -4,6 +4,7 @@
 
 #include "cli/option_flags.h"
 #include "core/io/hdf5/broad_reader.h"
+#include "core/io/bad_rows.h"
 #include "core/io/session_reader.h"
 
 namespace geste::cli {
@@ -25,6 +26,10 @@ void addSessionInputOptions(CLI::App* command, SessionInput& input) {
                    "files run side by side, e.g. xargs -P); the results do not depend on it")
       ->check(CLI::Range(0, 1024))
       ->capture_default_str();
+  command->add_flag("--skip-bad-rows", input.skip_bad_rows,
+                    "leave out data rows that do not parse (a wrong cell count, a non-number, a "
+                    "time going back) instead of failing; each is listed as a warning with its "
+                    "line and counted (info --json: skipped_rows)");
 }
 
 Result<Session> loadSession(const SessionInput& input) {
@@ -37,12 +42,21 @@ Result<Session> loadSession(const SessionInput& input) {
   io::ReadOptions options;
   options.rate_hz = input.rate_hz;
   options.threads = input.threads;
+  options.skip_bad_rows = input.skip_bad_rows;
   if (!input.columns.empty()) {
     auto spec = parseColumnSpec(input.columns);
     if (!spec) return spec.error();
     options.columns = std::move(*spec);
   }
-  return io::readSession(input.file, options);
+  auto session = io::readSession(input.file, options);
+  if (session && session->skipped_rows > 0) {
+    for (const std::string& w : session->warnings) {
+      if (io::isBadRowWarning(w)) {
+        std::cerr << "geste: warning: " << cliText(w) << '\n';
+      }
+    }
+  }
+  return session;
 }
 
 Result<SensorProfile> loadProfile(const SessionInput& input) {

@@ -26,12 +26,16 @@ struct SessionInput {
   std::string columns;                 // --columns spec, "" = none
   std::string profile = "medallion";   // --profile medallion|generic
   int threads = 0;                     // --threads: 0 = one per core
+  bool skip_bad_rows = false;          // --skip-bad-rows: leave damaged rows out, listed
 };
 
-// Adds FILE (positional, required), --rate, --columns, --profile and --threads to `command`.
+// Adds FILE (positional, required), --rate, --columns, --profile, --threads and
+// --skip-bad-rows to `command`.
 void addSessionInputOptions(CLI::App* command, SessionInput& input);
 
-// Reads the session the options name (through io::readSession).
+// Reads the session the options name (through io::readSession). Rows left out by
+// --skip-bad-rows are announced on stderr ("geste: warning: ...", one line each), whatever the
+// command does with the session's other warnings: a command never drops data silently.
 Result<Session> loadSession(const SessionInput& input);
 Result<SensorProfile> loadProfile(const SessionInput& input);
 

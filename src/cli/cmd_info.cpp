@@ -41,6 +41,7 @@ void printSummary(const Session& session, const InfoCommandOptions& options) {
             << "Rate         " << rateLine(session, options) << '\n'
             << "Duration     " << number(session.time.durationS()) << " s\n"
             << "Time column  " << (session.time_column ? "yes" : "no") << '\n'
+            << "Skipped rows " << session.skipped_rows << '\n'
             << "Channels     " << session.channels.size() << '\n';
   for (const Channel& c : session.channels) {
     std::cout << "  " << c.name;
@@ -90,6 +91,7 @@ nlohmann::ordered_json infoJson(const Session& session) {
   for (const auto& [key, value] : session.metadata) metadata.push_back({key, value});
   out["metadata"] = metadata;
   out["file"] = session.source_path;
+  out["skipped_rows"] = session.skipped_rows;
   return out;
 }
 

@@ -11,7 +11,17 @@ std::string keepPlaceholder(const OptionMention& m) {
   return out + "}";
 }
 
+constexpr std::string_view kRowMark = "skipped a damaged row: ";
+constexpr std::string_view kCountMark = " left out ({skip_bad_rows})";
+constexpr std::string_view kShiftMark = "on they are early by one sample period per row";
+
 }  // namespace
+
+bool isBadRowWarning(std::string_view w) {
+  return w.find(kRowMark) != std::string_view::npos ||
+         w.find(kCountMark) != std::string_view::npos ||
+         w.find(kShiftMark) != std::string_view::npos;
+}
 
 void BadRowLog::add(const Error& why) {
   if (count_ == 0) first_line_ = why.line;
@@ -24,11 +34,11 @@ void BadRowLog::appendWarnings(std::vector<std::string>& warnings,
   if (count_ == 0) return;
   for (const Error& e : listed_) {
     Error located = e;
-    located.message = "skipped a damaged row: " + e.message;
+    located.message = std::string(kRowMark) + e.message;
     warnings.push_back(located.toString(keepPlaceholder));
   }
   std::string summary = std::to_string(count_) + (count_ == 1 ? " damaged row" : " damaged rows") +
-                        " left out ({skip_bad_rows})";
+                        std::string(kCountMark);
   if (count_ > listed_.size()) {
     summary += "; the first " + std::to_string(listed_.size()) + " are listed above";
   }
@@ -38,7 +48,7 @@ void BadRowLog::appendWarnings(std::vector<std::string>& warnings,
         "the times come from a sample rate, not from each row: the rows after a damaged one "
         "take its time, so from line " +
         std::to_string(first_line_) +
-        " on they are early by one sample period per row left out before them");
+        " " + std::string(kShiftMark) + " left out before them");
   }
 }
 

@@ -6,6 +6,7 @@
 
 #include <cstddef>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "core/common/error.h"
@@ -42,5 +43,9 @@ class BadRowLog {
   std::size_t first_line_ = 0;
   std::vector<Error> listed_;
 };
+
+// True for the warnings appendWarnings writes, so that a door can show them where they cannot
+// be missed (the CLI on stderr whatever the command, the workbench in its summary).
+bool isBadRowWarning(std::string_view warning);
 
 }  // namespace geste::io

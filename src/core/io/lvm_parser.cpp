@@ -203,8 +203,13 @@ Status Parser::dataRow(std::string_view line, std::size_t n, bool unterminated) 
   Status checked = checkDataRow(line, n, unterminated);
   if (!checked) {
     // A damaged row, left out when asked: checkDataRow stored nothing of it.
-    if (!options_.skip_bad_rows || checked.error().kind != ErrorKind::kInput) return checked;
-    bad_rows_.add(checked.error());
+    Error damaged = checked.error();
+    if (damaged.kind != ErrorKind::kInput) return damaged;
+    if (!options_.skip_bad_rows) {
+      if (!damaged.fixed_by) damaged.fixed_by = Option::kSkipBadRows;
+      return damaged;
+    }
+    bad_rows_.add(damaged);
     return {};
   }
   const std::size_t segment = segments_.size() - 1;

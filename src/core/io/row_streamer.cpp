@@ -123,8 +123,9 @@ Status RowStreamer::run(const ProgressCallback& progress, const LineReaderOption
     if (blank_line_ != 0 || !parseFast(line)) {
       auto slow = parseSlow(line, unterminated);
       if (!slow) {
-        if (leaveOut(slow.error())) continue;
-        return slow.error();
+        Error damaged = slow.error();
+        if (leaveOut(damaged)) continue;
+        return damaged;
       }
       outcome = *slow;
     } else if (unterminated && looksCutShort(row_last_fraction_)) {
@@ -144,8 +145,9 @@ Status RowStreamer::run(const ProgressCallback& progress, const LineReaderOption
       break;
     }
     if (Status s = commit(line); !s) {
-      if (leaveOut(s.error())) continue;
-      return s;
+      Error damaged = s.error();
+      if (leaveOut(damaged)) continue;
+      return damaged;
     }
     prev_fraction_[1] = prev_fraction_[0];
     prev_fraction_[0] = row_last_fraction_;
@@ -355,8 +357,12 @@ Status RowStreamer::commit(std::string_view line) {
   return {};
 }
 
-bool RowStreamer::leaveOut(const Error& why) {
-  if (bad_rows_ == nullptr || why.kind != ErrorKind::kInput) return false;
+bool RowStreamer::leaveOut(Error& why) {
+  if (why.kind != ErrorKind::kInput) return false;
+  if (bad_rows_ == nullptr) {
+    if (!why.fixed_by) why.fixed_by = Option::kSkipBadRows;
+    return false;
+  }
   bad_rows_->add(why);
   return true;
 }

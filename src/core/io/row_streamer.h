@@ -82,7 +82,8 @@ class RowStreamer {
   bool parseDateTimeCell(const char* p, const char* end, const char*& q);
   Status commit(std::string_view line);
   // True when `why` is a damaged row's error and a log takes it (the row is then skipped).
-  bool leaveOut(const Error& why);
+  // Without a log, marks it as fixed by skip_bad_rows, so that a door can offer the option.
+  bool leaveOut(Error& why);
   Error cellError(std::string_view line, std::size_t offset, std::string_view expected,
                   std::string_view found) const;
   int lastCellFractionDigits(const char* b, const char* e) const;

@@ -4,6 +4,7 @@
 
 #include <optional>
 #include <string>
+#include <string_view>
 
 #include "core/common/progress.h"
 #include "core/common/result.h"
@@ -30,8 +31,9 @@ struct ReadOptions {
   // number, a time that does not increase) instead of refusing the file: each is counted in
   // Session::skipped_rows and the first ones listed in the warnings with FILE:LINE:COLUMN and
   // what was expected (bad_rows.h). Off by default, so that damage is never passed over
-  // unless asked for. Header, layout and column-name problems still refuse the file: no row
-  // can be trusted when those are wrong.
+  // unless asked for; the error of a row it would have left out has fixed_by =
+  // Option::kSkipBadRows, so a door can offer it. Header, layout and column-name problems
+  // still refuse the file: no row can be trusted when those are wrong.
   bool skip_bad_rows = false;
 
   // False (with the reason in *why) for a rate that is not a positive finite number, a
@@ -40,5 +42,12 @@ struct ReadOptions {
 };
 
 Result<Session> readSession(const std::string& path, const ReadOptions& options = {});
+
+// The same readers on bytes already in memory (the fuzzers' door; a file a caller holds):
+// `name` stands for the path in messages and in the format's choice (its extension), and the
+// bytes are read in place, one pass, never copied. The detection is the file reader's: an LVM
+// signature or a .lvm name, else delimited text.
+Result<Session> readSessionBytes(std::string_view bytes, const std::string& name,
+                                 const ReadOptions& options = {});
 
 }  // namespace geste::io

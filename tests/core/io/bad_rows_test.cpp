@@ -141,6 +141,15 @@ TEST(SkipBadRows, OffByDefaultTheFirstDamagedRowRefusesTheFile) {
   auto r = readSession(path, options);
   ASSERT_FALSE(r.ok());
   EXPECT_EQ(r.error().line, *d.lines.begin());
+  EXPECT_EQ(r.error().fixed_by, Option::kSkipBadRows);
+}
+
+TEST(SkipBadRows, AHeaderProblemIsNotOffered) {
+  TempFiles files;
+  const std::string path = files.write("LabVIEW Measurement\t\nSeparator\tNonsense\n");
+  auto r = readSession(path, {});
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.error().fixed_by, Option::kSkipBadRows);
 }
 
 TEST(SkipBadRows, DelimitedFilesLeaveOutExactlyTheDamagedRows) {
@@ -231,6 +240,7 @@ TEST(SkipBadRows, LvmLeavesOutExactlyTheDamagedRows) {
     auto refused = readSession(path, options);
     ASSERT_FALSE(refused.ok());
     EXPECT_EQ(refused.error().line, lines.front());
+    EXPECT_EQ(refused.error().fixed_by, Option::kSkipBadRows);
   }
 }
 
