@@ -9,6 +9,18 @@ namespace geste::io {
 
 Result<std::unique_ptr<LineReader>> LineReader::open(const std::string& path,
                                                      LineReaderOptions options) {
+  if (options.bytes) {
+    std::unique_ptr<LineReader> reader(new LineReader());
+    reader->path_ = path;
+    reader->options_ = options;
+    reader->in_memory_ = true;
+    const std::string_view all = *options.bytes;
+    reader->file_size_ = all.size();
+    const std::size_t begin = std::min(options.begin_offset, all.size());
+    const std::size_t end = std::max(begin, std::min(options.end_offset, all.size()));
+    reader->memory_ = all.substr(begin, end - begin);
+    return reader;
+  }
   struct stat st {};
   if (::stat(path.c_str(), &st) != 0) {
     return Error::io(path, std::string("cannot open: ") + std::strerror(errno));
@@ -62,9 +74,41 @@ bool LineReader::refill() {
   return got > 0;
 }
 
+Error LineReader::tooLong() const {
+  return Error::at(path_, line_number_ + 1, options_.max_line_bytes + 1,
+                   "a line of at most " + std::to_string(options_.max_line_bytes >> 20) + " MiB",
+                   "a longer line");
+}
+
+bool LineReader::nextInMemory(std::string_view& line) {
+  // The same lines as the file path below (LF, CRLF, lone CR; an unterminated last line),
+  // found in place.
+  if (position_ >= memory_.size()) return false;
+  const char* p = memory_.data() + position_;
+  const char* stop = memory_.data() + memory_.size();
+  const void* nl = std::memchr(p, '\n', static_cast<std::size_t>(stop - p));
+  const char* nl_or_stop = nl ? static_cast<const char*>(nl) : stop;
+  const void* cr = std::memchr(p, '\r', static_cast<std::size_t>(nl_or_stop - p));
+  const char* eol = cr ? static_cast<const char*>(cr) : static_cast<const char*>(nl);
+  const std::size_t length = static_cast<std::size_t>((eol ? eol : stop) - p);
+  if (length > options_.max_line_bytes) {
+    error_ = tooLong();
+    return false;
+  }
+  line = std::string_view(p, length);
+  std::size_t ending = 0;
+  if (eol != nullptr) ending = (*eol == '\r' && eol + 1 < stop && eol[1] == '\n') ? 2 : 1;
+  last_unterminated_ = eol == nullptr;
+  position_ += length + ending;
+  consumed_ += length + ending;
+  ++line_number_;
+  return true;
+}
+
 bool LineReader::next(std::string_view& line) {
   line = {};
   if (error_) return false;
+  if (in_memory_) return nextInMemory(line);
   std::size_t scan_from = begin_;
   while (true) {
     if (pending_cr_ && begin_ < end_) {
@@ -123,9 +167,7 @@ bool LineReader::next(std::string_view& line) {
     }
     if (error_) return false;
   }
-  error_ = Error::at(path_, line_number_ + 1, options_.max_line_bytes + 1,
-                     "a line of at most " + std::to_string(options_.max_line_bytes >> 20) + " MiB",
-                     "a longer line");
+  error_ = tooLong();
   return false;
 }
 

@@ -24,6 +24,10 @@ struct LineReaderOptions {
   // start, and the range's end is the end of the file as far as the reader knows.
   std::size_t begin_offset = 0;
   std::size_t end_offset = static_cast<std::size_t>(-1);
+  // The bytes to read instead of a file (the readers' in-memory entry point: the fuzzers,
+  // a file already in memory); the path then only names them in messages. Lines are views
+  // into these bytes, which must outlive the reader; nothing is copied.
+  std::optional<std::string_view> bytes;
 };
 
 class LineReader {
@@ -52,6 +56,8 @@ class LineReader {
  private:
   LineReader() = default;
   bool refill();
+  bool nextInMemory(std::string_view& line);
+  Error tooLong() const;
 
   std::string path_;
   std::FILE* file_ = nullptr;
@@ -67,6 +73,10 @@ class LineReader {
   std::size_t unread_ = 0;  // bytes of the range not yet read
   bool last_unterminated_ = false;
   std::optional<Error> error_;
+  // In memory (LineReaderOptions::bytes): the range's bytes and the next line's start.
+  bool in_memory_ = false;
+  std::string_view memory_;
+  std::size_t position_ = 0;
 };
 
 }  // namespace geste::io

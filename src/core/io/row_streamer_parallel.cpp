@@ -180,6 +180,8 @@ std::optional<Status> RowStreamer::tryParallel(const ProgressCallback& progress,
   parallel_parts_ = 0;
   // Date-times carry a state from row to row (the day of a time of day past midnight).
   if (layout_.first_is_datetime || n_ == 0) return std::nullopt;
+  // Bytes in memory are read in a single pass: the parts' reader works on a file.
+  if (line_options.bytes) return std::nullopt;
   ReadOnlyFile file(path_);
   if (!file.ok()) return std::nullopt;
   const std::size_t size = file.size();

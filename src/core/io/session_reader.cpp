@@ -2,6 +2,7 @@
 
 #include "core/io/delimited_reader.h"
 #include "core/io/header_metadata.h"
+#include "core/io/lvm_parser.h"
 #include "core/io/lvm_reader.h"
 
 namespace geste::io {
@@ -28,6 +29,17 @@ Result<Session> readSession(const std::string& path, const ReadOptions& options)
   if (options.format) return readDelimitedText(path, options, options.format);
   if (isLvmFile(path)) return readLvm(path, options);
   return readDelimitedText(path, options);
+}
+
+Result<Session> readSessionBytes(std::string_view bytes, const std::string& name,
+                                 const ReadOptions& options) {
+  if (std::string why; !options.isValid(&why)) return Error::usage(why);
+  DelimitedReadTuning tuning;
+  tuning.lines.bytes = bytes;
+  const bool lvm = options.format ? *options.format == SessionFormat::kLvm
+                                  : (lowerExtension(name) == ".lvm" || looksLikeLvm(bytes));
+  if (lvm) return lvm::readLvmStream(name, options, tuning.lines);
+  return readDelimitedText(name, options, options.format, tuning);
 }
 
 }  // namespace geste::io
