@@ -125,6 +125,11 @@ Result<Session> readDelimitedText(const std::string& path, const ReadOptions& op
       !s) {
     return s.error();
   }
+  if (streamer.rows() == 0 && !bad_rows.empty()) {
+    return Error::at(path, bad_rows.firstLine(), 1, "at least one data row that reads",
+                     "none: all " + std::to_string(bad_rows.count()) +
+                         " were damaged and left out ({skip_bad_rows})");
+  }
 
   Session session;
   session.source_path = path;

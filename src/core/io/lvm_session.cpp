@@ -28,6 +28,11 @@ std::string nameList(const std::vector<std::string>& names) {
 }  // namespace
 
 Result<Session> Parser::finish(std::size_t lines_read) {
+  if (total_rows_ == 0 && !bad_rows_.empty()) {
+    return Error::at(path_, bad_rows_.firstLine(), 1, "at least one data row that reads",
+                     "none: all " + std::to_string(bad_rows_.count()) +
+                         " were damaged and left out ({skip_bad_rows})");
+  }
   const std::size_t eof_line = lines_read + 1;
   if (lines_read == 0) {
     return Error::at(path_, 1, 1, "\"LabVIEW Measurement\" (the first line of an .lvm file)",

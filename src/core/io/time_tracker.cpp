@@ -43,9 +43,16 @@ TimeTracker::Verdict TimeTracker::add(double t_s, double quantum_s) {
       ++count_;
       return Verdict::kOk;
     }
+    // A refused time leaves the tracker as it was, so that a damaged row can be left out
+    // (ReadOptions::skip_bad_rows) and the rows after it tracked as if it were not there.
+    const std::size_t kept = times_.size();
+    if (!switchToExplicit()) return Verdict::kNotIncreasing;  // no positive step so far
+    if (t_s <= times_.back()) {
+      times_.resize(kept);
+      uniform_ = true;
+      return Verdict::kNotIncreasing;
+    }
     irregular_from_ = count_;
-    switchToExplicit();
-    if (times_.empty()) return Verdict::kNotIncreasing;  // rows so far had no positive step
   }
   if (!uniform_) {
     if (times_.empty() || t_s <= times_.back()) return Verdict::kNotIncreasing;
@@ -56,21 +63,19 @@ TimeTracker::Verdict TimeTracker::add(double t_s, double quantum_s) {
   return Verdict::kOk;
 }
 
-void TimeTracker::switchToExplicit() {
-  uniform_ = false;
+bool TimeTracker::switchToExplicit() {
   double step = count_ >= 2 ? (last_ - t0_) / static_cast<double>(count_ - 1) : 0.0;
   if (count_ >= 2) step = std::clamp(step, lo_, hi_);
   // Repeated times (allowed while a uniform step explained them) have no explicit form.
   const bool repeated = std::adjacent_find(times_.begin(), times_.end(),
                                            std::greater_equal<double>()) != times_.end();
-  if (repeated || (count_ > times_.size() && !(step > 0.0))) {
-    times_.clear();
-    return;
-  }
+  if (repeated || (count_ > times_.size() && !(step > 0.0))) return false;
+  uniform_ = false;
   times_.reserve(std::max(expected_rows_, count_ + 1));
   for (std::size_t i = times_.size(); i < count_; ++i) {
     times_.push_back(t0_ + static_cast<double>(i) * step);
   }
+  return true;
 }
 
 bool TimeTracker::fits(double step_s) const {

@@ -60,7 +60,9 @@ class TimeTracker {
   std::optional<TimeBase> finish(const std::vector<double>& preferred_rates_hz);
 
  private:
-  void switchToExplicit();
+  // Uniform to explicit times; false, changing nothing, when the rows so far have no
+  // explicit form (repeated times, or no positive step).
+  bool switchToExplicit();
 
   std::size_t expected_rows_ = 0;
   std::size_t count_ = 0;

@@ -183,6 +183,43 @@ TEST(SkipBadRows, DelimitedFilesLeaveOutExactlyTheDamagedRows) {
   }
 }
 
+// Found by the fuzz harness: a repeated time (accepted while a uniform step of 0 could explain
+// it) then a rising one was refused in a way that broke the time tracker, so every later row
+// failed and the session came out with channels of 2 values and 0 times. The tracker now
+// leaves a refused time as it was: here every later time is refused by the same rule (a step
+// of 0 so far), and the file is refused whole, the session never inconsistent.
+TEST(SkipBadRows, ARefusedTimeLeavesTheTrackerAsItWas) {
+  TempFiles files;
+  const std::string path = files.write(
+      "time\ta\n0.000\t1\n0.000\t2\n0.010\t3\n0.015\t4\n0.020\t5\n");
+  ReadOptions options;
+  options.format = SessionFormat::kNiText;
+  options.skip_bad_rows = true;
+  auto r = readSession(path, options);
+  ASSERT_FALSE(r.ok());
+  EXPECT_TRUE(testing::contains(r.error().message, "times that increase")) << r.error().message;
+  // A time that goes back after a rising stretch is left out, and the rows after it kept.
+  const std::string back = files.write(
+      "time\ta\n0.000\t1\n0.010\t2\n0.005\t3\n0.020\t4\n0.030\t5\n");
+  auto kept = readSession(back, options);
+  ASSERT_TRUE(kept.ok()) << kept.error().toString();
+  EXPECT_EQ(kept->skipped_rows, 1u);
+  EXPECT_EQ(values(*kept, "a"), (std::vector<double>{1, 2, 4, 5}));
+  ASSERT_EQ(kept->rows(), 4u);
+  EXPECT_EQ(kept->time.at(2), 0.020);
+}
+
+TEST(SkipBadRows, EveryRowDamagedIsStillARefusal) {
+  TempFiles files;
+  const std::string path = files.write(testing::twoChannelFile({"\tx\t2", "\t1"}));
+  ReadOptions options;
+  options.skip_bad_rows = true;
+  auto r = readSession(path, options);
+  ASSERT_FALSE(r.ok());
+  EXPECT_TRUE(testing::contains(r.error().message, "all 2 were damaged")) << r.error().message;
+  EXPECT_EQ(r.error().line, testing::kFirstDataLine);
+}
+
 TEST(SkipBadRows, CleanFileSaysNothing) {
   std::mt19937 prng(7);
   const auto rows = makeRows(1500, prng);
