@@ -3,6 +3,9 @@
 // sessions shipped in data/ all open.
 #include <QDir>
 #include <QLabel>
+#include <QMessageBox>
+#include <QPushButton>
+#include <QSignalSpy>
 #include <QStackedWidget>
 #include <QtTest>
 #include <algorithm>
@@ -63,6 +66,7 @@ class RealFilesTest : public QObject {
   void csvWithoutVccHasNoSupplyChart();
   void readerWarningsShowInTheStatusLine();
   void brokenFileSaysWhereItIsBroken();
+  void damagedRowsCanBeSkippedFromTheErrorBox();
   void fileWithoutTimeNeedsARate();
   void sampleSessionsOpen();
   void archeryDrawShowsTheRelease();
@@ -127,6 +131,37 @@ void RealFilesTest::brokenFileSaysWhereItIsBroken() {
     QVERIFY2(!broken.loaded, bad);
     QTRY_VERIFY(test::visibleMessageBox(QStringLiteral("sessionErrorBox")));
   }
+}
+
+void RealFilesTest::damagedRowsCanBeSkippedFromTheErrorBox() {
+  // A cell garbled on line 9: the box offers to skip it, and the session then opens with the
+  // row left out, counted in the status line and listed in its tooltip.
+  Opened o(testFile("ni-text/bad_text_cell.txt"));
+  QVERIFY(!o.loaded);
+  QTRY_VERIFY(test::visibleMessageBox(QStringLiteral("sessionErrorBox")));
+  QMessageBox* box = test::visibleMessageBox(QStringLiteral("sessionErrorBox"));
+  auto* skip = box->findChild<QPushButton*>(QStringLiteral("skipBadRowsButton"));
+  QVERIFY(skip != nullptr);
+  QCOMPARE(skip->text(), QStringLiteral("Skip damaged rows and open"));
+  QSignalSpy loaded(&o.controller, &SessionController::loaded);
+  skip->click();
+  QTRY_COMPARE_WITH_TIMEOUT(loaded.count(), 1, kWaitMs);
+  QVERIFY(o.controller.currentReadOptions().skip_bad_rows);
+  const Session& s = *o.controller.current()->session;
+  QCOMPARE(s.skipped_rows, std::size_t{1});
+  const QString summary = o.window.views().summary->text();
+  QVERIFY2(summary.contains(QStringLiteral("1 damaged row skipped")), qPrintable(summary));
+  const QString tip = o.window.views().summary->toolTip();
+  QVERIFY2(tip.contains(QStringLiteral("bad_text_cell.txt:9:20: skipped a damaged row")),
+           qPrintable(tip));
+  // The workbench's words for the option, never the CLI's flag.
+  QVERIFY2(!tip.contains(QStringLiteral("--skip-bad-rows")), qPrintable(tip));
+  // A file damaged in its header is not offered the button: no row of it can be trusted.
+  test::closeMessageBoxes();
+  Opened header(testFile("ni-text/bad_binary.txt"));
+  QTRY_VERIFY(test::visibleMessageBox(QStringLiteral("sessionErrorBox")));
+  QVERIFY(!test::visibleMessageBox(QStringLiteral("sessionErrorBox"))
+               ->findChild<QPushButton*>(QStringLiteral("skipBadRowsButton")));
 }
 
 void RealFilesTest::fileWithoutTimeNeedsARate() {

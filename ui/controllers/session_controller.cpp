@@ -46,6 +46,8 @@ void SessionController::openWith(const QString& path, io::ReadOptions options, A
 
 void SessionController::start(const QString& path, io::ReadOptions options) {
   io::ReadOptions kept = options;
+  attempt_path_ = path;
+  attempt_options_ = options;
   emit loadingStarted(path);
   const std::string file = path.toStdString();
   job_.start<std::shared_ptr<const LoadedSession>>(
@@ -67,5 +69,17 @@ void SessionController::start(const QString& path, io::ReadOptions options) {
 }
 
 void SessionController::cancel() { job_.cancel(); }
+
+bool SessionController::canSkipBadRows(const Error& error) const {
+  return error.fixed_by == Option::kSkipBadRows && !attempt_options_.skip_bad_rows &&
+         !attempt_path_.isEmpty();
+}
+
+void SessionController::reopenSkippingBadRows() {
+  if (attempt_path_.isEmpty()) return;
+  io::ReadOptions options = attempt_options_;
+  options.skip_bad_rows = true;
+  start(attempt_path_, std::move(options));
+}
 
 }  // namespace geste::app

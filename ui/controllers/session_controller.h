@@ -60,6 +60,13 @@ class SessionController : public QObject {
   // Stops the running load: cancelled() at once, and its result, if it comes, is dropped.
   void cancel();
 
+  // True when `error`, the failure of the last load, names a damaged row that
+  // io::ReadOptions::skip_bad_rows would leave out (and that load did not skip already).
+  bool canSkipBadRows(const Error& error) const;
+  // Reads the file of the last load again with the same options and skip_bad_rows set (the
+  // error box's "Skip damaged rows and open"); the open was already allowed by the guard.
+  void reopenSkippingBadRows();
+
  signals:
   void loadingStarted(const QString& path);
   void progress(double fraction);  // 0..1, never decreasing within one load
@@ -74,6 +81,8 @@ class SessionController : public QObject {
   OpenGuard guard_;
   std::shared_ptr<const LoadedSession> current_;
   io::ReadOptions current_options_;  // of current_
+  QString attempt_path_;              // of the last load started (the one that may fail)
+  io::ReadOptions attempt_options_;
   BackgroundJob job_;
 };
 

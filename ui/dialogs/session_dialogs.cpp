@@ -4,8 +4,10 @@
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QMessageBox>
+#include <QPushButton>
 
 #include "ui/controllers/session_controller.h"
+#include "ui/models/option_words.h"
 
 namespace geste::app {
 
@@ -35,8 +37,8 @@ QString adviceFor(const Error& error) {
       return tr(
           "Geste reads NI text (.txt), LabVIEW .lvm and CSV sessions with one column per "
           "channel. Open the file in a text editor at the line and column shown to see "
-          "what is wrong; the geste command line's --rate and --columns options read files "
-          "without a time column or channel names.");
+          "what is wrong. File > Import reads files without a time column or channel "
+          "names.");
     case ErrorKind::kProcessing:
       return tr(
           "The file was read, but its contents cannot be plotted. Check the file, or "
@@ -48,15 +50,26 @@ QString adviceFor(const Error& error) {
   return QString();
 }
 
-QMessageBox* showSessionError(QWidget* parent, const Error& error) {
+QMessageBox* showSessionError(QWidget* parent, const Error& error,
+                              std::function<void()> skip_bad_rows) {
   const QString name = error.file.empty()
                            ? tr("the session")
                            : QFileInfo(QString::fromStdString(error.file)).fileName();
   auto* box = new QMessageBox(QMessageBox::Critical, tr("Could not open the session"),
                               tr("Could not open %1.").arg(name), QMessageBox::Ok, parent);
   box->setObjectName(QStringLiteral("sessionErrorBox"));
-  box->setInformativeText(QString::fromStdString(error.toString()) + QStringLiteral("\n\n") +
+  box->setInformativeText(WorkbenchWords::render(error) + QStringLiteral("\n\n") +
                           adviceFor(error));
+  if (skip_bad_rows) {
+    // Offered, never done for the user: the rows left out are then listed in the session's
+    // warnings and counted in the status line's summary.
+    QPushButton* skip = box->addButton(tr("Skip damaged rows and open"), QMessageBox::AcceptRole);
+    skip->setObjectName(QStringLiteral("skipBadRowsButton"));
+    skip->setToolTip(
+        tr("Leave out the rows that cannot be read, and open the rest. Each row left out is "
+           "listed in the session's warnings."));
+    QObject::connect(skip, &QPushButton::clicked, box, std::move(skip_bad_rows));
+  }
   box->setTextInteractionFlags(Qt::TextSelectableByMouse);
   box->setAttribute(Qt::WA_DeleteOnClose);
   box->open();

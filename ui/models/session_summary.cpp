@@ -61,6 +61,11 @@ QString sessionSummary(const Session& session) {
         << durationText(session.time.durationS())
         << countText(session.channels.size(), QT_TRANSLATE_NOOP("SessionSummary", "1 channel"),
                      QT_TRANSLATE_NOOP("SessionSummary", "%1 channels"));
+  if (session.skipped_rows > 0) {
+    parts << countText(session.skipped_rows,
+                       QT_TRANSLATE_NOOP("SessionSummary", "1 damaged row skipped"),
+                       QT_TRANSLATE_NOOP("SessionSummary", "%1 damaged rows skipped"));
+  }
   if (!session.warnings.empty()) {
     parts << countText(session.warnings.size(), QT_TRANSLATE_NOOP("SessionSummary", "1 warning"),
                        QT_TRANSLATE_NOOP("SessionSummary", "%1 warnings"));

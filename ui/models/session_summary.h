@@ -16,7 +16,8 @@ QString formatName(const std::string& format);
 QString rateText(std::optional<double> rate_hz);
 // "850 ms", "12.3 s", "2 min 05 s", "1 h 02 min".
 QString durationText(double duration_s);
-// Everything together, plus "· 2 warnings" when the reader had any.
+// Everything together, plus "· 3 damaged rows skipped" when the reader left rows out
+// (io::ReadOptions::skip_bad_rows) and "· 2 warnings" when it had any.
 QString sessionSummary(const Session& session);
 // The reader's warnings, one per line ("" when none), for the summary's tooltip.
 QString warningsText(const Session& session);

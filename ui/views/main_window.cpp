@@ -431,8 +431,11 @@ void MainWindow::connectSessions() {
 
   // The end of a load that gave nothing. A file that only lacks its rate gets the import
   // dialog instead of the box (ImportController opens it).
-  connect(sessions, &SessionController::failed, build_, [this](const Error& error) {
-    if (!ImportController::needsRate(error)) showSessionError(this, error);
+  connect(sessions, &SessionController::failed, build_, [this, sessions](const Error& error) {
+    if (ImportController::needsRate(error)) return;
+    std::function<void()> skip;
+    if (sessions->canSkipBadRows(error)) skip = [sessions] { sessions->reopenSkippingBadRows(); };
+    showSessionError(this, error, std::move(skip));
   });
   connect(sessions, &SessionController::cancelled, statusBar(),
           [this] { statusBar()->showMessage(tr("Opening cancelled"), kStatusMessageMs); });
