@@ -26,6 +26,8 @@ packages=(
   python3-scipy python3-numpy python3-pandas
   python3-tables  # HDF5 for the Python reference of the VQF filter (bench/fusion)
 )
+# Not installed by default (only scripts/fuzz.sh needs it, docs/reliability.md):
+#   clang  # clang 14 + libFuzzer for the fuzz preset
 
 missing=()
 for p in "${packages[@]}"; do
