@@ -28,6 +28,11 @@ std::string nameList(const std::vector<std::string>& names) {
 }  // namespace
 
 Result<Session> Parser::finish(std::size_t lines_read) {
+  if (total_rows_ == 0 && !bad_rows_.empty()) {
+    return Error::at(path_, bad_rows_.firstLine(), 1, "at least one data row that reads",
+                     "none: all " + std::to_string(bad_rows_.count()) +
+                         " were damaged and left out ({skip_bad_rows})");
+  }
   const std::size_t eof_line = lines_read + 1;
   if (lines_read == 0) {
     return Error::at(path_, 1, 1, "\"LabVIEW Measurement\" (the first line of an .lvm file)",
@@ -125,6 +130,8 @@ Result<Session> Parser::buildSession(std::size_t lines_read) {
     }
   }
   samplesWarnings(session, kept);
+  session.skipped_rows = bad_rows_.count();
+  bad_rows_.appendWarnings(session.warnings, time_per_row_);
   return session;
 }
 
@@ -201,6 +208,7 @@ Status Parser::chooseTime(Session& session, const std::vector<std::size_t>& kept
   }
   session.time = std::move(*time);
   session.time_column = true;
+  time_per_row_ = true;
   return {};
 }
 
