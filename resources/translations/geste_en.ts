@@ -4,8 +4,13 @@
 <context>
     <name>ChannelGroups</name>
     <message>
-        <location filename="../../ui/plot/channel_groups.cpp" line="+20"/>
+        <location filename="../../ui/plot/channel_groups.cpp" line="+21"/>
         <source>Accelerometer</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Gyroscope</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -40,7 +45,17 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
+        <source>1 damaged row skipped</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1 damaged rows skipped</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+3"/>
         <source>1 warning</source>
         <translation type="unfinished"></translation>
     </message>
@@ -68,12 +83,7 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../ui/dialogs/session_dialogs.cpp" line="+18"/>
-        <source>Sessions (*.txt *.lvm *.csv *.tsv *.dat);;All files (*)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+4"/>
+        <location filename="../../ui/dialogs/session_dialogs.cpp" line="+24"/>
         <source>Open a session</source>
         <translation type="unfinished"></translation>
     </message>
@@ -83,8 +93,13 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location line="+4"/>
-        <source>Geste reads NI text (.txt), LabVIEW .lvm and CSV sessions with one column per channel. Open the file in a text editor at the line and column shown to see what is wrong; the geste command line&apos;s --rate and --columns options read files without a time column or channel names.</source>
+        <location line="-15"/>
+        <source>Sessions (*.txt *.lvm *.csv *.tsv *.dat *.hdf5 *.h5);;BROAD trials (*.hdf5 *.h5);;All files (*)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+19"/>
+        <source>Geste reads NI text (.txt), LabVIEW .lvm and CSV sessions with one column per channel, and BROAD trials (HDF5: imu_acc, imu_gyr, imu_mag, opt_quat, movement). Open the file in a text editor at the line and column shown to see what is wrong. File &gt; Import reads files without a time column or channel names.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -93,7 +108,7 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+13"/>
         <source>the session</source>
         <translation type="unfinished"></translation>
     </message>
@@ -108,7 +123,17 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../ui/models/session_summary.cpp" line="-37"/>
+        <location line="+7"/>
+        <source>Skip damaged rows and open</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Leave out the rows that cannot be read, and open the rest. Each row left out is listed in the session&apos;s warnings.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../ui/models/session_summary.cpp" line="-42"/>
         <source>NI text</source>
         <translation type="unfinished"></translation>
     </message>
@@ -163,7 +188,7 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location line="+24"/>
+        <location line="+29"/>
         <source>Untitled session</source>
         <translation type="unfinished"></translation>
     </message>
@@ -196,6 +221,11 @@
     <message>
         <location line="+2"/>
         <source>Angle</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Angular rate</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -234,7 +264,12 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location line="+126"/>
+        <location line="+2"/>
+        <source>Angular rate and gyro bias</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+129"/>
         <source>Angle (deg)</source>
         <translation type="unfinished"></translation>
     </message>
@@ -250,21 +285,29 @@
     </message>
     <message>
         <location line="+3"/>
+        <location line="+7"/>
         <source>roll</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="-6"/>
+        <location line="+7"/>
         <source>pitch</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="-6"/>
+        <location line="+7"/>
         <source>yaw</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="-4"/>
+        <source>Orientation (fused)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+6"/>
         <source>Angle about the free axis</source>
         <translation type="unfinished"></translation>
     </message>
@@ -383,6 +426,22 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <location line="+6"/>
+        <source>Angular rate (sensor frame)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <location line="+6"/>
+        <source>Angular rate (rad/s)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="-1"/>
+        <source>Gyroscope bias estimate</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <location filename="../../ui/workbench_options.cpp" line="+26"/>
         <source>Geste workbench: open a recorded session and look at it.</source>
         <translation type="unfinished"></translation>
@@ -443,6 +502,112 @@
     <message>
         <location filename="../../ui/dialogs/about_dialog.cpp" line="-38"/>
         <source>%1 (built with %2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>geste::app::AcquisitionController</name>
+    <message>
+        <location filename="../../ui/controllers/acquisition_controller.cpp" line="+232"/>
+        <source>choose a source</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>the rate must be 0 (the source&apos;s own) to 1 MHz</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>the block period must be above 0 and at most 1 s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>the speed must be 0 (as fast as possible) or more</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>the plots keep 1 to 600 s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+40"/>
+        <source>The calibration changed: it applies from the next Start.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+22"/>
+        <source>disconnect the source to change its settings</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Geste recordings</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+33"/>
+        <source>name the device, file or port to read in the box next to the source</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+60"/>
+        <source>serial number %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <location line="+3"/>
+        <source>%n channel(s)</source>
+        <translation>
+            <numerusform>%n channel</numerusform>
+            <numerusform>%n channels</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1 Hz</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+19"/>
+        <source>connect a source first</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>No calibration in use: only the volts are shown. Load, compute or choose one in the Calibration section, then start again.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>No calibrated values: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>roll</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>pitch</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>yaw</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+55"/>
+        <source>start the acquisition first</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>cannot create the recordings&apos; folder (choose another one)</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -676,7 +841,12 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+12"/>
+        <source>None needed: the readings are in physical units</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+2"/>
         <source>None: load, compute or choose one</source>
         <translation type="unfinished"></translation>
     </message>
@@ -791,7 +961,8 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location line="+70"/>
+        <location line="+38"/>
+        <location line="+37"/>
         <source>In use: %1</source>
         <translation type="unfinished"></translation>
     </message>
@@ -855,8 +1026,8 @@ Correct the file, or load, compute or choose another calibration.</source>
 <context>
     <name>geste::app::ChannelChartView</name>
     <message>
-        <location filename="../../ui/views/channel_chart_view.cpp" line="+57"/>
-        <location line="+120"/>
+        <location filename="../../ui/views/channel_chart_view.cpp" line="+59"/>
+        <location line="+160"/>
         <source>Time (s)</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1297,6 +1468,225 @@ Correct the file, or load, compute or choose another calibration.</source>
     </message>
 </context>
 <context>
+    <name>geste::app::FeedbackController</name>
+    <message>
+        <location filename="../../ui/controllers/feedback_controller.cpp" line="+112"/>
+        <source>Open a session first.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Choose a calibration: the medallion&apos;s channels are voltages.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Fix the rules first.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>geste::app::FeedbackView</name>
+    <message>
+        <location filename="../../ui/views/feedback_view.cpp" line="+36"/>
+        <source>tone</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>sonify stop</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>sonify</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>flash</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>marker</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>%1 ns</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1 µs</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1 ms</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>&amp;Load…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Save…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Run over the &amp;session</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Stop this run; the decisions shown stay</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>&amp;Test tone</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>(edited)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>The rule sets that ship with Geste</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Read a rule set file (JSON)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Write these rules to a file, as a preset or for the project</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Feed the opened session to the rules block by block, as a live stream would, and list what they decide</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Running the rules…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>time
+[s]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>action</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>rule / label</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>value</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>pitch
+[Hz]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Click a decision: cursor A goes to its sample</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>The rule whose tone Test tone plays</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <location line="+74"/>
+        <source>%n rule(s), valid</source>
+        <translation>
+            <numerusform>%n rule, valid</numerusform>
+            <numerusform>%n rules, valid</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>Play the chosen rule&apos;s tone</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>No rule of this set has a tone</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+16"/>
+        <source>Run the rules to see their decisions and how long each took.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <location line="+23"/>
+        <source>%n decision(s) over %1 samples in %2 blocks.</source>
+        <translation>
+            <numerusform>%n decision over %1 samples in %2 blocks.</numerusform>
+            <numerusform>%n decisions over %1 samples in %2 blocks.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Sample arrival → decision: p50 %1, p99 %2 (max %3)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Block arrival → processed: p50 %1, p99 %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+19"/>
+        <source>Read a rule set</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Rule sets (*.json);;All files (*)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Save the rule set</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Rule sets (*.json)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Rules written to %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>geste::app::GesturesDialog</name>
     <message>
         <location filename="../../ui/dialogs/gestures_dialog.cpp" line="+19"/>
@@ -1472,17 +1862,12 @@ Correct the file, or load, compute or choose another calibration.</source>
 <context>
     <name>geste::app::ImportController</name>
     <message>
-        <location filename="../../ui/controllers/import_controller.cpp" line="+30"/>
+        <location filename="../../ui/controllers/import_controller.cpp" line="+32"/>
         <source>Import a session</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location line="+1"/>
-        <source>Sessions (*.txt *.lvm *.csv *.tsv *.dat);;All files (*)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+24"/>
+        <location line="+31"/>
         <source>This file has no time column and its header gives no sample rate. Give the rate at which it was recorded, check the columns, then open it.</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1510,7 +1895,7 @@ Correct the file, or load, compute or choose another calibration.</source>
 <context>
     <name>geste::app::ImportDialog</name>
     <message>
-        <location filename="../../ui/dialogs/import_dialog.cpp" line="+27"/>
+        <location filename="../../ui/dialogs/import_dialog.cpp" line="+28"/>
         <source>NI text</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1643,7 +2028,7 @@ Correct the file, or load, compute or choose another calibration.</source>
     <message numerus="yes">
         <location line="+2"/>
         <source>%n line(s) of metadata, names on line %1, data from line %2</source>
-        <translation type="unfinished">
+        <translation>
             <numerusform>%n line of metadata, names on line %1, data from line %2</numerusform>
             <numerusform>%n lines of metadata, names on line %1, data from line %2</numerusform>
         </translation>
@@ -1938,7 +2323,7 @@ Correct the file, or load, compute or choose another calibration.</source>
     <message numerus="yes">
         <location line="+3"/>
         <source>%1 s to %2 s · %3 s · %n samples</source>
-        <translation type="unfinished">
+        <translation>
             <numerusform>%1 s to %2 s · %3 s · %n sample</numerusform>
             <numerusform>%1 s to %2 s · %3 s · %n samples</numerusform>
         </translation>
@@ -1983,19 +2368,379 @@ Correct the file, or load, compute or choose another calibration.</source>
     </message>
 </context>
 <context>
+    <name>geste::app::LiveChart</name>
+    <message>
+        <location filename="../../ui/views/live_chart.cpp" line="+71"/>
+        <source>Time (s)</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>geste::app::LivePanel</name>
+    <message>
+        <location filename="../../ui/views/live_panel.cpp" line="+31"/>
+        <source>Simulator (no hardware)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Replay of a session</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>LabJack U6 / U3 (USB)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>NI-DAQmx device</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Serial board (USB-CDC, UART)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+22"/>
+        <source>unknown</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+19"/>
+        <source>Browse…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Choose the session to replay</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source> Hz</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>the source&apos;s own</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Scans per second of every channel (0: the source&apos;s own; a replay: the file&apos;s)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source> ms</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Block period: how long a sample may wait in the device before it is read (shorter: less latency, more overhead)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source> ×</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>as fast as possible</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The simulator and a replay: times real time (0: as fast as possible)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Source</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <location line="+72"/>
+        <source>Rate</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="-70"/>
+        <source>Block</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Speed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <location line="+267"/>
+        <source>Connect</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="-265"/>
+        <source>Start</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Stop</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <location line="+265"/>
+        <source>Record</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="-263"/>
+        <source>Record from now into a new session of the recordings&apos; folder (its name is the date; no file is ever overwritten)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Open recording</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Open the last recording in the analysis view</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Folder…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Choose where recordings go</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Recordings:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>Volts (V)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Calibrated acceleration (m/s²)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Calibrated magnetic field (normalised)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Angles (deg)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+26"/>
+        <source>Dropped</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Buffer</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Latency p99</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Recording</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Disk free</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Live attitude</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Counters</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+70"/>
+        <source>The stream ended: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Recorded %1 (end: %2). Open it in the analysis view with &quot;Open recording&quot;.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+27"/>
+        <source>The simulated movement</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+45"/>
+        <source>Replay a session</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Sessions (*.txt *.lvm *.csv);;All files (*)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>Recordings&apos; folder</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+29"/>
+        <source>Disconnect</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Stop recording</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Not connected</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Connecting…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Connected: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Running: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+21"/>
+        <source>Roll %1°
+Pitch %2°
+Yaw %3°</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Roll —
+Pitch —
+Yaw —</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Stillness: not known yet</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Still</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Moving</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>%1 Hz (set %2 Hz)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>— (set %1 Hz)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1 samples</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>device or link: %1 · recorder&apos;s buffer: %2 · display only: %3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>%1 %</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>%1 ms</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>—</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>%1 · %2
+%3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>off (last %2)
+%1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>off</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>geste::app::MainWindow</name>
     <message>
-        <location filename="../../ui/views/main_window.cpp" line="+124"/>
+        <location filename="../../ui/views/main_window.cpp" line="+128"/>
         <source>Geste workbench</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location line="+34"/>
+        <location line="+38"/>
         <source>Language: %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location line="+123"/>
+        <location line="+133"/>
         <source>Session, calibration and processing</source>
         <translation type="unfinished"></translation>
     </message>
@@ -2005,7 +2750,7 @@ Correct the file, or load, compute or choose another calibration.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+24"/>
         <source>Overview</source>
         <translation type="unfinished"></translation>
     </message>
@@ -2045,12 +2790,7 @@ Correct the file, or load, compute or choose another calibration.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location line="+1"/>
-        <source>Open a recorded session (NI text, LabVIEW .lvm, CSV)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+3"/>
+        <location line="+4"/>
         <source>&amp;Import…</source>
         <translation type="unfinished"></translation>
     </message>
@@ -2145,7 +2885,12 @@ Correct the file, or load, compute or choose another calibration.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location line="+251"/>
+        <location line="+266"/>
+        <source>Recorded %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+20"/>
         <source>Unsaved changes</source>
         <translation type="unfinished"></translation>
     </message>
@@ -2160,12 +2905,12 @@ Correct the file, or load, compute or choose another calibration.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location line="-249"/>
+        <location line="-284"/>
         <source>Place cursor &amp;A</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location line="-152"/>
+        <location line="-179"/>
         <source>Use order %1</source>
         <translation type="unfinished"></translation>
     </message>
@@ -2215,7 +2960,22 @@ Correct the file, or load, compute or choose another calibration.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location line="+116"/>
+        <location line="+52"/>
+        <source>Protocol</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Feedback</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+51"/>
+        <source>Open a recorded session (NI text, LabVIEW .lvm, CSV, BROAD HDF5)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+35"/>
         <source>Put cursor A under the pointer, or in the middle of the view</source>
         <translation type="unfinished"></translation>
     </message>
@@ -2281,6 +3041,16 @@ Correct the file, or load, compute or choose another calibration.</source>
     </message>
     <message>
         <location line="+2"/>
+        <source>&amp;Live acquisition</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Read a source live (the simulator, a replay, a DAQ): plots, attitude, counters, recording</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+4"/>
         <source>&amp;Keyboard and mouse</source>
         <translation type="unfinished"></translation>
     </message>
@@ -2295,7 +3065,7 @@ Correct the file, or load, compute or choose another calibration.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location line="+63"/>
+        <location line="+64"/>
         <source>&amp;File</source>
         <translation type="unfinished"></translation>
     </message>
@@ -2320,12 +3090,27 @@ Correct the file, or load, compute or choose another calibration.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <location line="+3"/>
+        <source>P&amp;rotocol panel</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>&amp;Feedback panel</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <location line="+6"/>
         <source>&amp;Cursors</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
         <location line="+5"/>
+        <source>&amp;Acquisition</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+3"/>
         <source>&amp;Help</source>
         <translation type="unfinished"></translation>
     </message>
@@ -2340,7 +3125,7 @@ Correct the file, or load, compute or choose another calibration.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location line="+14"/>
+        <location line="+17"/>
         <source>Opening cancelled</source>
         <translation type="unfinished"></translation>
     </message>
@@ -2495,7 +3280,7 @@ Correct the file, or load, compute or choose another calibration.</source>
 <context>
     <name>geste::app::ProcessingPanel</name>
     <message>
-        <location filename="../../ui/views/processing_panel.cpp" line="+52"/>
+        <location filename="../../ui/views/processing_panel.cpp" line="+78"/>
         <source>Automatic (first still period)</source>
         <translation type="unfinished"></translation>
     </message>
@@ -2526,7 +3311,7 @@ Correct the file, or load, compute or choose another calibration.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+203"/>
         <source>Static (inclinometer)</source>
         <translation type="unfinished"></translation>
     </message>
@@ -2536,12 +3321,7 @@ Correct the file, or load, compute or choose another calibration.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location line="+1"/>
-        <source>Static: the attitude of every sample, when only gravity acts. Dynamic: the sensor turns about one of its axes only, and the motion&apos;s acceleration, velocity and position are computed.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+3"/>
+        <location line="-155"/>
         <source>TRIAD</source>
         <translation type="unfinished"></translation>
     </message>
@@ -2596,28 +3376,149 @@ Correct the file, or load, compute or choose another calibration.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="-37"/>
+        <location line="+39"/>
         <source>None</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <location line="-67"/>
+        <source>Magnetometer heading (9D)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Velocity and position</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Static: the attitude of every sample, when only gravity acts. Dynamic: the sensor turns about one of its axes only, and the motion&apos;s acceleration, velocity and position are computed. 9-axis fusion (sessions with a gyroscope): free 3-D motion, the gyroscope integrated and corrected by the accelerometer and the magnetometer.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Medallion voltages</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <location line="+1"/>
+        <source>Physical units (IMU)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Medallion voltages: ratiometric readings turned into physical ones by a calibration. Physical units: a digital IMU&apos;s readings (m/s², rad/s or deg/s, µT), used as they are (the CLI&apos;s --profile generic)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>VQF</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>VQF offline (forward and backward)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Madgwick</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Mahony</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The orientation filter, with its published default parameters. VQF offline runs VQF forward and backward over the recording: no lag, recordings only.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>On: the heading follows magnetic north (9D). Off: gyroscope and accelerometer only (6D), roll and pitch absolute, the yaw relative to the start</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Bias at rest</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Bias, scale, misalignment</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Gyroscope calibration from this recording&apos;s still periods before the filter: none (the rates as read; VQF and Mahony estimate the bias anyway), the bias at rest, or the bias, scale and misalignment from six poses or more</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>From the file</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>rad/s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>deg/s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The gyroscope channels&apos; unit when the file does not say it, or says it wrong</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Integrate the earth-frame acceleration into velocity and position, with zero-velocity updates at the still periods: drifts between stops</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+28"/>
         <source>The athlete&apos;s or the load&apos;s mass: force and power in dynamic mode</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
         <location line="+7"/>
-        <location line="+31"/>
+        <location line="+73"/>
         <source>Mode</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location line="-30"/>
+        <location line="-72"/>
+        <source>Sensor</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+3"/>
         <source>Method</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
         <location line="+3"/>
+        <source>Filter</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Gyro calibration</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Gyro unit</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+4"/>
         <source>Free axis</source>
         <translation type="unfinished"></translation>
     </message>
@@ -2628,6 +3529,36 @@ Correct the file, or load, compute or choose another calibration.</source>
     </message>
     <message>
         <location line="+9"/>
+        <source>Error (RMSE)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Value</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Total</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Heading</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Inclination</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Samples scored</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+23"/>
         <source>Results</source>
         <translation type="unfinished"></translation>
     </message>
@@ -2648,11 +3579,16 @@ Correct the file, or load, compute or choose another calibration.</source>
     </message>
     <message>
         <location line="+6"/>
+        <source>Error against the optical truth</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+3"/>
         <source>Site</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Filter (Butterworth low-pass)</source>
         <translation type="unfinished"></translation>
     </message>
@@ -2662,7 +3598,68 @@ Correct the file, or load, compute or choose another calibration.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location line="+77"/>
+        <location line="+44"/>
+        <source>9-axis fusion</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>From the file (%1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>From the file (none: rad/s)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+15"/>
+        <source>%1°</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <location line="+1"/>
+        <source>n/a (6D)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Not scored: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Scoring…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>%1 against the trial&apos;s optical orientation, over the samples the benchmark scores (magnetic north, nothing fitted), as geste evaluate computes it%2.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>; 6D is judged on inclination</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+89"/>
+        <source>9-axis fusion, %1 %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>9D</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>6D</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+2"/>
         <source>Static, Wahba</source>
         <translation type="unfinished"></translation>
     </message>
@@ -2755,6 +3752,293 @@ Correct the file, or load, compute or choose another calibration.</source>
     <message>
         <location line="+11"/>
         <source>Open project</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>geste::app::ProtocolController</name>
+    <message>
+        <location filename="../../ui/controllers/protocol_controller.cpp" line="+96"/>
+        <source>yes</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>no</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+63"/>
+        <source>Open a session first.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Choose a calibration: the medallion&apos;s channels are voltages.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>geste::app::ProtocolPanel</name>
+    <message>
+        <location filename="../../ui/views/protocol_panel.cpp" line="+54"/>
+        <source> kg</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <location line="+2"/>
+        <source> s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="-1"/>
+        <source> m/s³</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>&amp;Run</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Stop this protocol run; the table shown stays</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Export &amp;table…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Re&amp;port…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Weight training (guided bar)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Archery</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Holds (gymnastics)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Cyclic sport</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>none (no force or power)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The load moved: bar and plates. Force and power need it.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Earth vertical</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Sensor x</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Sensor y</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Sensor z</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The direction of the bar&apos;s guide: the vertical, or the sensor axis that lies along it</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>A hold counts when it lasts at least this long</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>A draw is smooth when the jerk RMS of its last second stays below this (lower is smoother)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>The bow medallion&apos;s own calibration; without one, the processing&apos;s calibration is used for both</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>none</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The time of the start signal, in session time: adds the reaction time</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>A second medallion on the bow: aligned on the release shock, it adds the hand − bow differential</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Protocol</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Load mass</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Guide</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Minimum hold</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Smooth draw up to</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Bow sensor</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Bow calibration</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Start signal</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Analyse the opened session with this protocol</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Analysing…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>Click a row: the plots zoom there and cursors A and B mark it</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Athlete (printed on the report)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>The report&apos;s language (whatever the workbench&apos;s)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Write the table as CSV: every column, as geste protocol -o writes it</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Write the coach&apos;s one-page report: PDF or HTML</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+48"/>
+        <source>Report written to %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+24"/>
+        <source>None: choose a session…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>The processing&apos;s: choose a file…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+48"/>
+        <source>Choose the protocol and Run: one row per rep, shot, hold or cycle.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+36"/>
+        <source>The bow&apos;s session</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Sessions (*.txt *.lvm *.csv);;All files (*)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>The bow medallion&apos;s calibration</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Calibrations (*.json);;All files (*)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Export the table</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>CSV (*.csv)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Table written to %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>The coach&apos;s report</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>PDF (*.pdf);;HTML (*.html)</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -2991,12 +4275,30 @@ Correct the file, or load, compute or choose another calibration.</source>
     </message>
     <message>
         <location line="+5"/>
-        <source>Open a recorded session (NI text .txt, LabVIEW .lvm or CSV) with File &gt; Open (Ctrl+O), or drop the file anywhere on this window.</source>
+        <source>Open a recorded session (NI text .txt, LabVIEW .lvm, CSV or a BROAD .hdf5 trial) with File &gt; Open (Ctrl+O), or drop the file anywhere on this window.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
         <location line="+31"/>
         <source>Or try a bundled sample session (simulated, with its calibration):</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>geste::app::ToneOutput</name>
+    <message>
+        <location filename="../../ui/controllers/tone_output.cpp" line="+44"/>
+        <source>No audio output on this computer: tones cannot be heard here (the decisions are still listed and marked).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Audio output: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source> · sink buffer %1 ms</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -3014,7 +4316,7 @@ Correct the file, or load, compute or choose another calibration.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+4"/>
         <source>Session</source>
         <translation type="unfinished"></translation>
     </message>
@@ -3104,6 +4406,11 @@ Correct the file, or load, compute or choose another calibration.</source>
     <message>
         <location line="+1"/>
         <source>the lifted mass</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>“Skip damaged rows” (File &gt; Open)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>

@@ -4,9 +4,14 @@
 <context>
     <name>ChannelGroups</name>
     <message>
-        <location filename="../../ui/plot/channel_groups.cpp" line="+20"/>
+        <location filename="../../ui/plot/channel_groups.cpp" line="+21"/>
         <source>Accelerometer</source>
         <translation>Accéléromètre</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Gyroscope</source>
+        <translation>Gyroscope</translation>
     </message>
     <message>
         <location line="+1"/>
@@ -40,7 +45,17 @@
         <translation>%1 voies</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
+        <source>1 damaged row skipped</source>
+        <translation>1 ligne endommagée ignorée</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1 damaged rows skipped</source>
+        <translation>%1 lignes endommagées ignorées</translation>
+    </message>
+    <message>
+        <location line="+3"/>
         <source>1 warning</source>
         <translation>1 avertissement</translation>
     </message>
@@ -68,12 +83,7 @@
         <translation>Construit sur :</translation>
     </message>
     <message>
-        <location filename="../../ui/dialogs/session_dialogs.cpp" line="+18"/>
-        <source>Sessions (*.txt *.lvm *.csv *.tsv *.dat);;All files (*)</source>
-        <translation>Sessions (*.txt *.lvm *.csv *.tsv *.dat);;Tous les fichiers (*)</translation>
-    </message>
-    <message>
-        <location line="+4"/>
+        <location filename="../../ui/dialogs/session_dialogs.cpp" line="+24"/>
         <source>Open a session</source>
         <translation>Ouvrir une session</translation>
     </message>
@@ -83,9 +93,14 @@
         <translation>Vérifiez que le fichier existe, que vous pouvez le lire et que son disque est toujours connecté.</translation>
     </message>
     <message>
-        <location line="+4"/>
-        <source>Geste reads NI text (.txt), LabVIEW .lvm and CSV sessions with one column per channel. Open the file in a text editor at the line and column shown to see what is wrong; the geste command line&apos;s --rate and --columns options read files without a time column or channel names.</source>
-        <translation>Geste lit les sessions texte NI (.txt), LabVIEW .lvm et CSV à une colonne par voie. Ouvrez le fichier dans un éditeur de texte à la ligne et à la colonne indiquées pour voir ce qui ne va pas ; les options --rate et --columns de la ligne de commande geste lisent les fichiers sans colonne de temps ni noms de voies.</translation>
+        <location line="-15"/>
+        <source>Sessions (*.txt *.lvm *.csv *.tsv *.dat *.hdf5 *.h5);;BROAD trials (*.hdf5 *.h5);;All files (*)</source>
+        <translation>Sessions (*.txt *.lvm *.csv *.tsv *.dat *.hdf5 *.h5);;Essais BROAD (*.hdf5 *.h5);;Tous les fichiers (*)</translation>
+    </message>
+    <message>
+        <location line="+19"/>
+        <source>Geste reads NI text (.txt), LabVIEW .lvm and CSV sessions with one column per channel, and BROAD trials (HDF5: imu_acc, imu_gyr, imu_mag, opt_quat, movement). Open the file in a text editor at the line and column shown to see what is wrong. File &gt; Import reads files without a time column or channel names.</source>
+        <translation>Geste lit les sessions en texte NI (.txt), LabVIEW .lvm et CSV à une colonne par voie, ainsi que les essais BROAD (HDF5 : imu_acc, imu_gyr, imu_mag, opt_quat, movement). Ouvrez le fichier dans un éditeur de texte à la ligne et à la colonne indiquées pour voir ce qui ne va pas. Fichier &gt; Importer lit les fichiers sans colonne de temps ni noms de voies.</translation>
     </message>
     <message>
         <location line="+6"/>
@@ -93,7 +108,7 @@
         <translation>Le fichier a été lu, mais son contenu ne peut pas être tracé. Vérifiez le fichier, ou signalez-le avec le message ci-dessus.</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+13"/>
         <source>the session</source>
         <translation>la session</translation>
     </message>
@@ -108,7 +123,17 @@
         <translation>Impossible d’ouvrir %1.</translation>
     </message>
     <message>
-        <location filename="../../ui/models/session_summary.cpp" line="-37"/>
+        <location line="+7"/>
+        <source>Skip damaged rows and open</source>
+        <translation>Ignorer les lignes endommagées et ouvrir</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Leave out the rows that cannot be read, and open the rest. Each row left out is listed in the session&apos;s warnings.</source>
+        <translation>Écarter les lignes illisibles et ouvrir le reste. Chaque ligne écartée figure dans les avertissements de la session.</translation>
+    </message>
+    <message>
+        <location filename="../../ui/models/session_summary.cpp" line="-42"/>
         <source>NI text</source>
         <translation>Texte NI</translation>
     </message>
@@ -163,7 +188,7 @@
         <translation>%1 h %2 min</translation>
     </message>
     <message>
-        <location line="+24"/>
+        <location line="+29"/>
         <source>Untitled session</source>
         <translation>Session sans titre</translation>
     </message>
@@ -197,6 +222,11 @@
         <location line="+2"/>
         <source>Angle</source>
         <translation>Angle</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Angular rate</source>
+        <translation>Vitesse angulaire</translation>
     </message>
     <message>
         <location filename="../../ui/plot/result_groups.cpp" line="+19"/>
@@ -234,7 +264,12 @@
         <translation>Force et puissance</translation>
     </message>
     <message>
-        <location line="+126"/>
+        <location line="+2"/>
+        <source>Angular rate and gyro bias</source>
+        <translation>Vitesse angulaire et biais du gyroscope</translation>
+    </message>
+    <message>
+        <location line="+129"/>
         <source>Angle (deg)</source>
         <translation>Angle (°)</translation>
     </message>
@@ -250,21 +285,29 @@
     </message>
     <message>
         <location line="+3"/>
+        <location line="+7"/>
         <source>roll</source>
         <translation>roulis</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="-6"/>
+        <location line="+7"/>
         <source>pitch</source>
         <translation>tangage</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="-6"/>
+        <location line="+7"/>
         <source>yaw</source>
         <translation>lacet</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="-4"/>
+        <source>Orientation (fused)</source>
+        <translation>Orientation (fusionnée)</translation>
+    </message>
+    <message>
+        <location line="+6"/>
         <source>Angle about the free axis</source>
         <translation>Angle autour de l’axe libre</translation>
     </message>
@@ -383,6 +426,22 @@
         <translation>|H| de référence = %1</translation>
     </message>
     <message>
+        <location line="+6"/>
+        <source>Angular rate (sensor frame)</source>
+        <translation>Vitesse angulaire (repère du capteur)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <location line="+6"/>
+        <source>Angular rate (rad/s)</source>
+        <translation>Vitesse angulaire (rad/s)</translation>
+    </message>
+    <message>
+        <location line="-1"/>
+        <source>Gyroscope bias estimate</source>
+        <translation>Estimation du biais du gyroscope</translation>
+    </message>
+    <message>
         <location filename="../../ui/workbench_options.cpp" line="+26"/>
         <source>Geste workbench: open a recorded session and look at it.</source>
         <translation>Atelier Geste : ouvrir une session enregistrée et l’examiner.</translation>
@@ -444,6 +503,112 @@
         <location filename="../../ui/dialogs/about_dialog.cpp" line="-38"/>
         <source>%1 (built with %2)</source>
         <translation>%1 (construit avec %2)</translation>
+    </message>
+</context>
+<context>
+    <name>geste::app::AcquisitionController</name>
+    <message>
+        <location filename="../../ui/controllers/acquisition_controller.cpp" line="+232"/>
+        <source>choose a source</source>
+        <translation>choisissez une source</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>the rate must be 0 (the source&apos;s own) to 1 MHz</source>
+        <translation>la cadence doit être de 0 (celle de la source) à 1 MHz</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>the block period must be above 0 and at most 1 s</source>
+        <translation>la période de bloc doit être supérieure à 0 et d’au plus 1 s</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>the speed must be 0 (as fast as possible) or more</source>
+        <translation>la vitesse doit valoir 0 (le plus vite possible) ou plus</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>the plots keep 1 to 600 s</source>
+        <translation>les graphiques conservent de 1 à 600 s</translation>
+    </message>
+    <message>
+        <location line="+40"/>
+        <source>The calibration changed: it applies from the next Start.</source>
+        <translation>L’étalonnage a changé : il s’appliquera au prochain démarrage.</translation>
+    </message>
+    <message>
+        <location line="+22"/>
+        <source>disconnect the source to change its settings</source>
+        <translation>déconnectez la source pour modifier ses réglages</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Geste recordings</source>
+        <translation>Enregistrements Geste</translation>
+    </message>
+    <message>
+        <location line="+33"/>
+        <source>name the device, file or port to read in the box next to the source</source>
+        <translation>indiquez l’appareil, le fichier ou le port à lire dans le champ à côté de la source</translation>
+    </message>
+    <message>
+        <location line="+60"/>
+        <source>serial number %1</source>
+        <translation>numéro de série %1</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+3"/>
+        <source>%n channel(s)</source>
+        <translation>
+            <numerusform>%n voie</numerusform>
+            <numerusform>%n voies</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1 Hz</source>
+        <translation>%1 Hz</translation>
+    </message>
+    <message>
+        <location line="+19"/>
+        <source>connect a source first</source>
+        <translation>connectez d’abord une source</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>No calibration in use: only the volts are shown. Load, compute or choose one in the Calibration section, then start again.</source>
+        <translation>Aucun étalonnage utilisé : seuls les volts sont affichés. Chargez, calculez ou choisissez-en un dans la section Étalonnage, puis relancez.</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>No calibrated values: %1</source>
+        <translation>Pas de valeurs étalonnées : %1</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>roll</source>
+        <translation>roulis</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>pitch</source>
+        <translation>tangage</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>yaw</source>
+        <translation>lacet</translation>
+    </message>
+    <message>
+        <location line="+55"/>
+        <source>start the acquisition first</source>
+        <translation>démarrez d’abord l’acquisition</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>cannot create the recordings&apos; folder (choose another one)</source>
+        <translation>impossible de créer le dossier des enregistrements (choisissez-en un autre)</translation>
     </message>
 </context>
 <context>
@@ -676,7 +841,12 @@
         <translation>exemple</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+12"/>
+        <source>None needed: the readings are in physical units</source>
+        <translation>Aucun nécessaire : les mesures sont en unités physiques</translation>
+    </message>
+    <message>
+        <location line="+2"/>
         <source>None: load, compute or choose one</source>
         <translation>Aucun : chargez-en, calculez-en ou choisissez-en un</translation>
     </message>
@@ -791,7 +961,8 @@
         <translation>Pas encore d’étalonnage dans ce dossier : enregistrez-y un étalonnage calculé, ou choisissez un autre dossier.</translation>
     </message>
     <message>
-        <location line="+70"/>
+        <location line="+38"/>
+        <location line="+37"/>
         <source>In use: %1</source>
         <translation>Utilisé : %1</translation>
     </message>
@@ -856,8 +1027,8 @@ Corrigez le fichier, ou chargez, calculez ou choisissez un autre étalonnage.</t
 <context>
     <name>geste::app::ChannelChartView</name>
     <message>
-        <location filename="../../ui/views/channel_chart_view.cpp" line="+57"/>
-        <location line="+120"/>
+        <location filename="../../ui/views/channel_chart_view.cpp" line="+59"/>
+        <location line="+160"/>
         <source>Time (s)</source>
         <translation>Temps (s)</translation>
     </message>
@@ -1298,6 +1469,227 @@ Corrigez le fichier, ou chargez, calculez ou choisissez un autre étalonnage.</t
     </message>
 </context>
 <context>
+    <name>geste::app::FeedbackController</name>
+    <message>
+        <location filename="../../ui/controllers/feedback_controller.cpp" line="+112"/>
+        <source>Open a session first.</source>
+        <translation>Ouvrez d’abord une session.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Choose a calibration: the medallion&apos;s channels are voltages.</source>
+        <translation>Choisissez un étalonnage : les voies du médaillon sont des tensions.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Fix the rules first.</source>
+        <translation>Corrigez d’abord les règles.</translation>
+    </message>
+</context>
+<context>
+    <name>geste::app::FeedbackView</name>
+    <message>
+        <location filename="../../ui/views/feedback_view.cpp" line="+36"/>
+        <source>tone</source>
+        <translation>son</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>sonify stop</source>
+        <translation>arrêt de la sonification</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>sonify</source>
+        <translation>sonifier</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>flash</source>
+        <translation>flash</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>marker</source>
+        <translation>repère</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>%1 ns</source>
+        <translation>%1 ns</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1 µs</source>
+        <translation>%1 µs</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1 ms</source>
+        <translation>%1 ms</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>&amp;Load…</source>
+        <translation>&amp;Charger…</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Save…</source>
+        <translation>&amp;Enregistrer…</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Run over the &amp;session</source>
+        <translation>Appliquer à la &amp;session</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Stop this run; the decisions shown stay</source>
+        <translation>Arrêter cette exécution ; les décisions affichées restent</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>&amp;Test tone</source>
+        <translation>&amp;Tester le son</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>(edited)</source>
+        <translation>(modifié)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>The rule sets that ship with Geste</source>
+        <translation>Les jeux de règles fournis avec Geste</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Read a rule set file (JSON)</source>
+        <translation>Lire un fichier de règles (JSON)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Write these rules to a file, as a preset or for the project</source>
+        <translation>Écrire ces règles dans un fichier, comme préréglage ou pour le projet</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Feed the opened session to the rules block by block, as a live stream would, and list what they decide</source>
+        <translation>Passer la session ouverte aux règles bloc par bloc, comme le ferait un flux en direct, et lister leurs décisions</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Running the rules…</source>
+        <translation>Application des règles…</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>time
+[s]</source>
+        <translation>temps
+[s]</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>action</source>
+        <translation>action</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>rule / label</source>
+        <translation>règle / libellé</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>value</source>
+        <translation>valeur</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>pitch
+[Hz]</source>
+        <translation>hauteur
+[Hz]</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Click a decision: cursor A goes to its sample</source>
+        <translation>Cliquez sur une décision : le curseur A se place sur son échantillon</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>The rule whose tone Test tone plays</source>
+        <translation>La règle dont le bouton de test fait entendre le son</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+74"/>
+        <source>%n rule(s), valid</source>
+        <translation>
+            <numerusform>%n règle, valide</numerusform>
+            <numerusform>%n règles, valides</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>Play the chosen rule&apos;s tone</source>
+        <translation>Jouer le son de la règle choisie</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>No rule of this set has a tone</source>
+        <translation>Aucune règle de ce jeu n’a de son</translation>
+    </message>
+    <message>
+        <location line="+16"/>
+        <source>Run the rules to see their decisions and how long each took.</source>
+        <translation>Exécutez les règles pour voir leurs décisions et la durée de chacune.</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+23"/>
+        <source>%n decision(s) over %1 samples in %2 blocks.</source>
+        <translation>
+            <numerusform>%n décision sur %1 échantillons en %2 blocs.</numerusform>
+            <numerusform>%n décisions sur %1 échantillons en %2 blocs.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Sample arrival → decision: p50 %1, p99 %2 (max %3)</source>
+        <translation>Arrivée de l’échantillon → décision : p50 %1, p99 %2 (max %3)</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Block arrival → processed: p50 %1, p99 %2</source>
+        <translation>Arrivée du bloc → traité : p50 %1, p99 %2</translation>
+    </message>
+    <message>
+        <location line="+19"/>
+        <source>Read a rule set</source>
+        <translation>Lire un jeu de règles</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Rule sets (*.json);;All files (*)</source>
+        <translation>Jeux de règles (*.json);;Tous les fichiers (*)</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Save the rule set</source>
+        <translation>Enregistrer le jeu de règles</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Rule sets (*.json)</source>
+        <translation>Jeux de règles (*.json)</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Rules written to %1</source>
+        <translation>Règles écrites dans %1</translation>
+    </message>
+</context>
+<context>
     <name>geste::app::GesturesDialog</name>
     <message>
         <location filename="../../ui/dialogs/gestures_dialog.cpp" line="+19"/>
@@ -1473,17 +1865,12 @@ Corrigez le fichier, ou chargez, calculez ou choisissez un autre étalonnage.</t
 <context>
     <name>geste::app::ImportController</name>
     <message>
-        <location filename="../../ui/controllers/import_controller.cpp" line="+30"/>
+        <location filename="../../ui/controllers/import_controller.cpp" line="+32"/>
         <source>Import a session</source>
         <translation>Importer une session</translation>
     </message>
     <message>
-        <location line="+1"/>
-        <source>Sessions (*.txt *.lvm *.csv *.tsv *.dat);;All files (*)</source>
-        <translation>Sessions (*.txt *.lvm *.csv *.tsv *.dat);;Tous les fichiers (*)</translation>
-    </message>
-    <message>
-        <location line="+24"/>
+        <location line="+31"/>
         <source>This file has no time column and its header gives no sample rate. Give the rate at which it was recorded, check the columns, then open it.</source>
         <translation>Ce fichier n’a pas de colonne de temps et son en-tête ne donne pas de cadence. Indiquez la cadence d’enregistrement, vérifiez les colonnes, puis ouvrez-le.</translation>
     </message>
@@ -1511,7 +1898,7 @@ Corrigez le fichier, ou chargez, calculez ou choisissez un autre étalonnage.</t
 <context>
     <name>geste::app::ImportDialog</name>
     <message>
-        <location filename="../../ui/dialogs/import_dialog.cpp" line="+27"/>
+        <location filename="../../ui/dialogs/import_dialog.cpp" line="+28"/>
         <source>NI text</source>
         <translation>Texte NI</translation>
     </message>
@@ -1984,19 +2371,385 @@ Corrigez le fichier, ou chargez, calculez ou choisissez un autre étalonnage.</t
     </message>
 </context>
 <context>
+    <name>geste::app::LiveChart</name>
+    <message>
+        <location filename="../../ui/views/live_chart.cpp" line="+71"/>
+        <source>Time (s)</source>
+        <translation>Temps (s)</translation>
+    </message>
+</context>
+<context>
+    <name>geste::app::LivePanel</name>
+    <message>
+        <location filename="../../ui/views/live_panel.cpp" line="+31"/>
+        <source>Simulator (no hardware)</source>
+        <translation>Simulateur (sans matériel)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Replay of a session</source>
+        <translation>Relecture d’une session</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>LabJack U6 / U3 (USB)</source>
+        <translation>LabJack U6 / U3 (USB)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>NI-DAQmx device</source>
+        <translation>Périphérique NI-DAQmx</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Serial board (USB-CDC, UART)</source>
+        <translation>Carte série (USB-CDC, UART)</translation>
+    </message>
+    <message>
+        <location line="+22"/>
+        <source>unknown</source>
+        <translation>inconnu</translation>
+    </message>
+    <message>
+        <location line="+19"/>
+        <source>Browse…</source>
+        <translation>Parcourir…</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Choose the session to replay</source>
+        <translation>Choisir la session à rejouer</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source> Hz</source>
+        <translation> Hz</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>the source&apos;s own</source>
+        <translation>celle de la source</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Scans per second of every channel (0: the source&apos;s own; a replay: the file&apos;s)</source>
+        <translation>Balayages par seconde de chaque voie (0 : cadence propre de la source ; en relecture : celle du fichier)</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source> ms</source>
+        <translation> ms</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Block period: how long a sample may wait in the device before it is read (shorter: less latency, more overhead)</source>
+        <translation>Période de bloc : temps qu’un échantillon peut attendre dans l’appareil avant d’être lu (plus courte : moins de latence, plus de surcoût)</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source> ×</source>
+        <translation> ×</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>as fast as possible</source>
+        <translation>aussi vite que possible</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The simulator and a replay: times real time (0: as fast as possible)</source>
+        <translation>Simulateur et relecture : multiple du temps réel (0 : aussi vite que possible)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Source</source>
+        <translation>Source</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <location line="+72"/>
+        <source>Rate</source>
+        <translation>Cadence</translation>
+    </message>
+    <message>
+        <location line="-70"/>
+        <source>Block</source>
+        <translation>Bloc</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Speed</source>
+        <translation>Vitesse</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <location line="+267"/>
+        <source>Connect</source>
+        <translation>Connecter</translation>
+    </message>
+    <message>
+        <location line="-265"/>
+        <source>Start</source>
+        <translation>Démarrer</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Stop</source>
+        <translation>Arrêter</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <location line="+265"/>
+        <source>Record</source>
+        <translation>Enregistrer</translation>
+    </message>
+    <message>
+        <location line="-263"/>
+        <source>Record from now into a new session of the recordings&apos; folder (its name is the date; no file is ever overwritten)</source>
+        <translation>Enregistrer dès maintenant dans une nouvelle session du dossier des enregistrements (nommée d’après la date ; aucun fichier n’est jamais écrasé)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Open recording</source>
+        <translation>Ouvrir l’enregistrement</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Open the last recording in the analysis view</source>
+        <translation>Ouvrir le dernier enregistrement dans la vue d’analyse</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Folder…</source>
+        <translation>Dossier…</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Choose where recordings go</source>
+        <translation>Choisir où vont les enregistrements</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Recordings:</source>
+        <translation>Enregistrements :</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>Volts (V)</source>
+        <translation>Volts (V)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Calibrated acceleration (m/s²)</source>
+        <translation>Accélération étalonnée (m/s²)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Calibrated magnetic field (normalised)</source>
+        <translation>Champ magnétique étalonné (normalisé)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Angles (deg)</source>
+        <translation>Angles (°)</translation>
+    </message>
+    <message>
+        <location line="+26"/>
+        <source>Dropped</source>
+        <translation>Perdus</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Buffer</source>
+        <translation>Tampon</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Latency p99</source>
+        <translation>Latence p99</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Recording</source>
+        <translation>Enregistrement</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Disk free</source>
+        <translation>Espace disque libre</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Live attitude</source>
+        <translation>Attitude en direct</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Counters</source>
+        <translation>Compteurs</translation>
+    </message>
+    <message>
+        <location line="+70"/>
+        <source>The stream ended: %1</source>
+        <translation>Le flux s’est arrêté : %1</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Recorded %1 (end: %2). Open it in the analysis view with &quot;Open recording&quot;.</source>
+        <translation>%1 enregistré (fin : %2). Ouvrez-le dans la vue d’analyse avec « Ouvrir l’enregistrement ».</translation>
+    </message>
+    <message>
+        <location line="+27"/>
+        <source>The simulated movement</source>
+        <translation>Le mouvement simulé</translation>
+    </message>
+    <message>
+        <location line="+45"/>
+        <source>Replay a session</source>
+        <translation>Relire une session</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Sessions (*.txt *.lvm *.csv);;All files (*)</source>
+        <translation>Sessions (*.txt *.lvm *.csv);;Tous les fichiers (*)</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>Recordings&apos; folder</source>
+        <translation>Dossier des enregistrements</translation>
+    </message>
+    <message>
+        <location line="+29"/>
+        <source>Disconnect</source>
+        <translation>Déconnecter</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Stop recording</source>
+        <translation>Arrêter l’enregistrement</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Not connected</source>
+        <translation>Non connecté</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Connecting…</source>
+        <translation>Connexion…</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Connected: %1</source>
+        <translation>Connecté : %1</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Running: %1</source>
+        <translation>En cours : %1</translation>
+    </message>
+    <message>
+        <location line="+21"/>
+        <source>Roll %1°
+Pitch %2°
+Yaw %3°</source>
+        <translation>Roulis %1°
+Tangage %2°
+Lacet %3°</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Roll —
+Pitch —
+Yaw —</source>
+        <translation>Roulis —
+Tangage —
+Lacet —</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Stillness: not known yet</source>
+        <translation>Immobilité : pas encore connue</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Still</source>
+        <translation>Immobile</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Moving</source>
+        <translation>En mouvement</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>%1 Hz (set %2 Hz)</source>
+        <translation>%1 Hz (réglée à %2 Hz)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>— (set %1 Hz)</source>
+        <translation>— (réglée à %1 Hz)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1 samples</source>
+        <translation>%1 échantillons</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>device or link: %1 · recorder&apos;s buffer: %2 · display only: %3</source>
+        <translation>appareil ou liaison : %1 · tampon de l’enregistreur : %2 · affichage seul : %3</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>%1 %</source>
+        <translation>%1 %</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>%1 ms</source>
+        <translation>%1 ms</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>—</source>
+        <translation>—</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>%1 · %2
+%3</source>
+        <translation>%1 · %2
+%3</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>off (last %2)
+%1</source>
+        <translation>arrêté (dernier : %2)
+%1</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>off</source>
+        <translation>désactivé</translation>
+    </message>
+</context>
+<context>
     <name>geste::app::MainWindow</name>
     <message>
-        <location filename="../../ui/views/main_window.cpp" line="+124"/>
+        <location filename="../../ui/views/main_window.cpp" line="+128"/>
         <source>Geste workbench</source>
         <translation>Atelier Geste</translation>
     </message>
     <message>
-        <location line="+34"/>
+        <location line="+38"/>
         <source>Language: %1</source>
         <translation>Langue : %1</translation>
     </message>
     <message>
-        <location line="+123"/>
+        <location line="+133"/>
         <source>Session, calibration and processing</source>
         <translation>Session, étalonnage et calcul</translation>
     </message>
@@ -2006,7 +2759,7 @@ Corrigez le fichier, ou chargez, calculez ou choisissez un autre étalonnage.</t
         <translation>Inspecteur</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+24"/>
         <source>Overview</source>
         <translation>Vue d’ensemble</translation>
     </message>
@@ -2046,12 +2799,7 @@ Corrigez le fichier, ou chargez, calculez ou choisissez un autre étalonnage.</t
         <translation>&amp;Ouvrir…</translation>
     </message>
     <message>
-        <location line="+1"/>
-        <source>Open a recorded session (NI text, LabVIEW .lvm, CSV)</source>
-        <translation>Ouvrir une session enregistrée (texte NI, LabVIEW .lvm, CSV)</translation>
-    </message>
-    <message>
-        <location line="+3"/>
+        <location line="+4"/>
         <source>&amp;Import…</source>
         <translation>&amp;Importer…</translation>
     </message>
@@ -2146,7 +2894,12 @@ Corrigez le fichier, ou chargez, calculez ou choisissez un autre étalonnage.</t
         <translation>Afficher toute la session, chaque axe des valeurs ajusté</translation>
     </message>
     <message>
-        <location line="+251"/>
+        <location line="+266"/>
+        <source>Recorded %1</source>
+        <translation>%1 enregistré</translation>
+    </message>
+    <message>
+        <location line="+20"/>
         <source>Unsaved changes</source>
         <translation>Modifications non enregistrées</translation>
     </message>
@@ -2161,12 +2914,12 @@ Corrigez le fichier, ou chargez, calculez ou choisissez un autre étalonnage.</t
         <translation>Sans enregistrement, ils sont perdus.</translation>
     </message>
     <message>
-        <location line="-249"/>
+        <location line="-284"/>
         <source>Place cursor &amp;A</source>
         <translation>Placer le curseur &amp;A</translation>
     </message>
     <message>
-        <location line="-152"/>
+        <location line="-179"/>
         <source>Use order %1</source>
         <translation>Utiliser l’ordre %1</translation>
     </message>
@@ -2216,7 +2969,22 @@ Corrigez le fichier, ou chargez, calculez ou choisissez un autre étalonnage.</t
         <translation>Les réglages dont parle ce message</translation>
     </message>
     <message>
-        <location line="+116"/>
+        <location line="+52"/>
+        <source>Protocol</source>
+        <translation>Protocole</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Feedback</source>
+        <translation>Rétroaction</translation>
+    </message>
+    <message>
+        <location line="+51"/>
+        <source>Open a recorded session (NI text, LabVIEW .lvm, CSV, BROAD HDF5)</source>
+        <translation>Ouvrir une session enregistrée (texte NI, LabVIEW .lvm, CSV, BROAD HDF5)</translation>
+    </message>
+    <message>
+        <location line="+35"/>
         <source>Put cursor A under the pointer, or in the middle of the view</source>
         <translation>Placer le curseur A sous le pointeur, ou au milieu de la vue</translation>
     </message>
@@ -2282,6 +3050,16 @@ Corrigez le fichier, ou chargez, calculez ou choisissez un autre étalonnage.</t
     </message>
     <message>
         <location line="+2"/>
+        <source>&amp;Live acquisition</source>
+        <translation>Acquisition en &amp;direct</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Read a source live (the simulator, a replay, a DAQ): plots, attitude, counters, recording</source>
+        <translation>Lire une source en direct (le simulateur, une relecture, une carte d’acquisition) : graphiques, attitude, compteurs, enregistrement</translation>
+    </message>
+    <message>
+        <location line="+4"/>
         <source>&amp;Keyboard and mouse</source>
         <translation>&amp;Clavier et souris</translation>
     </message>
@@ -2296,7 +3074,7 @@ Corrigez le fichier, ou chargez, calculez ou choisissez un autre étalonnage.</t
         <translation>À &amp;propos de l’atelier Geste</translation>
     </message>
     <message>
-        <location line="+63"/>
+        <location line="+64"/>
         <source>&amp;File</source>
         <translation>&amp;Fichier</translation>
     </message>
@@ -2321,12 +3099,27 @@ Corrigez le fichier, ou chargez, calculez ou choisissez un autre étalonnage.</t
         <translation>Panneau &amp;inspecteur</translation>
     </message>
     <message>
+        <location line="+3"/>
+        <source>P&amp;rotocol panel</source>
+        <translation>Panneau p&amp;rotocole</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>&amp;Feedback panel</source>
+        <translation>Panneau de &amp;rétroaction</translation>
+    </message>
+    <message>
         <location line="+6"/>
         <source>&amp;Cursors</source>
         <translation>&amp;Curseurs</translation>
     </message>
     <message>
         <location line="+5"/>
+        <source>&amp;Acquisition</source>
+        <translation>&amp;Acquisition</translation>
+    </message>
+    <message>
+        <location line="+3"/>
         <source>&amp;Help</source>
         <translation>Ai&amp;de</translation>
     </message>
@@ -2341,7 +3134,7 @@ Corrigez le fichier, ou chargez, calculez ou choisissez un autre étalonnage.</t
         <translation>Lecture de %1</translation>
     </message>
     <message>
-        <location line="+14"/>
+        <location line="+17"/>
         <source>Opening cancelled</source>
         <translation>Ouverture annulée</translation>
     </message>
@@ -2496,7 +3289,7 @@ Corrigez le fichier, ou chargez, calculez ou choisissez un autre étalonnage.</t
 <context>
     <name>geste::app::ProcessingPanel</name>
     <message>
-        <location filename="../../ui/views/processing_panel.cpp" line="+52"/>
+        <location filename="../../ui/views/processing_panel.cpp" line="+78"/>
         <source>Automatic (first still period)</source>
         <translation>Automatique (première période immobile)</translation>
     </message>
@@ -2527,7 +3320,7 @@ Corrigez le fichier, ou chargez, calculez ou choisissez un autre étalonnage.</t
         <translation> kg</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+203"/>
         <source>Static (inclinometer)</source>
         <translation>Statique (inclinomètre)</translation>
     </message>
@@ -2537,12 +3330,7 @@ Corrigez le fichier, ou chargez, calculez ou choisissez un autre étalonnage.</t
         <translation>Dynamique (un axe libre)</translation>
     </message>
     <message>
-        <location line="+1"/>
-        <source>Static: the attitude of every sample, when only gravity acts. Dynamic: the sensor turns about one of its axes only, and the motion&apos;s acceleration, velocity and position are computed.</source>
-        <translation>Statique : l’attitude de chaque échantillon, quand seule la pesanteur agit. Dynamique : le capteur ne tourne qu’autour d’un de ses axes, et l’accélération, la vitesse et la position du mouvement sont calculées.</translation>
-    </message>
-    <message>
-        <location line="+3"/>
+        <location line="-155"/>
         <source>TRIAD</source>
         <translation>TRIAD</translation>
     </message>
@@ -2597,28 +3385,149 @@ Corrigez le fichier, ou chargez, calculez ou choisissez un autre étalonnage.</t
         <translation>Aller et retour : sans retard, comme les figures du rapport. Désactivé : aller seulement, comme un affichage en direct</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="-37"/>
+        <location line="+39"/>
         <source>None</source>
         <translation>Aucun</translation>
     </message>
     <message>
+        <location line="-67"/>
+        <source>Magnetometer heading (9D)</source>
+        <translation>Cap par le magnétomètre (9D)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Velocity and position</source>
+        <translation>Vitesse et position</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Static: the attitude of every sample, when only gravity acts. Dynamic: the sensor turns about one of its axes only, and the motion&apos;s acceleration, velocity and position are computed. 9-axis fusion (sessions with a gyroscope): free 3-D motion, the gyroscope integrated and corrected by the accelerometer and the magnetometer.</source>
+        <translation>Statique : l’attitude de chaque échantillon, quand seule la pesanteur agit. Dynamique : le capteur ne tourne qu’autour d’un de ses axes, et l’accélération, la vitesse et la position du mouvement sont calculées. Fusion 9 axes (sessions avec gyroscope) : mouvement 3D libre, le gyroscope étant intégré puis corrigé par l’accéléromètre et le magnétomètre.</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Medallion voltages</source>
+        <translation>Tensions du médaillon</translation>
+    </message>
+    <message>
         <location line="+1"/>
+        <source>Physical units (IMU)</source>
+        <translation>Unités physiques (IMU)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Medallion voltages: ratiometric readings turned into physical ones by a calibration. Physical units: a digital IMU&apos;s readings (m/s², rad/s or deg/s, µT), used as they are (the CLI&apos;s --profile generic)</source>
+        <translation>Tensions du médaillon : mesures ratiométriques converties en grandeurs physiques par un étalonnage. Unités physiques : les mesures d’une centrale inertielle numérique (m/s², rad/s ou °/s, µT), utilisées telles quelles (--profile generic de la CLI)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>VQF</source>
+        <translation>VQF</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>VQF offline (forward and backward)</source>
+        <translation>VQF hors ligne (aller et retour)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Madgwick</source>
+        <translation>Madgwick</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Mahony</source>
+        <translation>Mahony</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The orientation filter, with its published default parameters. VQF offline runs VQF forward and backward over the recording: no lag, recordings only.</source>
+        <translation>Le filtre d’orientation, avec ses paramètres par défaut publiés. VQF hors ligne passe VQF à l’aller et au retour sur l’enregistrement : aucun retard, enregistrements uniquement.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>On: the heading follows magnetic north (9D). Off: gyroscope and accelerometer only (6D), roll and pitch absolute, the yaw relative to the start</source>
+        <translation>Activé : le cap suit le nord magnétique (9D). Désactivé : gyroscope et accéléromètre seuls (6D), roulis et tangage absolus, lacet relatif au départ</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Bias at rest</source>
+        <translation>Biais au repos</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Bias, scale, misalignment</source>
+        <translation>Biais, échelle, désalignement</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Gyroscope calibration from this recording&apos;s still periods before the filter: none (the rates as read; VQF and Mahony estimate the bias anyway), the bias at rest, or the bias, scale and misalignment from six poses or more</source>
+        <translation>Étalonnage du gyroscope à partir des périodes immobiles de cet enregistrement, avant le filtre : aucun (vitesses telles que lues ; VQF et Mahony estiment de toute façon le biais), le biais au repos, ou le biais, l’échelle et le désalignement à partir de six poses ou plus</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>From the file</source>
+        <translation>D’après le fichier</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>rad/s</source>
+        <translation>rad/s</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>deg/s</source>
+        <translation>°/s</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The gyroscope channels&apos; unit when the file does not say it, or says it wrong</source>
+        <translation>L’unité des voies du gyroscope quand le fichier ne l’indique pas ou l’indique mal</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Integrate the earth-frame acceleration into velocity and position, with zero-velocity updates at the still periods: drifts between stops</source>
+        <translation>Intégrer l’accélération dans le repère terrestre en vitesse et position, avec remise à zéro de la vitesse aux périodes immobiles : dérive entre les arrêts</translation>
+    </message>
+    <message>
+        <location line="+28"/>
         <source>The athlete&apos;s or the load&apos;s mass: force and power in dynamic mode</source>
         <translation>La masse de l’athlète ou de la charge : force et puissance en mode dynamique</translation>
     </message>
     <message>
         <location line="+7"/>
-        <location line="+31"/>
+        <location line="+73"/>
         <source>Mode</source>
         <translation>Mode</translation>
     </message>
     <message>
-        <location line="-30"/>
+        <location line="-72"/>
+        <source>Sensor</source>
+        <translation>Capteur</translation>
+    </message>
+    <message>
+        <location line="+3"/>
         <source>Method</source>
         <translation>Méthode</translation>
     </message>
     <message>
         <location line="+3"/>
+        <source>Filter</source>
+        <translation>Filtre</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Gyro calibration</source>
+        <translation>Étalonnage du gyroscope</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Gyro unit</source>
+        <translation>Unité du gyroscope</translation>
+    </message>
+    <message>
+        <location line="+4"/>
         <source>Free axis</source>
         <translation>Axe libre</translation>
     </message>
@@ -2629,6 +3538,36 @@ Corrigez le fichier, ou chargez, calculez ou choisissez un autre étalonnage.</t
     </message>
     <message>
         <location line="+9"/>
+        <source>Error (RMSE)</source>
+        <translation>Erreur (RMSE)</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Value</source>
+        <translation>Valeur</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Total</source>
+        <translation>Total</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Heading</source>
+        <translation>Cap</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Inclination</source>
+        <translation>Inclinaison</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Samples scored</source>
+        <translation>Échantillons évalués</translation>
+    </message>
+    <message>
+        <location line="+23"/>
         <source>Results</source>
         <translation>Résultats</translation>
     </message>
@@ -2649,11 +3588,16 @@ Corrigez le fichier, ou chargez, calculez ou choisissez un autre étalonnage.</t
     </message>
     <message>
         <location line="+6"/>
+        <source>Error against the optical truth</source>
+        <translation>Erreur par rapport à la référence optique</translation>
+    </message>
+    <message>
+        <location line="+3"/>
         <source>Site</source>
         <translation>Lieu</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Filter (Butterworth low-pass)</source>
         <translation>Filtre (passe-bas de Butterworth)</translation>
     </message>
@@ -2663,7 +3607,68 @@ Corrigez le fichier, ou chargez, calculez ou choisissez un autre étalonnage.</t
         <translation>Charger</translation>
     </message>
     <message>
-        <location line="+77"/>
+        <location line="+44"/>
+        <source>9-axis fusion</source>
+        <translation>Fusion 9 axes</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>From the file (%1)</source>
+        <translation>D’après le fichier (%1)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>From the file (none: rad/s)</source>
+        <translation>D’après le fichier (à défaut : rad/s)</translation>
+    </message>
+    <message>
+        <location line="+15"/>
+        <source>%1°</source>
+        <translation>%1°</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <location line="+1"/>
+        <source>n/a (6D)</source>
+        <translation>n/d (6D)</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Not scored: %1</source>
+        <translation>Non évalué : %1</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Scoring…</source>
+        <translation>Évaluation…</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>%1 against the trial&apos;s optical orientation, over the samples the benchmark scores (magnetic north, nothing fitted), as geste evaluate computes it%2.</source>
+        <translation>%1 par rapport à l’orientation optique de l’essai, sur les échantillons évalués par le banc d’essai (nord magnétique, rien d’ajusté), comme le calcule geste evaluate%2.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>; 6D is judged on inclination</source>
+        <translation> ; le 6D est évalué sur l’inclinaison</translation>
+    </message>
+    <message>
+        <location line="+89"/>
+        <source>9-axis fusion, %1 %2</source>
+        <translation>Fusion 9 axes, %1 %2</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>9D</source>
+        <translation>9D</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>6D</source>
+        <translation>6D</translation>
+    </message>
+    <message>
+        <location line="+2"/>
         <source>Static, Wahba</source>
         <translation>Statique, Wahba</translation>
     </message>
@@ -2757,6 +3762,293 @@ Corrigez le fichier, ou chargez, calculez ou choisissez un autre étalonnage.</t
         <location line="+11"/>
         <source>Open project</source>
         <translation>Ouvrir un projet</translation>
+    </message>
+</context>
+<context>
+    <name>geste::app::ProtocolController</name>
+    <message>
+        <location filename="../../ui/controllers/protocol_controller.cpp" line="+96"/>
+        <source>yes</source>
+        <translation>oui</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>no</source>
+        <translation>non</translation>
+    </message>
+    <message>
+        <location line="+63"/>
+        <source>Open a session first.</source>
+        <translation>Ouvrez d’abord une session.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Choose a calibration: the medallion&apos;s channels are voltages.</source>
+        <translation>Choisissez un étalonnage : les voies du médaillon sont des tensions.</translation>
+    </message>
+</context>
+<context>
+    <name>geste::app::ProtocolPanel</name>
+    <message>
+        <location filename="../../ui/views/protocol_panel.cpp" line="+54"/>
+        <source> kg</source>
+        <translation> kg</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <location line="+2"/>
+        <source> s</source>
+        <translation> s</translation>
+    </message>
+    <message>
+        <location line="-1"/>
+        <source> m/s³</source>
+        <translation> m/s³</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>&amp;Run</source>
+        <translation>&amp;Lancer</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Stop this protocol run; the table shown stays</source>
+        <translation>Arrêter cette analyse de protocole ; le tableau affiché reste</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Export &amp;table…</source>
+        <translation>Exporter le &amp;tableau…</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Re&amp;port…</source>
+        <translation>&amp;Rapport…</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Weight training (guided bar)</source>
+        <translation>Musculation (barre guidée)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Archery</source>
+        <translation>Tir à l’arc</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Holds (gymnastics)</source>
+        <translation>Maintiens (gymnastique)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Cyclic sport</source>
+        <translation>Sport cyclique</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>none (no force or power)</source>
+        <translation>aucune (ni force ni puissance)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The load moved: bar and plates. Force and power need it.</source>
+        <translation>La charge déplacée : barre et disques. Nécessaire pour la force et la puissance.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Earth vertical</source>
+        <translation>Verticale terrestre</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Sensor x</source>
+        <translation>Axe x du capteur</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Sensor y</source>
+        <translation>Axe y du capteur</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Sensor z</source>
+        <translation>Axe z du capteur</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The direction of the bar&apos;s guide: the vertical, or the sensor axis that lies along it</source>
+        <translation>La direction du guide de la barre : la verticale, ou l’axe du capteur qui lui est parallèle</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>A hold counts when it lasts at least this long</source>
+        <translation>Un maintien compte s’il dure au moins ce temps</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>A draw is smooth when the jerk RMS of its last second stays below this (lower is smoother)</source>
+        <translation>Une traction est fluide quand le RMS du jerk de sa dernière seconde reste sous ce seuil (plus bas = plus fluide)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>The bow medallion&apos;s own calibration; without one, the processing&apos;s calibration is used for both</source>
+        <translation>L’étalonnage propre au médaillon de l’arc ; à défaut, l’étalonnage du calcul sert pour les deux</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>none</source>
+        <translation>aucune</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The time of the start signal, in session time: adds the reaction time</source>
+        <translation>L’instant du signal de départ, en temps de session : ajoute le temps de réaction</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>A second medallion on the bow: aligned on the release shock, it adds the hand − bow differential</source>
+        <translation>Un second médaillon sur l’arc : aligné sur le choc de la décoche, il ajoute le différentiel main − arc</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Protocol</source>
+        <translation>Protocole</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Load mass</source>
+        <translation>Masse de la charge</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Guide</source>
+        <translation>Guidage</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Minimum hold</source>
+        <translation>Tenue minimale</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Smooth draw up to</source>
+        <translation>Traction régulière jusqu’à</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Bow sensor</source>
+        <translation>Capteur de l’arc</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Bow calibration</source>
+        <translation>Étalonnage de l’arc</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Start signal</source>
+        <translation>Signal de départ</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Analyse the opened session with this protocol</source>
+        <translation>Analyser la session ouverte avec ce protocole</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Analysing…</source>
+        <translation>Analyse…</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>Click a row: the plots zoom there and cursors A and B mark it</source>
+        <translation>Cliquez sur une ligne : les graphiques zooment dessus et les curseurs A et B la délimitent</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Athlete (printed on the report)</source>
+        <translation>Athlète (imprimé sur le rapport)</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>The report&apos;s language (whatever the workbench&apos;s)</source>
+        <translation>La langue du rapport (quelle que soit celle de l’atelier)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Write the table as CSV: every column, as geste protocol -o writes it</source>
+        <translation>Écrire le tableau en CSV : toutes les colonnes, comme l’écrit geste protocol -o</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Write the coach&apos;s one-page report: PDF or HTML</source>
+        <translation>Écrire le rapport d’une page pour l’entraîneur : PDF ou HTML</translation>
+    </message>
+    <message>
+        <location line="+48"/>
+        <source>Report written to %1</source>
+        <translation>Rapport écrit dans %1</translation>
+    </message>
+    <message>
+        <location line="+24"/>
+        <source>None: choose a session…</source>
+        <translation>Aucune : choisissez une session…</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>The processing&apos;s: choose a file…</source>
+        <translation>Celui du calcul : choisissez un fichier…</translation>
+    </message>
+    <message>
+        <location line="+48"/>
+        <source>Choose the protocol and Run: one row per rep, shot, hold or cycle.</source>
+        <translation>Choisissez le protocole et lancez l’analyse : une ligne par répétition, tir, tenue ou cycle.</translation>
+    </message>
+    <message>
+        <location line="+36"/>
+        <source>The bow&apos;s session</source>
+        <translation>La session de l’arc</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Sessions (*.txt *.lvm *.csv);;All files (*)</source>
+        <translation>Sessions (*.txt *.lvm *.csv);;Tous les fichiers (*)</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>The bow medallion&apos;s calibration</source>
+        <translation>L’étalonnage du médaillon de l’arc</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Calibrations (*.json);;All files (*)</source>
+        <translation>Étalonnages (*.json);;Tous les fichiers (*)</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Export the table</source>
+        <translation>Exporter le tableau</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>CSV (*.csv)</source>
+        <translation>CSV (*.csv)</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Table written to %1</source>
+        <translation>Tableau écrit dans %1</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>The coach&apos;s report</source>
+        <translation>Le rapport pour l’entraîneur</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>PDF (*.pdf);;HTML (*.html)</source>
+        <translation>PDF (*.pdf);;HTML (*.html)</translation>
     </message>
 </context>
 <context>
@@ -2992,13 +4284,31 @@ Corrigez le fichier, ou chargez, calculez ou choisissez un autre étalonnage.</t
     </message>
     <message>
         <location line="+5"/>
-        <source>Open a recorded session (NI text .txt, LabVIEW .lvm or CSV) with File &gt; Open (Ctrl+O), or drop the file anywhere on this window.</source>
-        <translation>Ouvrez une session enregistrée (texte NI .txt, LabVIEW .lvm ou CSV) avec Fichier &gt; Ouvrir (Ctrl+O), ou déposez le fichier n’importe où sur cette fenêtre.</translation>
+        <source>Open a recorded session (NI text .txt, LabVIEW .lvm, CSV or a BROAD .hdf5 trial) with File &gt; Open (Ctrl+O), or drop the file anywhere on this window.</source>
+        <translation>Ouvrez une session enregistrée (texte NI .txt, LabVIEW .lvm, CSV ou essai BROAD .hdf5) avec Fichier &gt; Ouvrir (Ctrl+O), ou déposez le fichier n’importe où sur cette fenêtre.</translation>
     </message>
     <message>
         <location line="+31"/>
         <source>Or try a bundled sample session (simulated, with its calibration):</source>
         <translation>Ou essayez une session d’exemple fournie (simulée, avec son étalonnage) :</translation>
+    </message>
+</context>
+<context>
+    <name>geste::app::ToneOutput</name>
+    <message>
+        <location filename="../../ui/controllers/tone_output.cpp" line="+44"/>
+        <source>No audio output on this computer: tones cannot be heard here (the decisions are still listed and marked).</source>
+        <translation>Aucune sortie audio sur cet ordinateur : les sons ne peuvent pas être entendus ici (les décisions restent listées et marquées).</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Audio output: %1</source>
+        <translation>Sortie audio : %1</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source> · sink buffer %1 ms</source>
+        <translation> · tampon de sortie %1 ms</translation>
     </message>
 </context>
 <context>
@@ -3016,7 +4326,7 @@ Corrigez le fichier, ou chargez, calculez ou choisissez un autre étalonnage.</t
         <translation>Aucune session : ouvrez-en une (Fichier &gt; Ouvrir).</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+4"/>
         <source>Session</source>
         <translation>Session</translation>
     </message>
@@ -3107,6 +4417,11 @@ Corrigez le fichier, ou chargez, calculez ou choisissez un autre étalonnage.</t
         <location line="+1"/>
         <source>the lifted mass</source>
         <translation>la masse soulevée</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>“Skip damaged rows” (File &gt; Open)</source>
+        <translation>« Ignorer les lignes endommagées » (Fichier &gt; Ouvrir)</translation>
     </message>
     <message>
         <location line="+7"/>
