@@ -74,6 +74,7 @@ class ImportDialogTest : public QObject {
 };
 
 void ImportDialogTest::initTestCase() {
+  test::useOwnSettings();
   QLocale::setDefault(QLocale(QLocale::English, QLocale::UnitedStates));
   QStandardPaths::setTestModeEnabled(true);
   QCoreApplication::setOrganizationName(QStringLiteral("GesteTest"));

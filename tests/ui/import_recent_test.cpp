@@ -46,6 +46,7 @@ class ImportRecentTest : public QObject {
 };
 
 void ImportRecentTest::initTestCase() {
+  test::useOwnSettings();
   QLocale::setDefault(QLocale(QLocale::English, QLocale::UnitedStates));
   QStandardPaths::setTestModeEnabled(true);
   QCoreApplication::setOrganizationName(QStringLiteral("GesteTest"));

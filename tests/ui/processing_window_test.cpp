@@ -70,6 +70,7 @@ class ProcessingWindowTest : public QObject {
 };
 
 void ProcessingWindowTest::initTestCase() {
+  test::useOwnSettings();
   QLocale::setDefault(QLocale(QLocale::English, QLocale::UnitedStates));
   QStandardPaths::setTestModeEnabled(true);
   QCoreApplication::setOrganizationName(QStringLiteral("GesteTest"));

@@ -1,6 +1,8 @@
 #include "test_support.h"
 
 #include <QPushButton>
+#include <QSettings>
+#include <QTemporaryDir>
 #include <QTest>
 
 #include <QApplication>
@@ -124,6 +126,12 @@ bool answerUnsavedWork(QMessageBox::StandardButton button, int timeout_ms) {
   if (box == nullptr || box->button(button) == nullptr) return false;
   box->button(button)->click();
   return true;
+}
+
+void useOwnSettings() {
+  static QTemporaryDir folder;
+  QSettings::setDefaultFormat(QSettings::IniFormat);
+  QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, folder.path());
 }
 
 int closeMessageBoxes() {

@@ -50,4 +50,9 @@ bool answerUnsavedWork(QMessageBox::StandardButton button, int timeout_ms = 2000
 // Closes every visible QMessageBox; returns how many there were.
 int closeMessageBoxes();
 
+// This process's own settings file, in a temporary folder removed at exit: ctest runs the test
+// functions of one suite as parallel processes, which would otherwise clear and write one
+// QSettings file under each other. Call first in initTestCase().
+void useOwnSettings();
+
 }  // namespace geste::app::test
