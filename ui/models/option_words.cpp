@@ -53,4 +53,11 @@ QString WorkbenchWords::render(const Error& error) {
 
 QString WorkbenchWords::message(const Error& error) { return render(error.message); }
 
+std::optional<Option> WorkbenchWords::settingOf(const Error& error) {
+  if (error.fixed_by) return error.fixed_by;
+  const std::vector<Option> named = error.options();
+  if (named.empty()) return std::nullopt;
+  return named.front();
+}
+
 }  // namespace geste::app

@@ -7,6 +7,7 @@
 
 #include <QCoreApplication>
 #include <QString>
+#include <optional>
 #include <string_view>
 
 #include "core/common/error.h"
@@ -31,6 +32,9 @@ class WorkbenchWords {
   static QString render(const Error& error);
   // The error's message alone (no file, line, column), in the workbench's words.
   static QString message(const Error& error);
+  // The setting a user would change about `error`: the one that fixes it (Error::fixed_by),
+  // else the first its message names; nullopt when it names none.
+  static std::optional<Option> settingOf(const Error& error);
 };
 
 }  // namespace geste::app

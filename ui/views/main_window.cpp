@@ -589,8 +589,7 @@ void MainWindow::connectProcessing() {
   connect(processing, &ProcessingController::failed, build_, [this](const Error& error) {
     const QString text = tr("Processing failed: %1").arg(WorkbenchWords::message(error));
     statusBar()->showMessage(text, kStatusMessageMs);
-    std::optional<Option> option = error.fixed_by;
-    if (!option && !error.options().empty()) option = error.options().front();
+    const std::optional<Option> option = WorkbenchWords::settingOf(error);
     showProcessingProblem(text, option, true);
   });
   connect(processing, &ProcessingController::blocked, build_, [this](const QString& why) {

@@ -455,8 +455,7 @@ void ProcessingPanel::showMessage(const QString& text, bool is_error) {
 void ProcessingPanel::showFailure(const Error& error) {
   // The whole message and its fixes are in the banner over the plots, where the user looks;
   // here only its short form, beside the settings it is about.
-  std::optional<Option> option = error.fixed_by;
-  if (!option && !error.options().empty()) option = error.options().front();
+  const std::optional<Option> option = WorkbenchWords::settingOf(error);
   showMessage(option ? tr("Processing failed (%1): see the message above the plots.")
                            .arg(WorkbenchWords::name(*option))
                      : tr("Processing failed: see the message above the plots."),
